@@ -1,0 +1,7 @@
+# microdex: the command-line client. Offline mode links the planner in-process.
+file(GLOB MICRODEX_CLIENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+if(MICRODEX_CLIENT_SOURCES)
+  add_executable(microdex ${MICRODEX_CLIENT_SOURCES})
+  target_link_libraries(microdex PRIVATE microdex::planner)
+  target_compile_options(microdex PRIVATE -Wall -Wextra)
+endif()

@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+find_package(PkgConfig REQUIRED)
+find_library(GLPK_LIBRARY glpk REQUIRED)
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+
+# Test-only helpers: the generic LP reference (GLPK) and brute-force oracles.
+file(GLOB MICRODEX_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cc)
+add_library(microdex_test_support STATIC ${MICRODEX_TEST_SUPPORT})
+target_include_directories(microdex_test_support PUBLIC ${PROJECT_SOURCE_DIR} ${GLPK_INCLUDE_DIR})
+target_link_libraries(microdex_test_support PUBLIC microdex::planner ${GLPK_LIBRARY})
+
+# One test executable per component; tests/<component>/ mirrors <component>/.
+file(GLOB_RECURSE MICRODEX_PLANNER_TESTS CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/planner/*_test.cc)
+add_executable(planner_tests ${MICRODEX_PLANNER_TESTS})
+target_link_libraries(planner_tests PRIVATE microdex_test_support GTest::gtest_main)
+target_compile_definitions(planner_tests PRIVATE
+  MICRODEX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
+
+file(GLOB_RECURSE MICRODEX_CLIENT_TESTS CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/client/*_test.cc)
+if(MICRODEX_CLIENT_TESTS AND TARGET microdex)
+  add_executable(client_tests ${MICRODEX_CLIENT_TESTS})
+  target_link_libraries(client_tests PRIVATE microdex_test_support GTest::gtest_main)
+  target_compile_definitions(client_tests PRIVATE
+    MICRODEX_CLI="$<TARGET_FILE:microdex>"
+    MICRODEX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  add_dependencies(client_tests microdex)
+  gtest_discover_tests(client_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+add_subdirectory(bench)
