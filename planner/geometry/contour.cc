@@ -56,13 +56,21 @@ Vec2 AreaCentroid(const std::vector<Vec2>& p, double area) {
 }  // namespace
 
 Contour Contour::Make(const ObjectShape& shape, const ContourLimits& limits) {
-  if (static_cast<long long>(shape.points_um.size()) > limits.max_points) {
+  // A loose guard on the raw input bounds the work before normalization; the limit
+  // itself applies to the normalized points.
+  if (shape.points_um.size() > 4 * static_cast<std::size_t>(limits.max_points)) {
     throw std::invalid_argument("object '" + shape.name + "' has " +
                                 std::to_string(shape.points_um.size()) +
-                                " points, more than the limit of " +
+                                " points, far more than the limit of " +
                                 std::to_string(limits.max_points));
   }
   std::vector<Vec2> points = RoundAndDeduplicate(shape);
+  if (static_cast<long long>(points.size()) > limits.max_points) {
+    throw std::invalid_argument("object '" + shape.name + "' has " +
+                                std::to_string(points.size()) +
+                                " distinct points, more than the limit of " +
+                                std::to_string(limits.max_points));
+  }
   if (points.size() < 3) {
     throw std::invalid_argument("object '" + shape.name +
                                 "' needs at least 3 distinct points, got " +
@@ -93,9 +101,10 @@ Contour Contour::Make(const ObjectShape& shape, const ContourLimits& limits) {
     c.cumulative_um_.push_back(c.perimeter_um_);
   }
   if (!(c.perimeter_um_ <= limits.max_perimeter_um)) {
-    throw std::invalid_argument("object '" + shape.name + "' has a perimeter of " +
-                                std::to_string(c.perimeter_um_) + " um, more than the limit of " +
-                                std::to_string(limits.max_perimeter_um) + " um");
+    std::ostringstream out;
+    out << "object '" << shape.name << "' has a perimeter of " << c.perimeter_um_
+        << " um, more than the limit of " << limits.max_perimeter_um << " um";
+    throw std::invalid_argument(out.str());
   }
   for (const Vec2& p : c.points_) {
     c.characteristic_length_um_ = std::max(c.characteristic_length_um_, Norm(p));

@@ -56,24 +56,39 @@ std::optional<std::pair<int, int>> FindSelfIntersection(const std::vector<Vec2>&
     return static_cast<long long>(std::floor((v - origin) / cell));
   };
   std::unordered_map<long long, std::vector<int>> buckets;
-  const long long stride = cell_of(hi.x, lo.x) + 2;
+  const long long stride = cell_of(hi.x, lo.x) + 3;
+  std::vector<long long> cells;
+  // The cells an edge passes through: those around points spaced half a cell apart
+  // along it (a cell's neighbours catch the corners cut between two points), so the
+  // work grows with the edge length, not with its bounding box.
+  auto cells_of = [&](Vec2 a, Vec2 b) {
+    cells.clear();
+    const int steps = 1 + static_cast<int>(2.0 * Norm(b - a) / cell);
+    for (int s = 0; s <= steps; ++s) {
+      const Vec2 p = a + (static_cast<double>(s) / steps) * (b - a);
+      const long long cx = cell_of(p.x, lo.x), cy = cell_of(p.y, lo.y);
+      for (long long y = cy - 1; y <= cy + 1; ++y) {
+        for (long long x = cx - 1; x <= cx + 1; ++x) cells.push_back((y + 1) * stride + x + 1);
+      }
+    }
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  };
   std::optional<std::pair<int, int>> found;
   for (int i = 0; i < n && !found; ++i) {
     const Vec2 a = points[i], b = end(i);
-    const long long x0 = cell_of(std::min(a.x, b.x), lo.x), x1 = cell_of(std::max(a.x, b.x), lo.x);
-    const long long y0 = cell_of(std::min(a.y, b.y), lo.y), y1 = cell_of(std::max(a.y, b.y), lo.y);
-    for (long long y = y0; y <= y1 && !found; ++y) {
-      for (long long x = x0; x <= x1 && !found; ++x) {
-        auto& bucket = buckets[y * stride + x];
-        for (int j : bucket) {
-          const bool adjacent = (j + 1) % n == i || (i + 1) % n == j;
-          if (!adjacent && SegmentsTouch(points[j], end(j), a, b)) {
-            found = std::pair{std::min(i, j), std::max(i, j)};
-            break;
-          }
+    cells_of(a, b);
+    for (long long key : cells) {
+      auto& bucket = buckets[key];
+      for (int j : bucket) {
+        const bool adjacent = (j + 1) % n == i || (i + 1) % n == j;
+        if (!adjacent && SegmentsTouch(points[j], end(j), a, b)) {
+          found = std::pair{std::min(i, j), std::max(i, j)};
+          break;
         }
-        bucket.push_back(i);
       }
+      if (found) break;
+      bucket.push_back(i);
     }
   }
   return found;

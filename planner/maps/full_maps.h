@@ -24,9 +24,15 @@ struct FullMaps {
   int max_k = 0;
   std::array<BitVector, kMaxFullK + 1> M;  ///< M[k]; index 0 unused
   std::array<BitVector, kMaxFullK + 1> D;  ///< D[k]; index 0 and 1 unused (empty)
-  std::array<BitVector, kMaxFullK + 1> I;  ///< I[k]; index 0 unused
+  std::array<BitVector, kMaxFullK + 1> I;  ///< I[k]; index 0 unused; empty if i_equals_m
+  /// True when I_k = M_k for every k (w_sub = 0 or w_ext + w_sub = 0, MODEL.md
+  /// section 5): then `I` holds no bits (saving a third of the memory at k = 3) and
+  /// `InI` answers from `M`.
+  bool i_equals_m = false;
 
   /// Whether sorted set `set` (size k <= max_k) is in M_k.
+  /// @throws std::invalid_argument unless the set is strictly increasing, within
+  /// [0, samples) and of size 1 .. max_k (or `removed` outside it, for InD).
   bool InM(std::span<const int> sorted_set) const;
   /// Whether (sorted set, member at `removed`) is in D_k.
   bool InD(std::span<const int> sorted_set, int removed) const;

@@ -52,6 +52,7 @@ struct PlanStep {
 struct Plan {
   PlanStatus status = PlanStatus::kNoPath;
   std::string stop_reason;  ///< for kTimeout: "time" or "expansions"
+  std::string reason;       ///< kInvalidStart (or kNoPath before any search): why, in words
   double cost_um = 0;
   int goal_index = 0;
   double rotation_step_deg = 0;

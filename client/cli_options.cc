@@ -1,0 +1,110 @@
+#include "client/cli_options.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+namespace microdex::cli {
+
+int ParseIntFlag(const std::string& flag, const std::string& text) {
+  int value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (text.empty() || ec != std::errc() || ptr != end) {
+    throw UsageError("--" + flag + " expects an integer, got '" + text + "'");
+  }
+  return value;
+}
+
+double ParseDoubleFlag(const std::string& flag, const std::string& text) {
+  double value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value)) {
+    throw UsageError("--" + flag + " expects a number, got '" + text + "'");
+  }
+  return value;
+}
+
+void FlagParser::AddString(std::string name, std::string* out, std::string value_name,
+                           std::string help) {
+  flags_.push_back({std::move(name), std::move(value_name), std::move(help),
+                    [out](const std::string& value) { *out = value; }});
+}
+
+void FlagParser::AddString(std::string name, std::optional<std::string>* out,
+                           std::string value_name, std::string help) {
+  flags_.push_back({std::move(name), std::move(value_name), std::move(help),
+                    [out](const std::string& value) { *out = value; }});
+}
+
+void FlagParser::AddInt(std::string name, std::optional<int>* out, std::string value_name,
+                        std::string help) {
+  flags_.push_back({name, std::move(value_name), std::move(help),
+                    [out, name](const std::string& value) { *out = ParseIntFlag(name, value); }});
+}
+
+void FlagParser::AddDouble(std::string name, std::optional<double>* out, std::string value_name,
+                           std::string help) {
+  flags_.push_back({name, std::move(value_name), std::move(help), [out, name](const std::string& value) {
+                      *out = ParseDoubleFlag(name, value);
+                    }});
+}
+
+void FlagParser::AddBool(std::string name, bool* out, std::string help) {
+  flags_.push_back({std::move(name), "", std::move(help), [out](const std::string&) { *out = true; }});
+}
+
+const FlagParser::Flag* FlagParser::Find(const std::string& name) const {
+  const auto it = std::find_if(flags_.begin(), flags_.end(),
+                               [&name](const Flag& flag) { return flag.name == name; });
+  return it == flags_.end() ? nullptr : &*it;
+}
+
+std::vector<std::string> FlagParser::Parse(std::span<const std::string> args) const {
+  std::vector<std::string> positional;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (arg == "--") {
+      positional.insert(positional.end(), args.begin() + i + 1, args.end());
+      break;
+    }
+    if (arg.size() < 3 || arg.compare(0, 2, "--") != 0) {
+      positional.push_back(arg);
+      continue;
+    }
+    const std::size_t equals = arg.find('=');
+    const std::string name = arg.substr(2, equals == std::string::npos ? std::string::npos : equals - 2);
+    const Flag* flag = Find(name);
+    if (flag == nullptr) throw UsageError("unknown flag --" + name);
+    if (flag->value_name.empty()) {
+      if (equals != std::string::npos) {
+        throw UsageError("flag --" + name + " takes no value, got '" + arg.substr(equals + 1) + "'");
+      }
+      flag->set("");
+    } else if (equals != std::string::npos) {
+      flag->set(arg.substr(equals + 1));
+    } else if (i + 1 < args.size() && args[i + 1].compare(0, 2, "--") != 0) {
+      flag->set(args[++i]);
+    } else {
+      throw UsageError("flag --" + name + " needs a value (" + flag->value_name + ")");
+    }
+  }
+  return positional;
+}
+
+std::string FlagParser::Help() const {
+  std::size_t width = 0;
+  const auto spelling = [](const Flag& flag) {
+    return "--" + flag.name + (flag.value_name.empty() ? "" : " " + flag.value_name);
+  };
+  for (const Flag& flag : flags_) width = std::max(width, spelling(flag).size());
+  std::string out;
+  for (const Flag& flag : flags_) {
+    const std::string left = spelling(flag);
+    out += "  " + left + std::string(width - left.size() + 2, ' ') + flag.help + "\n";
+  }
+  return out;
+}
+
+}  // namespace microdex::cli

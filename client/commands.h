@@ -1,0 +1,37 @@
+#pragma once
+
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace microdex::cli {
+
+/// Exit statuses of `microdex`: success, a failure while working (I/O, a planner
+/// error), and bad input (a usage error or an invalid object, configuration or flag
+/// value; the message names the value).
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadInput = 2;
+
+/// A subcommand of `microdex`: its name, a one-line summary for the usage text, and
+/// its entry point, which receives the arguments after the command name and returns
+/// the exit status. Entry points throw std::invalid_argument for bad input and other
+/// std::exceptions for failures; `main` reports them.
+struct Command {
+  std::string_view name;
+  std::string_view summary;
+  int (*run)(std::span<const std::string> args);
+};
+
+/// `microdex maps`: computes M_k, D_k, I_k of an object (client/maps_command.cc).
+int RunMapsCommand(std::span<const std::string> args);
+
+/// `microdex plan`: the optimal in-hand rotation of an object, its storyboard,
+/// animation and timed trajectory (client/plan_command.cc).
+int RunPlanCommand(std::span<const std::string> args);
+
+/// `microdex experiment`: Monte-Carlo studies of sticky against non-sticky fingers and
+/// the merge of their shards (client/experiment_command.cc).
+int RunExperimentCommand(std::span<const std::string> args);
+
+}  // namespace microdex::cli

@@ -1,0 +1,381 @@
+// `microdex experiment`: Monte-Carlo studies of sticky against non-sticky fingers (the
+// paper's section V.D, Fig. 11-14; MODEL.md section 9), sharded runs and their merge.
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "client/cli_options.h"
+#include "client/commands.h"
+#include "client/progress_bar.h"
+#include "planner/experiment/cost_figure.h"
+#include "planner/experiment/experiment_csv.h"
+#include "planner/experiment/experiment_report.h"
+#include "planner/experiment/run_experiment.h"
+#include "planner/io/config_file.h"
+#include "planner/io/map_figures.h"
+#include "planner/io/object_file.h"
+
+namespace microdex::cli {
+namespace {
+
+constexpr const char* kPaperObjects = "builtin:arbitrary,builtin:polygon";
+
+struct ExperimentFlags {
+  std::string objects = kPaperObjects;
+  std::optional<std::string> config;
+  std::optional<double> step_um;
+  std::string rotations = "45,90,135,180";
+  std::optional<int> trials;
+  std::string seed = "1";
+  std::string conditions = "sticky,non-sticky";
+  std::optional<std::string> max_expansions;
+  std::optional<int> threads;
+  std::optional<std::string> shard;
+  std::string out = "microdex-out";
+  bool json = false;
+  bool no_images = false;
+  bool help = false;
+};
+
+FlagParser MakeParser(ExperimentFlags& o) {
+  FlagParser parser;
+  parser.AddString("object", &o.objects, "SPECS",
+                   "comma-separated objects, builtin:NAME or files [" + std::string(kPaperObjects) + "]");
+  parser.AddString("config", &o.config, "FILE", "configuration JSON over each object's defaults");
+  parser.AddDouble("step-um", &o.step_um, "X", "sampling step in um (overrides the config)");
+  parser.AddString("rotations", &o.rotations, "LIST", "rotation amplitudes in degrees [45,90,135,180]");
+  parser.AddInt("trials", &o.trials, "N", "random initial grasps per amplitude [50]");
+  parser.AddString("seed", &o.seed, "N", "seed of the random streams, a 64-bit unsigned integer [1]");
+  parser.AddString("conditions", &o.conditions, "LIST", "sticky and/or non-sticky [sticky,non-sticky]");
+  parser.AddString("max-expansions", &o.max_expansions, "N",
+                   "expansion budget per plan, 0 for none [" + std::to_string(kDefaultMaxExpansions) + "]");
+  parser.AddInt("threads", &o.threads, "N", "worker threads [all cores]");
+  parser.AddString("shard", &o.shard, "i/N", "run only part i of N (merge the parts with 'merge')");
+  parser.AddString("out", &o.out, "DIR", "directory for the JSON, CSV and figures [microdex-out]");
+  parser.AddBool("json", &o.json, "print the Experiment JSON instead of the summary");
+  parser.AddBool("no-images", &o.no_images, "write no figures");
+  parser.AddBool("help", &o.help, "print this help");
+  return parser;
+}
+
+struct MergeFlags {
+  std::string out = "microdex-out";
+  bool json = false;
+  bool no_images = false;
+  bool help = false;
+};
+
+FlagParser MakeMergeParser(MergeFlags& o) {
+  FlagParser parser;
+  parser.AddString("out", &o.out, "DIR", "directory for the merged JSON, CSV and figures [microdex-out]");
+  parser.AddBool("json", &o.json, "print the merged Experiment JSON instead of the summary");
+  parser.AddBool("no-images", &o.no_images, "write no figures");
+  parser.AddBool("help", &o.help, "print this help");
+  return parser;
+}
+
+std::string Usage(const FlagParser& parser) {
+  return "usage: microdex experiment [flags]\n"
+         "       microdex experiment merge [--out DIR] [--json] SHARD.json...\n\n"
+         "Plans, for every object, rotation amplitude and trial, one rotation from an initial\n"
+         "grasp drawn uniformly from the object's non-sticky I_2, under every condition (the\n"
+         "same grasp for each: paired), and reports per object, condition and amplitude the\n"
+         "convergence rate with its 95 % Wilson interval, the cost distribution and the\n"
+         "gaiting steps, and the paired cost savings (the paper's Fig. 13 and 14). Without\n"
+         "flags it runs the paper's study: both scenario objects, 4 amplitudes x 50 trials x\n"
+         "2 conditions. Results depend only on the flags (not on threads, shards or the\n"
+         "machine). Writes DIR/experiment.json, trials.csv, results.csv, paired.csv and\n"
+         "figures (costs, M_2 overlay, D_3 slice); a shard writes only\n"
+         "DIR/experiment.shard-I-of-N.json.\n\nflags:\n" +
+         parser.Help();
+}
+
+std::string MergeUsage(const FlagParser& parser) {
+  return "usage: microdex experiment merge [flags] SHARD.json...\n\n"
+         "Combines the shard files of one study (every part 0/N .. N-1/N exactly once) into\n"
+         "the result of the whole study: the same JSON as the unsharded run, but for\n"
+         "\"timing\", which sums the parts. Writes the JSON, CSV and cost figures (the map\n"
+         "figures need the maps: run the study without --shard for them).\n\nflags:\n" +
+         parser.Help();
+}
+
+std::uint64_t ParseUnsigned(const std::string& flag, const std::string& text) {
+  std::uint64_t value = 0;
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size()) {
+    throw UsageError("--" + flag + " expects an unsigned 64-bit integer, got '" + text + "'");
+  }
+  return value;
+}
+
+std::vector<std::string> SplitObjects(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream stream(text);
+  for (std::string item; std::getline(stream, item, ',');) {
+    if (item.empty()) throw UsageError("--object has an empty entry in '" + text + "'");
+    out.push_back(item);
+  }
+  if (out.empty()) throw UsageError("--object needs at least one object");
+  return out;
+}
+
+ExperimentSpec MakeSpec(const ExperimentFlags& o) {
+  ExperimentSpec spec;
+  for (const std::string& source : SplitObjects(o.objects)) {
+    ExperimentObject object;
+    object.source = source;
+    object.shape = ResolveObject(source);
+    if (object.shape.name.empty()) object.shape.name = "object" + std::to_string(spec.objects.size());
+    object.params = o.config ? ApplyConfigFile(*o.config, DefaultParamsFor(source)) : DefaultParamsFor(source);
+    if (o.step_um) object.params.step_um = *o.step_um;
+    spec.objects.push_back(std::move(object));
+  }
+  spec.rotations_deg = ParseRotations(o.rotations);
+  if (o.trials) spec.trials = *o.trials;
+  spec.seed = ParseUnsigned("seed", o.seed);
+  spec.conditions = ParseConditions(o.conditions);
+  if (o.max_expansions) spec.max_expansions = ParseUnsigned("max-expansions", *o.max_expansions);
+  if (o.shard) spec.shard = ParseShard(*o.shard);
+  ValidateExperimentSpec(spec);
+  return spec;
+}
+
+// A file name part made of an object name: letters, digits, '-' and '_' only.
+std::string FileStem(const std::string& name) {
+  std::string out;
+  for (const char c : name) {
+    out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  }
+  return out;
+}
+
+template <typename... Args>
+std::string Format(const char* format, Args... args) {
+  char text[256];
+  std::snprintf(text, sizeof(text), format, args...);
+  return text;
+}
+
+void WriteText(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream file(path, std::ios::binary);
+  file << text;
+  if (!file) throw std::runtime_error("cannot write '" + path.string() + "'");
+}
+
+// Writes both forms of `figure` as `stem`.png and .svg, adding the paths to `written`.
+void WriteBoth(const Figure& figure, const std::filesystem::path& stem, std::vector<std::string>& written) {
+  for (const char* extension : {".png", ".svg"}) {
+    const std::string path = stem.string() + extension;
+    WriteFigure(figure, path);
+    written.push_back(path);
+  }
+}
+
+// The figures of Fig. 11 and 12 (maps of a run) for every object.
+void WriteMapFigures(const ExperimentRun& run, const ExperimentSpec& spec, const std::filesystem::path& dir,
+                     std::vector<std::string>& written) {
+  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
+    const StudyObject& study = run.objects[i];
+    const auto& sticky = study.maps[static_cast<int>(Condition::kSticky)];
+    const auto& non_sticky = study.maps[static_cast<int>(Condition::kNonSticky)];
+    if (!sticky || !sticky->full || !non_sticky->full) continue;
+    const std::string name = spec.objects[i].shape.name;
+    const std::filesystem::path stem = dir / FileStem(name);
+    WriteBoth(M2OverlayFigure(*sticky->full, *non_sticky->full, "M_2 of " + name + ": sticky vs non-sticky"),
+              stem.string() + "_m2_overlay", written);
+    if (study.d3_slice_sample >= 0 && sticky->d3_share) {
+      const int removed = study.d3_slice_sample;
+      const std::string title = "D_3 of " + name + ", removed s = " +
+                                Format("%.1f um", study.sampled->sample(removed).s_um);
+      WriteBoth(D3SliceFigure(*sticky->full, &*non_sticky->full, removed, title),
+                stem.string() + "_d3_slice_" + std::to_string(removed), written);
+    }
+  }
+}
+
+// The JSON, CSV and cost figures of a whole study.
+void WriteReport(const ExperimentReport& report, const std::filesystem::path& dir, bool images,
+                 std::vector<std::string>& written) {
+  const auto text = [&](const std::string& name, const std::string& content) {
+    WriteText(dir / name, content);
+    written.push_back((dir / name).string());
+  };
+  text("experiment.json", ExperimentReportToJson(report).dump(2) + "\n");
+  text("trials.csv", RecordsCsv(report));
+  text("results.csv", ResultsCsv(report));
+  text("paired.csv", PairedCsv(report));
+  if (!images) return;
+  for (const std::string& object : report.layout.objects) {
+    WriteBoth(CostDistributionFigure(report, object, "cost of " + object + " by rotation amplitude"),
+              dir / (FileStem(object) + "_costs"), written);
+  }
+}
+
+// `value` in `format`, or "-" when there is no data.
+std::string OrDash(bool present, const char* format, double value) {
+  return present ? Format(format, value) : std::string("-");
+}
+
+void PrintObjects(const ExperimentReport& report, std::ostream& out) {
+  const nlohmann::json& study = report.study;
+  out << "study     seed " << study.at("seed") << ", " << report.layout.trials
+      << " trials per amplitude, expansion budget " << study.at("max_expansions") << " per plan";
+  if (report.shard) out << ", shard " << report.shard->index << "/" << report.shard->count;
+  out << "\n";
+  for (const nlohmann::json& object : study.at("objects")) {
+    out << "object    " << object.at("name").get<std::string>() << " ("
+        << object.at("source").get<std::string>() << "): " << object.at("samples")
+        << " samples at step " << Format("%.4g", object.at("step_um").get<double>()) << " um, "
+        << object.at("initial_grasps") << " initial grasps";
+    for (const auto& [condition, maps] : object.at("maps").items()) {
+      if (!maps.value("full", false)) continue;
+      out << "; " << condition << " |M_2| " << maps.at("M").at("2");
+      if (maps.contains("d3_among_m2")) {
+        out << ", D_3 among M_2 "
+            << Format("%.1f %%", 100 * maps.at("d3_among_m2").at("fraction").get<double>());
+      }
+    }
+    out << "\n";
+  }
+}
+
+void PrintResults(const ExperimentReport& report, std::ostream& out) {
+  out << Format("\n%-12s%-11s%6s%10s%18s%11s%8s%9s%9s%8s%8s\n", "object", "condition", "rot",
+                "converged", "rate [95% CI]", "cost mean", "sd", "median", "gaiting", "no path",
+                "budget");
+  for (const ConditionSummary& r : report.summary.results) {
+    const SampleStats& c = r.cost_um;
+    const std::string converged = std::to_string(r.converged) + "/" + std::to_string(r.trials);
+    out << Format("%-12s%-11s%6g%10s", r.object.c_str(), ToString(r.condition).c_str(),
+                  r.rotation_deg, converged.c_str())
+        << Format("%6.1f%% [%4.1f,%5.1f]", 100 * r.convergence_rate, 100 * r.convergence_ci95.lo,
+                  100 * r.convergence_ci95.hi)
+        << Format("%11s%8s%9s%9s", OrDash(c.count > 0, "%.1f", c.mean).c_str(),
+                  OrDash(c.count > 1, "%.1f", c.sd).c_str(),
+                  OrDash(c.count > 0, "%.1f", c.median).c_str(),
+                  OrDash(c.count > 0, "%.2f", r.gaiting_steps_mean).c_str())
+        << Format("%8llu%8llu\n", static_cast<unsigned long long>(r.no_path),
+                  static_cast<unsigned long long>(r.budget_hit));
+  }
+  if (report.summary.paired.empty()) return;
+  out << "\npaired over the trials that converged in both conditions: non-sticky - sticky cost\n"
+      << Format("%-12s%6s%7s%12s%9s%13s%17s\n", "object", "rot", "pairs", "diff mean", "sd",
+                "saving mean", "saving of means");
+  for (const PairedSummary& p : report.summary.paired) {
+    const bool any = p.pairs > 0;
+    out << Format("%-12s%6s%7llu", p.object.c_str(),
+                  p.rotation_deg ? Format("%g", *p.rotation_deg).c_str() : "all",
+                  static_cast<unsigned long long>(p.pairs))
+        << Format("%12s%9s%13s%17s\n", OrDash(any, "%.1f", p.cost_difference_um.mean).c_str(),
+                  OrDash(p.pairs > 1, "%.1f", p.cost_difference_um.sd).c_str(),
+                  OrDash(any, "%.1f %%", 100 * p.relative_saving.mean).c_str(),
+                  OrDash(any, "%.1f %%", 100 * p.saving_of_means).c_str());
+  }
+}
+
+void PrintSummary(const ExperimentReport& report, const std::vector<std::string>& written,
+                  std::ostream& out) {
+  PrintObjects(report, out);
+  PrintResults(report, out);
+  out << "\nwall time " << Format("%.2f s", report.timing.wall_seconds);
+  if (report.parts > 1) out << " (summed over " << report.parts << " parts)";
+  out << ": maps " << Format("%.2f s", report.timing.maps_seconds) << ", plans "
+      << Format("%.2f s", report.timing.plan_seconds) << " summed over threads\n";
+  if (!written.empty()) {
+    out << "\nfiles written:\n";
+    for (const std::string& path : written) out << "  " << path << "\n";
+  }
+}
+
+int RunMerge(std::span<const std::string> args) {
+  MergeFlags options;
+  const FlagParser parser = MakeMergeParser(options);
+  const std::vector<std::string> files = parser.Parse(args);
+  if (options.help) {
+    std::cout << MergeUsage(parser);
+    return kExitOk;
+  }
+  if (files.empty()) throw UsageError("merge needs the shard files (see 'microdex experiment merge --help')");
+  std::vector<ExperimentReport> shards;
+  for (const std::string& file : files) {
+    std::ifstream stream(file, std::ios::binary);
+    if (!stream) throw std::invalid_argument("cannot read shard file '" + file + "'");
+    nlohmann::json json;
+    try {
+      json = nlohmann::json::parse(stream);
+    } catch (const nlohmann::json::exception& e) {
+      throw std::invalid_argument("'" + file + "' is not valid JSON: " + e.what());
+    }
+    shards.push_back(ParseExperimentReport(json, "'" + file + "'"));
+  }
+  const ExperimentReport merged = MergeExperimentReports(shards);
+  std::filesystem::create_directories(options.out);
+  std::vector<std::string> written;
+  WriteReport(merged, options.out, !options.no_images, written);
+  if (options.json) {
+    std::cout << ExperimentReportToJson(merged).dump(2) << "\n";
+  } else {
+    PrintSummary(merged, written, std::cout);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int RunExperimentCommand(std::span<const std::string> args) {
+  if (!args.empty() && args[0] == "merge") return RunMerge(args.subspan(1));
+  ExperimentFlags options;
+  const FlagParser parser = MakeParser(options);
+  const std::vector<std::string> positional = parser.Parse(args);
+  if (options.help) {
+    std::cout << Usage(parser);
+    return kExitOk;
+  }
+  if (!positional.empty()) {
+    throw UsageError("unexpected argument '" + positional[0] + "' (see 'microdex experiment --help')");
+  }
+  const int threads = options.threads.value_or(std::max(1u, std::thread::hardware_concurrency()));
+  if (threads < 1) throw UsageError("--threads must be at least 1, got " + std::to_string(threads));
+  const ExperimentSpec spec = MakeSpec(options);
+
+  ExperimentRun run;
+  {
+    ProgressBar bar("experiment");
+    ExperimentOptions run_options;
+    run_options.threads = threads;
+    run_options.progress = [&bar](double f) { bar.Update(f); };
+    run = RunExperiment(spec, run_options);
+  }
+  const ExperimentReport report = MakeExperimentReport(spec, run);
+  std::filesystem::create_directories(options.out);
+  std::vector<std::string> written;
+  if (report.shard) {
+    const std::string name = "experiment.shard-" + std::to_string(spec.shard.index) + "-of-" +
+                             std::to_string(spec.shard.count) + ".json";
+    WriteText(std::filesystem::path(options.out) / name, ExperimentReportToJson(report).dump(2) + "\n");
+    written.push_back((std::filesystem::path(options.out) / name).string());
+  } else {
+    WriteReport(report, options.out, !options.no_images, written);
+    if (!options.no_images) WriteMapFigures(run, spec, options.out, written);
+  }
+  if (options.json) {
+    std::cout << ExperimentReportToJson(report).dump(2) << "\n";
+  } else {
+    PrintSummary(report, written, std::cout);
+  }
+  return kExitOk;
+}
+
+}  // namespace microdex::cli

@@ -1,0 +1,174 @@
+#include "client/lib/remote_client.h"
+
+#include <cctype>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "grpc/health/v1/health.grpc.pb.h"
+#include "planner/io/builtin_objects.h"
+#include "planner/io/object_file.h"
+#include "proto/convert.h"
+#include "proto/status_code.h"
+
+namespace microdex::client {
+namespace {
+
+std::string ReadText(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::ostringstream text;
+  if (!file || !(text << file.rdbuf())) {
+    throw std::invalid_argument("cannot read CA file '" + path + "'");
+  }
+  return text.str();
+}
+
+}  // namespace
+
+RemoteError::RemoteError(const grpc::Status& status)
+    : std::runtime_error("server answered " + StatusCodeName(status.error_code()) + ": " +
+                         status.error_message()),
+      code_(status.error_code()) {}
+
+void ThrowIfFailed(const grpc::Status& status) {
+  if (status.ok()) return;
+  if (status.error_code() == grpc::StatusCode::INVALID_ARGUMENT) {
+    throw std::invalid_argument(status.error_message());
+  }
+  throw RemoteError(status);
+}
+
+std::shared_ptr<grpc::ChannelCredentials> ChannelCredentials(const ConnectOptions& options) {
+  if (options.ca_file.empty()) return grpc::InsecureChannelCredentials();
+  grpc::SslCredentialsOptions ssl;
+  ssl.pem_root_certs = ReadText(options.ca_file);
+  return grpc::SslCredentials(ssl);
+}
+
+RemoteClient::RemoteClient(const ConnectOptions& options) : token_(options.token) {
+  grpc::ChannelArguments args;
+  args.SetMaxReceiveMessageSize(64 << 20);
+  if (!options.tls_server_name.empty()) {
+    args.SetSslTargetNameOverride(options.tls_server_name);
+  }
+  channel_ = grpc::CreateCustomChannel(options.address, ChannelCredentials(options), args);
+  stub_ = v1::Planner::NewStub(channel_);
+}
+
+void RemoteClient::Prepare(grpc::ClientContext& context,
+                           std::optional<std::chrono::milliseconds> timeout) const {
+  if (!token_.empty()) context.AddMetadata("authorization", "Bearer " + token_);
+  if (timeout) context.set_deadline(std::chrono::system_clock::now() + *timeout);
+}
+
+std::string RemoteClient::HealthStatus(const std::string& service) const {
+  auto health = grpc::health::v1::Health::NewStub(channel_);
+  grpc::ClientContext context;
+  context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(2));
+  grpc::health::v1::HealthCheckRequest request;
+  request.set_service(service);
+  grpc::health::v1::HealthCheckResponse response;
+  const grpc::Status status = health->Check(&context, request, &response);
+  if (!status.ok()) return "UNREACHABLE: " + status.error_message();
+  return grpc::health::v1::HealthCheckResponse::ServingStatus_Name(response.status());
+}
+
+bool RemoteClient::WaitUntilServing(std::chrono::milliseconds timeout) const {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    if (HealthStatus() == "SERVING") return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return false;
+}
+
+Plan RemoteClient::PlanRotation(const v1::ObjectRef& object, const ModelParams& params,
+                                const PlanRequest& request) const {
+  v1::PlanRequest message;
+  *message.mutable_object() = object;
+  *message.mutable_params() = ParamsToProto(params);
+  message.set_rotation_deg(request.rotate_deg);
+  *message.mutable_start() = StartToProto(request.start);
+  if (request.max_expansions > 0) message.set_max_expansions(request.max_expansions);
+  message.set_check_gaiting(request.check_gaiting);
+  message.set_gaiting_clearance_um(request.gaiting_clearance_um);
+  grpc::ClientContext context;
+  Prepare(context);
+  v1::PlanReply reply;
+  ThrowIfFailed(stub_->Plan(&context, message, &reply));
+  return PlanFromProto(reply.plan());
+}
+
+RemoteMaps RemoteClient::ComputeMaps(const v1::ObjectRef& object, const ModelParams& params,
+                                     bool include_maps,
+                                     const std::function<void(double)>& progress) const {
+  v1::MapsRequest message;
+  *message.mutable_object() = object;
+  *message.mutable_params() = ParamsToProto(params);
+  message.set_include_maps(include_maps);
+  grpc::ClientContext context;
+  Prepare(context);
+  std::unique_ptr<grpc::ClientReader<v1::MapsEvent>> reader = stub_->ComputeMaps(&context, message);
+  RemoteMaps result;
+  std::string bytes;
+  v1::MapsEvent event;
+  while (reader->Read(&event)) {
+    if (event.has_progress() && progress) progress(event.progress().fraction_done());
+    if (event.has_maps_chunk()) bytes += event.maps_chunk();
+    if (event.has_summary()) result.summary = event.summary();
+  }
+  ThrowIfFailed(reader->Finish());
+  if (include_maps) result.maps = DeserializeMaps(bytes);
+  return result;
+}
+
+std::string RemoteClient::RegisterObject(const ObjectShape& shape) const {
+  v1::RegisterObjectRequest request;
+  *request.mutable_shape() = ShapeToProto(shape);
+  grpc::ClientContext context;
+  Prepare(context);
+  v1::RegisterObjectReply reply;
+  ThrowIfFailed(stub_->RegisterObject(&context, request, &reply));
+  return reply.object_id();
+}
+
+v1::ServerInfo RemoteClient::ServerInfo() const {
+  grpc::ClientContext context;
+  Prepare(context);
+  v1::ServerInfo info;
+  ThrowIfFailed(stub_->GetServerInfo(&context, v1::ServerInfoRequest(), &info));
+  return info;
+}
+
+ConnectOptions MakeConnectOptions(const std::string& address, const std::string& token_file,
+                                  const std::string& ca_file) {
+  ConnectOptions options;
+  options.address = address;
+  options.ca_file = ca_file;
+  if (!token_file.empty()) {
+    std::ifstream file(token_file);
+    if (!file || !std::getline(file, options.token)) {
+      throw std::invalid_argument("cannot read token file '" + token_file + "'");
+    }
+    while (!options.token.empty() && std::isspace(static_cast<unsigned char>(options.token.back()))) {
+      options.token.pop_back();
+    }
+  } else if (const char* token = std::getenv("MICRODEX_TOKEN"); token != nullptr) {
+    options.token = token;
+  }
+  return options;
+}
+
+v1::ObjectRef ObjectRefFor(const std::string& object_spec) {
+  v1::ObjectRef object;
+  if (object_spec.starts_with(kBuiltinPrefix)) {
+    object.set_builtin(object_spec.substr(kBuiltinPrefix.size()));
+  } else {
+    *object.mutable_shape() = ShapeToProto(ReadObjectFile(object_spec));
+  }
+  return object;
+}
+
+}  // namespace microdex::client

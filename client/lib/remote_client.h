@@ -1,0 +1,100 @@
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <grpcpp/grpcpp.h>
+
+#include "microdex/v1/microdex.grpc.pb.h"
+#include "planner/maps/full_maps.h"
+#include "planner/params.h"
+#include "planner/search/plan.h"
+#include "planner/search/planner.h"
+
+namespace microdex::client {
+
+/// How to reach a microdex-server.
+struct ConnectOptions {
+  std::string address;  ///< "127.0.0.1:50051"
+  std::string token;    ///< bearer token; empty: none
+  std::string ca_file;  ///< PEM roots for TLS; empty: plaintext
+  /// The name the server's certificate is checked against; empty: the host of `address`.
+  std::string tls_server_name;
+};
+
+/// A server's answer to a maps request.
+struct RemoteMaps {
+  v1::MapsSummary summary;
+  std::optional<FullMaps> maps;  ///< when asked for (checksum verified)
+};
+
+/// A small C++ client of microdex.v1.Planner: one channel, the token on every call, and
+/// the planner's own types in and out, so that a command prints a remote answer with
+/// the code that prints an offline one. Calls that fail throw: INVALID_ARGUMENT as
+/// std::invalid_argument with the server's reason (the offline command's message),
+/// every other code as RemoteError.
+class RemoteClient {
+ public:
+  explicit RemoteClient(const ConnectOptions& options);
+
+  /// Waits until the health service reports SERVING; false at `timeout`.
+  bool WaitUntilServing(std::chrono::milliseconds timeout) const;
+  /// The health service's status for `service` ("" for the whole server): "SERVING",
+  /// "NOT_SERVING", ..., or "UNREACHABLE: <reason>".
+  std::string HealthStatus(const std::string& service = "") const;
+
+  /// Plans `request` for `object` under `params` (every field sent, so the server uses
+  /// exactly these parameters).
+  Plan PlanRotation(const v1::ObjectRef& object, const ModelParams& params,
+                    const PlanRequest& request) const;
+  /// Computes (or fetches from the server's cache) the maps of `object` under
+  /// `params`; with `include_maps` also transfers the maps. `progress` (may be null)
+  /// receives the computation's progress.
+  RemoteMaps ComputeMaps(const v1::ObjectRef& object, const ModelParams& params,
+                         bool include_maps, const std::function<void(double)>& progress) const;
+  /// Registers `shape`; returns its content id.
+  std::string RegisterObject(const ObjectShape& shape) const;
+  v1::ServerInfo ServerInfo() const;
+
+  /// The stub, for calls the helpers above do not cover; `Prepare` sets up a context.
+  v1::Planner::Stub& stub() const { return *stub_; }
+  /// Adds the token and, when `timeout` is given, the deadline.
+  void Prepare(grpc::ClientContext& context,
+               std::optional<std::chrono::milliseconds> timeout = std::nullopt) const;
+
+ private:
+  std::shared_ptr<grpc::Channel> channel_;
+  std::unique_ptr<v1::Planner::Stub> stub_;
+  std::string token_;
+};
+
+/// A call that failed with a code other than INVALID_ARGUMENT.
+class RemoteError : public std::runtime_error {
+ public:
+  explicit RemoteError(const grpc::Status& status);
+  grpc::StatusCode code() const { return code_; }
+
+ private:
+  grpc::StatusCode code_;
+};
+
+/// Throws for a failed `status` as `RemoteClient` documents; returns when it is OK.
+void ThrowIfFailed(const grpc::Status& status);
+
+/// The object of an object spec as the CLI takes it: "builtin:NAME" by name, anything
+/// else read locally (ReadObjectFile) and sent inline.
+v1::ObjectRef ObjectRefFor(const std::string& object_spec);
+
+/// The options of the CLI's `--server ADDR [--token-file FILE] [--ca-file FILE]`: the
+/// token is the first line of `token_file`, or $MICRODEX_TOKEN when no file is given.
+/// @throws std::invalid_argument when the token file cannot be read.
+ConnectOptions MakeConnectOptions(const std::string& address, const std::string& token_file,
+                                  const std::string& ca_file);
+
+/// The channel credentials of `options`.
+std::shared_ptr<grpc::ChannelCredentials> ChannelCredentials(const ConnectOptions& options);
+
+}  // namespace microdex::client

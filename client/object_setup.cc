@@ -1,0 +1,20 @@
+#include "client/object_setup.h"
+
+#include "planner/io/config_file.h"
+#include "planner/io/object_file.h"
+
+namespace microdex::cli {
+
+ObjectSetup LoadObjectSetup(const std::string& spec, const std::optional<std::string>& config,
+                            const std::optional<double>& step_um) {
+  ObjectSetup setup;
+  setup.spec = spec;
+  setup.shape = ResolveObject(spec);
+  setup.name = setup.shape.name.empty() ? "object" : setup.shape.name;
+  setup.params = config ? ApplyConfigFile(*config, DefaultParamsFor(spec)) : DefaultParamsFor(spec);
+  if (step_um) setup.params.step_um = *step_um;
+  ValidateParams(setup.params);
+  return setup;
+}
+
+}  // namespace microdex::cli

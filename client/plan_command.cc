@@ -1,0 +1,219 @@
+// `microdex plan`: the optimal in-hand rotation of an object (MODEL.md section 6), a
+// readable summary or the plan JSON, a storyboard like the paper's Fig. 7-10, an
+// animation and a timed finger trajectory.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "client/cli_options.h"
+#include "client/commands.h"
+#include "client/object_setup.h"
+#include "planner/contact/grasp_model.h"
+#include "planner/io/animation_html.h"
+#include "planner/io/builtin_objects.h"
+#include "planner/io/plan_json.h"
+#include "planner/io/storyboard.h"
+#include "planner/maps/lazy_maps.h"
+#include "planner/search/planner.h"
+#include "planner/trajectory/finger_trajectory.h"
+#include "planner/trajectory/plan_geometry.h"
+
+namespace microdex::cli {
+namespace {
+
+struct PlanOptions {
+  std::string object = "builtin:arbitrary";
+  std::optional<std::string> config;
+  std::optional<double> step_um;
+  std::optional<double> rotate_deg;
+  std::string start = "best";
+  std::optional<int> max_expansions;
+  std::optional<double> time_limit_s;
+  bool json = false;
+  std::string out = "microdex-out";
+  bool no_files = false;
+  std::optional<std::string> svg, png, html, csv;
+  std::optional<double> speed_um_per_s;
+  bool help = false;
+};
+
+FlagParser MakeParser(PlanOptions& o) {
+  FlagParser p;
+  p.AddString("object", &o.object, "SPEC", "builtin:NAME or an object file [builtin:arbitrary]");
+  p.AddString("config", &o.config, "FILE", "configuration JSON over the object's defaults");
+  p.AddDouble("step-um", &o.step_um, "X", "sampling step in um (overrides the config)");
+  p.AddDouble("rotate", &o.rotate_deg, "DEG",
+              "rotation, counter-clockwise positive [the built-in's scenario, else 90]");
+  p.AddString("start", &o.start, "SPEC",
+              "best | random | random:SEED | finger:sample,finger:sample [best]");
+  p.AddInt("max-expansions", &o.max_expansions, "N", "expansion budget [none]");
+  p.AddDouble("time-limit", &o.time_limit_s, "S", "time budget in seconds [none]");
+  p.AddBool("json", &o.json, "print the plan JSON instead of the summary");
+  p.AddString("out", &o.out, "DIR", "directory for the storyboard and animation [microdex-out]");
+  p.AddBool("no-files", &o.no_files, "write no storyboard or animation into --out");
+  p.AddString("svg", &o.svg, "FILE", "write the storyboard as SVG here");
+  p.AddString("png", &o.png, "FILE", "write the storyboard as PNG here");
+  p.AddString("html", &o.html, "FILE", "write the animation (HTML) here");
+  p.AddString("csv", &o.csv, "FILE", "write the timed finger trajectory (CSV) here");
+  p.AddDouble("speed-um-s", &o.speed_um_per_s, "X", "largest finger speed for the CSV [100]");
+  p.AddBool("help", &o.help, "print this help");
+  return p;
+}
+
+std::string Format(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof(text), format, value);
+  return text;
+}
+
+double DefaultRotationDeg(const std::string& spec) {
+  if (spec.starts_with(kBuiltinPrefix)) {
+    return BuiltinDefaultRotationDeg(spec.substr(kBuiltinPrefix.size()));
+  }
+  return 90.0;
+}
+
+std::string Contacts(const PlanStep& step) {
+  std::string out;
+  for (const PlanContact& c : step.contacts) {
+    out += (out.empty() ? "" : ", ") + std::string("finger ") + std::to_string(c.finger) +
+           " @ " + std::to_string(c.sample) + " (s " + Format("%.1f", c.s_um) + ")";
+  }
+  return out;
+}
+
+// The steps, with each run of rolls folded into one line.
+void PrintSteps(const Plan& plan, std::ostream& out) {
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    const PlanStep& step = plan.steps[k];
+    if (step.action == StepAction::kRoll) {
+      std::size_t last = k;
+      while (last + 1 < plan.steps.size() && plan.steps[last + 1].action == StepAction::kRoll) ++last;
+      out << "  roll x" << (last - k + 1) << " to " << Format("%.2f", plan.steps[last].rotation_deg)
+          << " deg\n";
+      k = last;
+      continue;
+    }
+    out << "  " << ToString(step.action);
+    if (step.finger >= 0) out << " finger " << step.finger;
+    out << " at " << Format("%.2f", step.rotation_deg) << " deg: " << Contacts(step) << "\n";
+  }
+}
+
+void PrintSummary(const ObjectSetup& setup, const Plan& plan, std::ostream& out) {
+  const ModelParams& p = setup.params;
+  out << "object    " << setup.name << " (" << setup.spec << "), " << plan.samples
+      << " samples at step " << Format("%.4g", plan.step_um) << " um\n"
+      << "fingers   " << p.fingers << ", radius " << p.radius_um << " um, mu " << p.mu
+      << ", pull-off " << p.pull_off_uN << " uN, hand " << p.hand.preset << "\n"
+      << "rotation  requested " << Format("%.2f", plan.rotation_deg_requested) << " deg, goal "
+      << plan.goal_index << " steps of " << Format("%.3f", plan.rotation_step_deg) << " deg = "
+      << Format("%.2f", plan.rotation_deg_reached) << " deg\n"
+      << "status    " << ToString(plan.status);
+  if (!plan.stop_reason.empty()) out << " (" << plan.stop_reason << " budget)";
+  if (!plan.reason.empty()) out << ": " << plan.reason;
+  out << "\n";
+  if (plan.status == PlanStatus::kFound) {
+    out << "cost      " << Format("%.3f", plan.cost_um) << " um: " << plan.roll_steps << " rolls, "
+        << plan.add_steps << " adds, " << plan.readd_steps << " re-adds, " << plan.remove_steps
+        << " removes (" << plan.gaiting_steps << " gaiting steps)\n"
+        << "margin    " << Format("%.4g", plan.min_margin) << " (smallest along the plan)\n"
+        << "drift     " << Format("%.3g", plan.max_contact_drift_um)
+        << " um (largest contact drift of equal rolling steps)\n"
+        << "steps:\n";
+    PrintSteps(plan, out);
+  }
+  out << "search    " << plan.expansions << " expansions, " << Format("%.3f", plan.seconds) << " s\n";
+}
+
+// Writes the storyboard, animation and trajectory that the options ask for; returns
+// the paths written.
+std::vector<std::string> WriteFiles(const PlanOptions& o, const std::string& name, const Plan& plan,
+                                    const SampledContour& sampled, const HandModel& hand,
+                                    const ModelParams& params) {
+  std::optional<std::string> svg = o.svg, png = o.png, html = o.html;
+  if (!o.no_files) {
+    std::filesystem::create_directories(o.out);
+    const std::string stem = (std::filesystem::path(o.out) / (name + "_plan")).string();
+    if (!svg) svg = stem + ".svg";
+    if (!png) png = stem + ".png";
+    if (!html) html = stem + ".html";
+  }
+  std::vector<std::string> written;
+  StoryboardOptions board;
+  board.mu = params.mu;
+  for (const auto& path : {svg, png}) {
+    if (!path) continue;
+    WriteFigure(StoryboardFigure(plan, sampled, hand, board), *path);
+    written.push_back(*path);
+  }
+  AnimationOptions animation;
+  animation.title = name + ": " + Format("%.1f", plan.rotation_deg_reached) + " deg";
+  if (o.speed_um_per_s) animation.trajectory.max_speed_um_per_s = *o.speed_um_per_s;
+  if (html) {
+    std::ofstream(*html) << AnimationHtml(plan, sampled, hand, animation);
+    written.push_back(*html);
+  }
+  if (o.csv) {
+    std::ofstream file(*o.csv);
+    WriteTrajectoryCsv(BuildTrajectory(plan, sampled, hand, animation.trajectory), file);
+    written.push_back(*o.csv);
+  }
+  return written;
+}
+
+}  // namespace
+
+int RunPlanCommand(std::span<const std::string> args) {
+  PlanOptions o;
+  const FlagParser parser = MakeParser(o);
+  const std::vector<std::string> positional = parser.Parse(args);
+  if (o.help) {
+    std::cout << "usage: microdex plan [flags]\n\nPlans the optimal in-hand rotation (A* over "
+                 "the maps, MODEL.md section 6).\n\nflags:\n"
+              << parser.Help();
+    return kExitOk;
+  }
+  if (!positional.empty()) throw UsageError("unexpected argument '" + positional[0] + "'");
+  if (o.max_expansions && *o.max_expansions < 1) {
+    throw UsageError("--max-expansions must be positive, got " + std::to_string(*o.max_expansions));
+  }
+  if (o.time_limit_s && !(*o.time_limit_s > 0)) {
+    throw UsageError("--time-limit must be positive, got " + Format("%g", *o.time_limit_s));
+  }
+
+  const ObjectSetup setup = LoadObjectSetup(o.object, o.config, o.step_um);
+  const ModelParams& params = setup.params;
+  auto sampled = std::make_shared<const SampledContour>(Contour::Make(setup.shape), params);
+  auto model = std::make_shared<const GraspModel>(sampled, params);
+  const LazyMaps maps(model);
+  const HandModel hand(params.hand, params.fingers, sampled->contour(), params.radius_um,
+                       params.object_position_um);
+  PlanRequest request;
+  request.rotate_deg = o.rotate_deg.value_or(DefaultRotationDeg(o.object));
+  request.start = ParseStartSpec(o.start);
+  if (o.max_expansions) request.max_expansions = static_cast<std::uint64_t>(*o.max_expansions);
+  const StopCondition stop = o.time_limit_s ? StopCondition::After(*o.time_limit_s) : StopCondition();
+
+  Plan plan = PlanRotation(maps, hand, request, stop);
+  std::vector<std::string> written;
+  if (plan.status == PlanStatus::kFound) {
+    FillPlanGeometry(plan, *sampled, hand);
+    written = WriteFiles(o, setup.name, plan, *sampled, hand, params);
+  }
+  if (o.json) {
+    std::cout << PlanToJson(plan).dump(2) << "\n";
+  } else {
+    PrintSummary(setup, plan, std::cout);
+    if (!written.empty()) std::cout << "files written:\n";
+    for (const std::string& path : written) std::cout << "  " << path << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace microdex::cli

@@ -1,0 +1,77 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "planner/geometry/sampling.h"
+#include "planner/io/canvas.h"
+#include "planner/maps/full_maps.h"
+
+namespace microdex {
+
+/// Codes of the cells of an overlay grid: which of two maps hold a cell.
+inline constexpr std::uint8_t kFirstOnly = 1;
+inline constexpr std::uint8_t kSecondOnly = 2;
+inline constexpr std::uint8_t kBoth = 3;
+
+/// M_2 over (s_a, s_b), the paper's Fig. 4 and 11: cell (a, b) is coded by which of
+/// `first` and `second` (optional: nullptr) hold the pair {a, b}. Symmetric, with an
+/// empty diagonal.
+/// @throws std::invalid_argument when a map lacks M_2 or the sample counts differ.
+CategoryGrid M2Grid(const FullMaps& first, const FullMaps* second);
+
+/// The D_3 slice for the removed sample `removed`, the paper's Fig. 5 and 12: cell
+/// (a, b) is coded by which maps hold ({a, b, removed}, removed) in D_3. Symmetric;
+/// row and column `removed` are empty.
+/// @throws std::invalid_argument when a map lacks D_3, the sample counts differ or
+/// `removed` is not a sample index, naming it.
+CategoryGrid D3SliceGrid(const FullMaps& first, const FullMaps* second, int removed);
+
+/// The share of D_3 among M_2 (the paper's section V.C.1, Fig. 11 vs 12): over the
+/// pairs {a, b} in M_2 and third samples i with {a, b, i} in M_3 ("compatible"), how
+/// many have ({a, b, i}, i) in D_3 ("removable").
+struct D3Share {
+  std::uint64_t compatible = 0;
+  std::uint64_t removable = 0;
+  /// removable / compatible, 0 when nothing is compatible.
+  double fraction() const;
+};
+
+/// The share of D_3 among M_2 per removed sample i and over all i.
+struct D3ShareTable {
+  std::vector<D3Share> per_sample;
+  D3Share total;
+};
+
+/// Counts `D3ShareTable` over the sets of M_3.
+/// @throws std::invalid_argument when `maps` lacks M_3.
+D3ShareTable ComputeD3Share(const FullMaps& maps);
+
+/// The removed sample that a D_3 slice shows by default: the sample with the most
+/// removable pairs in `table` (ties: the lowest index); when D_3 is empty, the first
+/// admissible sample from a quarter of the perimeter on; -1 when no sample is
+/// admissible.
+int DefaultD3RemovedSample(const D3ShareTable& table, const SampledContour& sampled);
+
+/// The figure of M_2 of `maps` alone (Fig. 4), axes in um.
+Figure M2Figure(const FullMaps& maps, const std::string& title);
+
+/// The figure of M_2 with sticky and non-sticky fingers overlaid (Fig. 11): blue
+/// sticky, yellow non-sticky, green both.
+Figure M2OverlayFigure(const FullMaps& sticky, const FullMaps& non_sticky,
+                       const std::string& title);
+
+/// The figure of the D_3 slice for `removed` (Fig. 5, and with `non_sticky` given,
+/// Fig. 12 in the colours of `M2OverlayFigure`), with the removed contact's abscissa
+/// marked on both axes.
+/// @throws std::invalid_argument as D3SliceGrid does.
+Figure D3SliceFigure(const FullMaps& maps, const FullMaps* non_sticky, int removed,
+                     const std::string& title);
+
+/// The object outline with its samples coloured by what a finger may do there
+/// (admissible, vertex sample, disc would enter the object) and abscissa ticks along
+/// the contour, so that the map axes can be read on the object. Axes in um.
+Figure ObjectFigure(const SampledContour& sampled, const std::string& title);
+
+}  // namespace microdex

@@ -1,0 +1,67 @@
+#include "planner/maps/pair_tests.h"
+
+#include <algorithm>
+#include <array>
+
+namespace microdex::internal {
+namespace {
+
+std::optional<PolarPolygon> PolygonOf(std::span<const Vec3> first, std::span<const Vec3> second) {
+  std::array<Vec3, PolarPolygon::kMaxGenerators> all{};
+  std::copy(first.begin(), first.end(), all.begin());
+  std::copy(second.begin(), second.end(), all.begin() + first.size());
+  return PolarPolygon::Make(std::span<const Vec3>(all.data(), first.size() + second.size()));
+}
+
+}  // namespace
+
+UnitGenerators::UnitGenerators(const GraspModel& model)
+    : all_(model.samples()), count_(model.sticky() ? 3 : 2) {
+  for (int j = 0; j < model.samples(); ++j) {
+    const ContactWrenches& w = model.wrenches(j);
+    all_[j] = {Normalized(w.edge_plus), Normalized(w.edge_minus), Normalized(w.pull_off)};
+  }
+}
+
+void StrictPairTest::Reset(const GraspModel& model, const UnitGenerators& units, int lo, int hi) {
+  model_ = &model;
+  units_ = &units;
+  lo_ = lo;
+  hi_ = hi;
+  polygon_ = PolygonOf(units.Generators(lo), units.Generators(hi));
+  exact_.reset();
+}
+
+bool StrictPairTest::SpansWith(int c, PolarPolygon::Scratch& scratch) {
+  if (polygon_) {
+    const Verdict verdict = polygon_->StrictWith(units_->Generators(c), scratch);
+    if (verdict != Verdict::kUnsure) return verdict == Verdict::kIn;
+  }
+  if (!exact_) {
+    exact_ = std::make_unique<PolarCone>();
+    model_->CutGenerators(*exact_, lo_);
+    model_->CutGenerators(*exact_, hi_);
+  }
+  PolarCone cone = *exact_;
+  model_->CutGenerators(cone, c);
+  return cone.IsZero();
+}
+
+void EdgePairTest::Reset(const GraspModel& model, const UnitGenerators& units, int lo, int hi) {
+  model_ = &model;
+  lo_ = lo;
+  hi_ = hi;
+  polygon_ = PolygonOf(units.Edges(lo), units.Edges(hi));
+  exact_.reset();
+}
+
+bool EdgePairTest::ExactContains(const Vec3& q) {
+  if (!exact_) {
+    exact_ = std::make_unique<PolarCone>();
+    model_->CutEdges(*exact_, lo_);
+    model_->CutEdges(*exact_, hi_);
+  }
+  return exact_->ConeContains(q);
+}
+
+}  // namespace microdex::internal

@@ -1,0 +1,37 @@
+#include "server/calls.h"
+
+namespace microdex::server {
+
+void CallControl::OnCancelled(std::function<void()> hook) {
+  {
+    std::lock_guard lock(mutex_);
+    if (!cancelled_.load()) {
+      hook_ = std::move(hook);
+      return;
+    }
+  }
+  hook();
+}
+
+void CallControl::Cancel() {
+  std::function<void()> hook;
+  {
+    std::lock_guard lock(mutex_);
+    if (cancelled_.exchange(true)) return;
+    hook.swap(hook_);
+  }
+  if (hook) hook();
+}
+
+StopCondition::Clock::time_point SteadyDeadline(const grpc::CallbackServerContext& context) {
+  const auto deadline = context.deadline();
+  if (deadline == std::chrono::system_clock::time_point::max()) {
+    return StopCondition::Clock::time_point::max();
+  }
+  const auto left = deadline - std::chrono::system_clock::now();
+  if (left > std::chrono::hours(24 * 365)) return StopCondition::Clock::time_point::max();
+  return StopCondition::Clock::now() +
+         std::chrono::duration_cast<StopCondition::Clock::duration>(left);
+}
+
+}  // namespace microdex::server

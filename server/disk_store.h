@@ -1,0 +1,72 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "planner/maps/full_maps.h"
+
+namespace microdex::server {
+
+/// The embedded on-disk content-addressed store under one directory: maps under
+/// `maps/<key[0..1]>/<key>.maps` (the bytes of SerializeMaps), registered objects
+/// under `objects/<id>.json`. Writes go to `tmp/`, are fsynced and renamed into place
+/// (then the directory is fsynced), so a crash leaves either the whole entry or none;
+/// reads verify the checksum and discard an entry that fails. Thread-safe.
+class DiskStore {
+ public:
+  /// Creates the directories and deletes temporaries left by a crash.
+  /// `write_pause` (fault-injection tests only) sleeps halfway through each write.
+  /// @throws std::runtime_error when the directories cannot be made.
+  explicit DiskStore(std::filesystem::path root,
+                     std::chrono::milliseconds write_pause = std::chrono::milliseconds(0));
+
+  enum class LoadStatus { kMissing, kLoaded, kCorrupt };
+  struct LoadResult {
+    LoadStatus status = LoadStatus::kMissing;
+    FullMaps maps;      ///< when kLoaded
+    std::string error;  ///< when kCorrupt: why the entry was discarded
+  };
+
+  /// The maps stored under `key`; a corrupt or truncated entry is deleted and
+  /// reported as kCorrupt.
+  LoadResult Load(std::string_view key) const;
+  /// Stores `maps` under `key` atomically (replacing any entry).
+  /// @throws std::runtime_error on an I/O error (no partial entry remains).
+  void Store(std::string_view key, const FullMaps& maps) const;
+  /// Deletes the entry of `key`; false when there was none.
+  bool Remove(std::string_view key) const;
+
+  struct Entry {
+    std::string key;
+    std::uint64_t bytes = 0;
+  };
+  /// Every map entry, in key order.
+  std::vector<Entry> List() const;
+
+  /// Stores the object JSON of a registered object atomically.
+  void StoreObject(std::string_view id, std::string_view json) const;
+  /// The object JSON of `id`, if stored.
+  std::optional<std::string> LoadObject(std::string_view id) const;
+
+  /// The path of the entry of `key` (tests corrupt it on purpose).
+  std::filesystem::path MapPath(std::string_view key) const;
+  /// How many temporaries the constructor deleted.
+  int removed_temporaries() const { return removed_temporaries_; }
+
+ private:
+  void WriteAtomically(const std::filesystem::path& path, std::string_view bytes) const;
+
+  std::filesystem::path root_;
+  std::chrono::milliseconds write_pause_;
+  int removed_temporaries_ = 0;
+};
+
+/// Whether `key` is 64 lowercase hex digits (a map key or object id).
+bool IsContentKey(std::string_view key);
+
+}  // namespace microdex::server

@@ -1,0 +1,171 @@
+// microdex-server: the planning service (ARCHITECTURE.md, issue 5). Serves
+// microdex.v1.Planner, the standard health service and server reflection on one
+// address (loopback by default), Prometheus metrics on another; drains and exits on
+// SIGTERM or SIGINT.
+#include <signal.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
+#include <grpcpp/grpcpp.h>
+#include <grpcpp/health_check_service_interface.h>
+
+#include "proto/status_code.h"
+#include "server/calls.h"
+#include "server/disk_store.h"
+#include "server/map_cache.h"
+#include "server/planner_service.h"
+#include "server/problem.h"
+#include "server/server_config.h"
+#include "server/server_metrics.h"
+#include "server/token_auth.h"
+#include "server/worker_pool.h"
+
+namespace microdex::server {
+namespace {
+
+// How long in-flight calls may run on after SIGTERM before they are cancelled.
+constexpr auto kDrainGrace = std::chrono::seconds(5);
+
+std::string ReadText(const std::string& path, const std::string& what) {
+  std::ifstream file(path, std::ios::binary);
+  std::ostringstream text;
+  if (!file || !(text << file.rdbuf())) {
+    throw std::invalid_argument("cannot read " + what + " '" + path + "'");
+  }
+  return text.str();
+}
+
+std::filesystem::path DefaultCacheDir() {
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg != '\0') {
+    return std::filesystem::path(xdg) / "microdex" / "server";
+  }
+  const char* home = std::getenv("HOME");
+  return std::filesystem::path(home != nullptr ? home : ".") / ".cache" / "microdex" / "server";
+}
+
+std::shared_ptr<grpc::ServerCredentials> Credentials(const ServerConfig& config) {
+  if (config.tls_cert_file.empty()) return grpc::InsecureServerCredentials();
+  grpc::SslServerCredentialsOptions options;
+  options.pem_key_cert_pairs.push_back({ReadText(config.tls_key_file, "TLS key"),
+                                        ReadText(config.tls_cert_file, "TLS certificate")});
+  return grpc::SslServerCredentials(options);
+}
+
+// Written through a temporary and a rename, so that a reader never sees half of it.
+void WriteReadyFile(const std::string& path, int grpc_port, int metrics_port) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream file(temporary);
+    file << "grpc=" << grpc_port << " metrics=" << metrics_port << "\n";
+    if (!file) throw std::runtime_error("cannot write ready file '" + temporary + "'");
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+int Serve(const ServerConfig& config) {
+  const std::filesystem::path cache_dir =
+      config.cache_dir.empty() ? DefaultCacheDir() : std::filesystem::path(config.cache_dir);
+  TokenAuth auth = config.tokens_file.empty() ? TokenAuth() : TokenAuth::FromFile(config.tokens_file);
+  auto disk = std::make_shared<const DiskStore>(
+      cache_dir, std::chrono::milliseconds(config.test_write_pause_ms));
+  const int workers = config.workers > 0
+                          ? config.workers
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  auto pool = std::make_unique<WorkerPool>(workers, config.queue_capacity);
+  MapCache cache({config.cache_memory_bytes, config.limits.max_map_seconds}, disk);
+  ProblemBuilder problems(config.limits, disk);
+  ServerMetrics metrics(config.metrics, cache, *pool);
+  PlannerService service(config, std::move(auth),
+                         {pool.get(), &cache, &problems,
+                          [&metrics](const std::string& method, grpc::StatusCode code, double s) {
+                            metrics.RecordRequest(method, StatusCodeName(code), s);
+                          }});
+
+  grpc::EnableDefaultHealthCheckService(true);
+  grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+  grpc::ServerBuilder builder;
+  int port = 0;
+  builder.AddListeningPort(config.listen, Credentials(config), &port);
+  builder.RegisterService(&service);
+  builder.SetMaxReceiveMessageSize(64 << 20);
+  std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
+  if (server == nullptr || port == 0) {
+    std::cerr << "microdex-server: error: cannot listen on " << config.listen << "\n";
+    return 1;
+  }
+  grpc::HealthCheckServiceInterface* health = server->GetHealthCheckService();
+  health->SetServingStatus(false);  // starting
+  const std::string service_name = v1::Planner::service_full_name();
+  health->SetServingStatus(service_name, false);
+  problems.PreloadBuiltins();
+  if (!config.ready_file.empty()) WriteReadyFile(config.ready_file, port, metrics.port());
+  health->SetServingStatus(true);
+  health->SetServingStatus(service_name, true);
+  const std::string host = config.listen.substr(0, config.listen.rfind(':'));
+  std::cout << "microdex-server: serving on " << host << ":" << port << " (" << workers
+            << " workers, cache " << cache_dir.string() << ", "
+            << disk->List().size() << " entries on disk, " << disk->removed_temporaries()
+            << " stale temporaries removed)";
+  if (metrics.port() != 0) std::cout << ", metrics on port " << metrics.port();
+  std::cout << std::endl;
+
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGINT);
+  int received = 0;
+  sigwait(&signals, &received);
+  std::cout << "microdex-server: draining (signal " << received << ")" << std::endl;
+  health->SetServingStatus(service_name, false);
+  health->SetServingStatus(false);
+  server->Shutdown(std::chrono::system_clock::now() + kDrainGrace);
+  cache.Shutdown();
+  pool.reset();  // runs what is queued (every call is finished by now), joins the workers
+  server->Wait();
+  std::cout << "microdex-server: stopped" << std::endl;
+  return 0;
+}
+
+}  // namespace
+}  // namespace microdex::server
+
+int main(int argc, char** argv) {
+  using namespace microdex::server;
+  // Every thread inherits this mask, so that only sigwait() sees the signals.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  signal(SIGPIPE, SIG_IGN);
+
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+    std::cout << ServerUsage();
+    return 0;
+  }
+  try {
+    const ServerConfig config = ParseServerArgs(args);
+    ValidateServerConfig(config);
+    const int rc = Serve(config);
+    // Everything is durable and every thread of ours joined: skip the library
+    // teardown at exit, which in gRPC 1.51 waits a second or more for its own threads.
+    std::cout.flush();
+    std::_Exit(rc);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "microdex-server: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "microdex-server: error: " << e.what() << "\n";
+    return 1;
+  }
+}

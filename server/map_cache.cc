@@ -1,0 +1,305 @@
+#include "server/map_cache.h"
+
+#include <algorithm>
+#include <exception>
+#include <iostream>
+#include <map>
+#include <set>
+
+namespace microdex::server {
+namespace {
+
+MapOutcome Found(std::shared_ptr<const FullMaps> maps, MapSource source) {
+  MapOutcome outcome;
+  outcome.maps = std::move(maps);
+  outcome.source = source;
+  return outcome;
+}
+
+}  // namespace
+
+std::string_view ToString(MapSource source) {
+  switch (source) {
+    case MapSource::kMemory: return "memory";
+    case MapSource::kDisk: return "disk";
+    case MapSource::kComputed: return "computed";
+    case MapSource::kCoalesced: return "coalesced";
+  }
+  return "unknown";
+}
+
+class MapCache::Waiter {
+ public:
+  Waiter(std::string key, std::function<void(double)> progress,
+         std::function<void(MapOutcome)> done)
+      : key_(std::move(key)), progress_(std::move(progress)), done_(std::move(done)) {}
+
+ private:
+  friend class MapCache;
+  const std::string key_;
+  std::function<void(double)> progress_;
+  std::function<void(MapOutcome)> done_;
+  bool cancelled_ = false;  // guarded by the cache's mutex
+};
+
+// One load or computation under way, and the requests waiting for it.
+struct MapCache::Flight {
+  std::vector<Ticket> waiters;  // guarded by the cache's mutex; the first one started it
+  std::atomic<bool> abandoned{false};
+  std::atomic<int> last_percent{-1};
+};
+
+MapCache::MapCache(Options options, std::shared_ptr<const DiskStore> disk)
+    : options_(options), disk_(std::move(disk)) {}
+
+MapCache::~MapCache() { Shutdown(); }
+
+MapCache::Ticket MapCache::MakeTicket(std::string key, std::function<void(double)> progress,
+                                      std::function<void(MapOutcome)> done) {
+  return std::make_shared<Waiter>(std::move(key), std::move(progress), std::move(done));
+}
+
+void MapCache::Get(const Ticket& ticket, const EntryInfo& info, const ComputeFn& compute) {
+  const std::string& key = ticket->key_;
+  std::shared_ptr<Flight> flight;
+  {
+    std::unique_lock lock(mutex_);
+    if (ticket->cancelled_) return;
+    if (shut_down_) {
+      lock.unlock();
+      MapOutcome outcome;
+      outcome.shutting_down = true;
+      outcome.error = "the server is shutting down";
+      ticket->done_(std::move(outcome));
+      return;
+    }
+    if (auto it = memory_.find(key); it != memory_.end()) {
+      lru_.splice(lru_.begin(), lru_, it->second.lru);
+      ++stats_.memory_hits;
+      std::shared_ptr<const FullMaps> maps = it->second.maps;
+      lock.unlock();
+      ticket->done_(Found(std::move(maps), MapSource::kMemory));
+      return;
+    }
+    if (auto it = flights_.find(key); it != flights_.end()) {
+      ++stats_.coalesced;
+      it->second->waiters.push_back(ticket);
+      it->second->abandoned = false;  // a stop that has not taken effect yet is undone
+      return;
+    }
+    flight = std::make_shared<Flight>();
+    flight->waiters.push_back(ticket);
+    flights_.emplace(key, flight);
+  }
+  RunFlight(key, info, compute, flight);
+}
+
+void MapCache::RunFlight(const std::string& key, const EntryInfo& info, const ComputeFn& compute,
+                         const std::shared_ptr<Flight>& flight) {
+  if (disk_ != nullptr) {
+    DiskStore::LoadResult loaded = disk_->Load(key);
+    if (loaded.status == DiskStore::LoadStatus::kLoaded && loaded.maps.samples == info.samples) {
+      {
+        std::lock_guard lock(mutex_);
+        ++stats_.disk_hits;
+      }
+      Complete(key, info, flight,
+               Found(std::make_shared<const FullMaps>(std::move(loaded.maps)), MapSource::kDisk));
+      return;
+    }
+    if (loaded.status != DiskStore::LoadStatus::kMissing) {
+      std::cerr << "microdex-server: discarded cache entry " << key << ": "
+                << (loaded.error.empty() ? "wrong sample count" : loaded.error) << "\n";
+      std::lock_guard lock(mutex_);
+      ++stats_.corrupt_entries;
+      if (loaded.status == DiskStore::LoadStatus::kLoaded) disk_->Remove(key);
+    }
+  }
+  {
+    std::lock_guard lock(mutex_);
+    ++stats_.misses;
+  }
+  const auto start = StopCondition::Clock::now();
+  const auto deadline =
+      start + std::chrono::duration_cast<StopCondition::Clock::duration>(
+                  std::chrono::duration<double>(options_.max_compute_seconds));
+  const StopCondition stop(deadline, &flight->abandoned);
+  const ProgressFn progress = [this, flight](double fraction) { Broadcast(flight, fraction); };
+  while (true) {
+    {
+      std::lock_guard lock(mutex_);
+      ++stats_.computations;
+    }
+    auto maps = std::make_shared<FullMaps>();
+    MapOutcome outcome;
+    try {
+      if (compute(stop, progress, *maps) == MapStatus::kComplete) {
+        outcome.maps = std::move(maps);
+      }
+    } catch (const std::exception& e) {
+      outcome.error = e.what();
+    }
+    outcome.compute_seconds =
+        std::chrono::duration<double>(StopCondition::Clock::now() - start).count();
+    if (outcome.maps != nullptr) {
+      Complete(key, info, flight, std::move(outcome));
+      if (disk_ != nullptr) {
+        try {
+          std::shared_ptr<const FullMaps> stored;
+          {
+            std::lock_guard lock(mutex_);
+            if (auto it = memory_.find(key); it != memory_.end()) stored = it->second.maps;
+          }
+          if (stored != nullptr) disk_->Store(key, *stored);
+        } catch (const std::exception& e) {
+          std::cerr << "microdex-server: cannot store cache entry " << key << ": " << e.what()
+                    << "\n";
+          std::lock_guard lock(mutex_);
+          ++stats_.disk_write_errors;
+        }
+      }
+      return;
+    }
+    std::unique_lock lock(mutex_);
+    ++stats_.stopped_computations;
+    if (flight->waiters.empty()) {
+      flights_.erase(key);
+      return;
+    }
+    if (outcome.error.empty() && !shut_down_ && StopCondition::Clock::now() < deadline) {
+      continue;  // everyone left, then someone new came before the computation ended
+    }
+    if (outcome.error.empty()) {
+      outcome.limit_exceeded = !shut_down_;
+      outcome.shutting_down = shut_down_;
+      outcome.error = shut_down_ ? "the server is shutting down"
+                                 : "the map computation exceeded the server's limit of " +
+                                       std::to_string(options_.max_compute_seconds) + " s";
+    }
+    lock.unlock();
+    Complete(key, info, flight, std::move(outcome));
+    return;
+  }
+}
+
+void MapCache::Complete(const std::string& key, const EntryInfo& info,
+                        const std::shared_ptr<Flight>& flight, MapOutcome outcome) {
+  std::vector<Ticket> waiters;
+  {
+    std::lock_guard lock(mutex_);
+    if (outcome.maps != nullptr) InsertLocked(key, outcome.maps, info);
+    waiters.swap(flight->waiters);
+    flights_.erase(key);
+  }
+  for (size_t i = 0; i < waiters.size(); ++i) {
+    MapOutcome copy = outcome;
+    if (i > 0) copy.source = MapSource::kCoalesced;
+    waiters[i]->done_(std::move(copy));
+  }
+}
+
+void MapCache::Broadcast(const std::shared_ptr<Flight>& flight, double fraction) {
+  const int percent = static_cast<int>(fraction * 100);
+  int last = flight->last_percent.load();
+  if (percent <= last || !flight->last_percent.compare_exchange_strong(last, percent)) return;
+  std::vector<Ticket> waiters;
+  {
+    std::lock_guard lock(mutex_);
+    waiters = flight->waiters;
+  }
+  for (const Ticket& waiter : waiters) {
+    if (waiter->progress_) waiter->progress_(fraction);
+  }
+}
+
+void MapCache::Cancel(const Ticket& ticket) {
+  std::lock_guard lock(mutex_);
+  if (ticket->cancelled_) return;
+  ticket->cancelled_ = true;
+  auto it = flights_.find(ticket->key_);
+  if (it == flights_.end()) return;
+  std::vector<Ticket>& waiters = it->second->waiters;
+  waiters.erase(std::remove(waiters.begin(), waiters.end(), ticket), waiters.end());
+  if (waiters.empty()) it->second->abandoned = true;
+}
+
+void MapCache::Shutdown() {
+  std::lock_guard lock(mutex_);
+  shut_down_ = true;
+  for (auto& [key, flight] : flights_) flight->abandoned = true;
+}
+
+void MapCache::InsertLocked(const std::string& key, std::shared_ptr<const FullMaps> maps,
+                            const EntryInfo& info) {
+  if (auto it = memory_.find(key); it != memory_.end()) {
+    stats_.memory_bytes -= it->second.maps->bytes();
+    lru_.erase(it->second.lru);
+    memory_.erase(it);
+  }
+  stats_.memory_bytes += maps->bytes();
+  lru_.push_front(key);
+  memory_.emplace(key, MemoryEntry{std::move(maps), info, lru_.begin()});
+  // The newest entry stays even when it alone exceeds the budget.
+  while (stats_.memory_bytes > options_.memory_budget_bytes && memory_.size() > 1) {
+    auto victim = memory_.find(lru_.back());
+    stats_.memory_bytes -= victim->second.maps->bytes();
+    memory_.erase(victim);
+    lru_.pop_back();
+  }
+  stats_.memory_entries = memory_.size();
+}
+
+std::vector<MapCache::ListedEntry> MapCache::List() const {
+  std::map<std::string, ListedEntry> entries;
+  if (disk_ != nullptr) {
+    for (const DiskStore::Entry& e : disk_->List()) {
+      ListedEntry& listed = entries[e.key];
+      listed.key = e.key;
+      listed.bytes = e.bytes;
+      listed.on_disk = true;
+    }
+  }
+  std::lock_guard lock(mutex_);
+  for (const auto& [key, entry] : memory_) {
+    ListedEntry& listed = entries[key];
+    listed.key = key;
+    listed.info = entry.info;
+    listed.bytes = entry.maps->bytes();
+    listed.in_memory = true;
+  }
+  std::vector<ListedEntry> out;
+  out.reserve(entries.size());
+  for (auto& [key, entry] : entries) out.push_back(std::move(entry));
+  return out;
+}
+
+int MapCache::Evict(std::string_view key, bool from_disk) {
+  std::set<std::string> evicted;
+  {
+    std::lock_guard lock(mutex_);
+    for (auto it = memory_.begin(); it != memory_.end();) {
+      if (!key.empty() && it->first != key) {
+        ++it;
+        continue;
+      }
+      stats_.memory_bytes -= it->second.maps->bytes();
+      lru_.erase(it->second.lru);
+      evicted.insert(it->first);
+      it = memory_.erase(it);
+    }
+    stats_.memory_entries = memory_.size();
+  }
+  if (from_disk && disk_ != nullptr) {
+    for (const DiskStore::Entry& e : disk_->List()) {
+      if ((key.empty() || e.key == key) && disk_->Remove(e.key)) evicted.insert(e.key);
+    }
+  }
+  return static_cast<int>(evicted.size());
+}
+
+MapCacheStats MapCache::stats() const {
+  std::lock_guard lock(mutex_);
+  return stats_;
+}
+
+}  // namespace microdex::server

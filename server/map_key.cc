@@ -1,0 +1,67 @@
+#include "server/map_key.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+
+#include "server/sha256.h"
+
+namespace microdex::server {
+namespace {
+
+void AppendInt(std::string& out, std::int64_t value) {
+  for (int byte = 0; byte < 8; ++byte) {
+    out.push_back(static_cast<char>((static_cast<std::uint64_t>(value) >> (8 * byte)) & 0xff));
+  }
+}
+
+// A double as exact hexadecimal text; -0 and +0 encode alike.
+void AppendField(std::string& out, std::string_view name, double value) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "%a", value == 0.0 ? 0.0 : value);
+  out.append(name).append("=").append(text).append(";");
+}
+
+void AppendWrench(std::string& out, std::string_view name, const Vec3& w) {
+  AppendField(out, std::string(name) + ".x", w.x);
+  AppendField(out, std::string(name) + ".y", w.y);
+  AppendField(out, std::string(name) + ".z", w.z);
+}
+
+}  // namespace
+
+std::string CanonicalObjectBytes(const Contour& contour) {
+  std::string out = contour.kind() == ContourKind::kPolygon ? "polygon" : "curve";
+  const std::vector<Vec2>& points = contour.canonical_points();
+  AppendInt(out, static_cast<std::int64_t>(points.size()));
+  for (Vec2 p : points) {
+    AppendInt(out, std::llround(p.x * 1000.0));
+    AppendInt(out, std::llround(p.y * 1000.0));
+  }
+  return out;
+}
+
+std::string ObjectId(const Contour& contour) {
+  return Sha256Hex("microdex-object\n" + CanonicalObjectBytes(contour));
+}
+
+std::string MapKey(const Contour& contour, const ModelParams& params, int max_k) {
+  std::string text = "microdex-maps\n";
+  text.append(kModelVersion).append("\n");
+  AppendField(text, "max_k", max_k);
+  AppendField(text, "radius_um", params.radius_um);
+  AppendField(text, "mu", params.mu);
+  AppendField(text, "pull_off_uN", params.pull_off_uN);
+  AppendField(text, "adhesion", params.adhesion == AdhesionMode::kNominal ? 0 : 1);
+  AppendField(text, "step_um", params.step_um);
+  AppendField(text, "gap_um", params.gap_um);
+  AppendField(text, "corner_deg", params.corner_deg);
+  AppendField(text, "corner_clearance_um", params.corner_clearance_um);
+  AppendField(text, "min_margin", params.min_margin);
+  AppendWrench(text, "w_ext", params.w_ext);
+  AppendWrench(text, "w_sub", params.w_sub);
+  text.append("object\n").append(CanonicalObjectBytes(contour));
+  return Sha256Hex(text);
+}
+
+}  // namespace microdex::server

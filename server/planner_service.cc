@@ -1,0 +1,429 @@
+#include "server/planner_service.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include "planner/io/builtin_objects.h"
+#include "planner/io/map_figures.h"
+#include "planner/maps/map_sizes.h"
+#include "planner/search/planner.h"
+#include "proto/convert.h"
+#include "server/map_key.h"
+
+namespace microdex::server {
+namespace {
+
+using grpc::Status;
+using grpc::StatusCode;
+
+// The size of one chunk of streamed maps (under gRPC's 4 MiB message limit).
+constexpr size_t kMapsChunkBytes = size_t{1} << 20;
+
+// The status of the exception being handled.
+Status CurrentExceptionStatus() {
+  try {
+    throw;
+  } catch (const LimitError& e) {
+    return Status(StatusCode::RESOURCE_EXHAUSTED, e.what());
+  } catch (const NotFoundError& e) {
+    return Status(StatusCode::NOT_FOUND, e.what());
+  } catch (const std::invalid_argument& e) {
+    return Status(StatusCode::INVALID_ARGUMENT, e.what());
+  } catch (const std::exception& e) {
+    return Status(StatusCode::INTERNAL, e.what());
+  } catch (...) {
+    return Status(StatusCode::INTERNAL, "unknown error");
+  }
+}
+
+Status QueueFull(const WorkerPool& pool) {
+  return Status(StatusCode::RESOURCE_EXHAUSTED,
+                "the server's queue is full (" + std::to_string(pool.capacity()) +
+                    " requests waiting); retry later");
+}
+
+Status MissingMapsStatus(const MapOutcome& outcome) {
+  if (outcome.limit_exceeded) return Status(StatusCode::RESOURCE_EXHAUSTED, outcome.error);
+  if (outcome.shutting_down) return Status(StatusCode::UNAVAILABLE, outcome.error);
+  return Status(StatusCode::INTERNAL, outcome.error);
+}
+
+v1::MapsSummary Summarize(const Problem& problem, const MapOutcome& outcome) {
+  v1::MapsSummary summary;
+  const FullMaps& maps = *outcome.maps;
+  const MapSizes sizes = CountSizes(maps);
+  summary.set_samples(maps.samples);
+  summary.set_step_um(maps.step_um);
+  for (int k = 1; k <= maps.max_k; ++k) {
+    (*summary.mutable_m())[k] = sizes.M[k];
+    (*summary.mutable_i())[k] = sizes.I[k];
+    if (k >= 2) (*summary.mutable_d())[k] = sizes.D[k];
+  }
+  summary.set_seconds(outcome.source == MapSource::kComputed ? outcome.compute_seconds : 0);
+  summary.set_map_key(problem.map_key());
+  summary.set_cache_tier(std::string(ToString(outcome.source)));
+  summary.set_bytes(maps.bytes());
+  return summary;
+}
+
+std::string EncodeFigure(const Figure& figure) {
+  RgbImage image(figure.width, figure.height);
+  PngCanvas canvas(image);
+  figure.draw(canvas);
+  return EncodePng(image);
+}
+
+}  // namespace
+
+PlannerService::PlannerService(const ServerConfig& config, TokenAuth auth, ServiceDeps deps)
+    : config_(config), auth_(std::move(auth)), deps_(std::move(deps)) {}
+
+std::optional<Status> PlannerService::Admit(const grpc::CallbackServerContext& context) const {
+  if (!auth_.required()) return std::nullopt;
+  const auto range = context.client_metadata().equal_range("authorization");
+  for (auto it = range.first; it != range.second; ++it) {
+    if (auth_.Allows(std::string_view(it->second.data(), it->second.size()))) return std::nullopt;
+  }
+  return Status(StatusCode::UNAUTHENTICATED,
+                range.first == range.second
+                    ? "missing bearer token (metadata 'authorization: Bearer <token>')"
+                    : "invalid bearer token");
+}
+
+template <typename Reply, typename Body>
+grpc::ServerUnaryReactor* PlannerService::RunUnary(grpc::CallbackServerContext* context,
+                                                   Reply* reply, const std::string& method,
+                                                   Body body) {
+  auto call = UnaryCall<Reply>::Start(context, reply, method, deps_.recorder);
+  if (const std::optional<Status> denied = Admit(*context)) {
+    call->Finish(*denied);
+  } else if (!deps_.pool->TrySubmit([call, body = std::move(body)] {
+               Reply answer;
+               Status status;
+               try {
+                 status = body(answer);
+               } catch (...) {
+                 status = CurrentExceptionStatus();
+               }
+               call->Finish(status, answer);
+             })) {
+    call->Finish(QueueFull(*deps_.pool));
+  }
+  return call.get();
+}
+
+void PlannerService::FetchMaps(const std::shared_ptr<const Problem>& problem,
+                               const std::shared_ptr<CallControl>& control,
+                               std::function<void(double)> progress, MapsDone done) {
+  MapCache::Ticket ticket = MapCache::MakeTicket(
+      problem->map_key(), std::move(progress), [done = std::move(done)](MapOutcome outcome) {
+        done(outcome.maps != nullptr ? Status::OK : MissingMapsStatus(outcome), outcome);
+      });
+  MapCache* cache = deps_.cache;
+  control->OnCancelled([cache, ticket] { cache->Cancel(ticket); });
+  const MapCache::EntryInfo info{problem->object_name(), problem->sampled().size()};
+  const int threads = config_.map_threads;
+  cache->Get(ticket, info,
+             [model = problem->model(), max_k = problem->max_k(), threads](
+                 const StopCondition& stop, const ProgressFn& report, FullMaps& out) {
+               return ComputeFullMaps(*model, max_k, threads, stop, report, out);
+             });
+}
+
+v1::PlanReply PlannerService::Search(const v1::PlanRequest& request, const Problem& problem,
+                                     const MapOutcome& maps, const CallControl& control) const {
+  PlanRequest plan_request;
+  if (request.has_rotation_deg()) {
+    plan_request.rotate_deg = request.rotation_deg();
+  } else if (request.object().has_builtin()) {
+    plan_request.rotate_deg = BuiltinDefaultRotationDeg(request.object().builtin());
+  }
+  plan_request.start = StartFromProto(request.start());
+  const std::uint64_t max_expansions = config_.limits.max_expansions;
+  plan_request.max_expansions = request.max_expansions() > 0
+                                    ? std::min<std::uint64_t>(request.max_expansions(), max_expansions)
+                                    : max_expansions;
+  plan_request.check_gaiting = !request.has_check_gaiting() || request.check_gaiting();
+  plan_request.gaiting_clearance_um = request.gaiting_clearance_um();
+  double seconds = config_.limits.max_plan_seconds;
+  if (request.has_max_seconds()) {
+    if (!(request.max_seconds() > 0)) {
+      throw std::invalid_argument("max_seconds must be positive, got " +
+                                  std::to_string(request.max_seconds()));
+    }
+    seconds = std::min(seconds, request.max_seconds());
+  }
+  const auto deadline = std::min(
+      control.deadline(), StopCondition::Clock::now() +
+                              std::chrono::duration_cast<StopCondition::Clock::duration>(
+                                  std::chrono::duration<double>(seconds)));
+  const StopCondition stop(deadline, control.cancelled());
+  const std::shared_ptr<const LazyMaps> lazy = problem.Lazy(maps.maps);
+  v1::PlanReply reply;
+  *reply.mutable_plan() = PlanToProto(PlanRotation(*lazy, problem.hand(), plan_request, stop));
+  reply.set_map_key(problem.map_key());
+  reply.set_cache_tier(std::string(ToString(maps.source)));
+  return reply;
+}
+
+void PlannerService::StartPlan(const v1::PlanRequest& request,
+                               const std::shared_ptr<CallControl>& control,
+                               std::function<void(double)> progress,
+                               std::function<void(const Status&, const v1::PlanReply&)> done) {
+  std::shared_ptr<const Problem> problem;
+  try {
+    problem = deps_.problems->Build(request.object(), request.params());
+  } catch (...) {
+    done(CurrentExceptionStatus(), {});
+    return;
+  }
+  WorkerPool* pool = deps_.pool;
+  FetchMaps(problem, control, std::move(progress),
+            [this, pool, request, problem, control, done](const Status& status,
+                                                          const MapOutcome& outcome) {
+              if (!status.ok()) {
+                done(status, {});
+                return;
+              }
+              auto search = [this, request, problem, control, done, outcome] {
+                v1::PlanReply reply;
+                Status result;
+                try {
+                  reply = Search(request, *problem, outcome, *control);
+                } catch (...) {
+                  result = CurrentExceptionStatus();
+                }
+                done(result, reply);
+              };
+              // A coalesced request is woken on the computing thread: plan elsewhere.
+              if (outcome.source == MapSource::kCoalesced) {
+                pool->Submit(std::move(search));
+              } else {
+                search();
+              }
+            });
+}
+
+grpc::ServerUnaryReactor* PlannerService::Plan(grpc::CallbackServerContext* context,
+                                               const v1::PlanRequest* request,
+                                               v1::PlanReply* reply) {
+  auto call = UnaryCall<v1::PlanReply>::Start(context, reply, "Plan", deps_.recorder);
+  if (const std::optional<Status> denied = Admit(*context)) {
+    call->Finish(*denied);
+  } else if (!deps_.pool->TrySubmit([this, call, request = *request] {
+               StartPlan(request, call->control(), nullptr,
+                         [call](const Status& status, const v1::PlanReply& answer) {
+                           call->Finish(status, answer);
+                         });
+             })) {
+    call->Finish(QueueFull(*deps_.pool));
+  }
+  return call.get();
+}
+
+grpc::ServerWriteReactor<v1::PlanEvent>* PlannerService::PlanStream(
+    grpc::CallbackServerContext* context, const v1::PlanRequest* request) {
+  auto call = StreamCall<v1::PlanEvent>::Start(context, "PlanStream", deps_.recorder);
+  if (const std::optional<Status> denied = Admit(*context)) {
+    call->Fail(*denied);
+  } else if (!deps_.pool->TrySubmit([this, call, request = *request] {
+               auto progress = [call](double fraction) {
+                 v1::PlanEvent event;
+                 event.mutable_progress()->set_stage("maps");
+                 event.mutable_progress()->set_fraction_done(fraction);
+                 call->Progress(std::move(event));
+               };
+               StartPlan(request, call->control(), progress,
+                         [call](const Status& status, const v1::PlanReply& answer) {
+                           if (!status.ok()) {
+                             call->Fail(status);
+                             return;
+                           }
+                           v1::PlanEvent event;
+                           *event.mutable_reply() = answer;
+                           call->Finish({std::move(event)}, Status::OK);
+                         });
+             })) {
+    call->Fail(QueueFull(*deps_.pool));
+  }
+  return call.get();
+}
+
+grpc::ServerWriteReactor<v1::MapsEvent>* PlannerService::ComputeMaps(
+    grpc::CallbackServerContext* context, const v1::MapsRequest* request) {
+  auto call = StreamCall<v1::MapsEvent>::Start(context, "ComputeMaps", deps_.recorder);
+  if (const std::optional<Status> denied = Admit(*context)) {
+    call->Fail(*denied);
+  } else if (!deps_.pool->TrySubmit([this, call, request = *request] {
+               std::shared_ptr<const Problem> problem;
+               try {
+                 problem = deps_.problems->Build(request.object(), request.params());
+               } catch (...) {
+                 call->Fail(CurrentExceptionStatus());
+                 return;
+               }
+               auto progress = [call](double fraction) {
+                 v1::MapsEvent event;
+                 event.mutable_progress()->set_stage("maps");
+                 event.mutable_progress()->set_fraction_done(fraction);
+                 call->Progress(std::move(event));
+               };
+               FetchMaps(problem, call->control(), progress,
+                         [call, problem, include = request.include_maps()](
+                             const Status& status, const MapOutcome& outcome) {
+                           if (!status.ok()) {
+                             call->Fail(status);
+                             return;
+                           }
+                           std::deque<v1::MapsEvent> events;
+                           if (include) {
+                             const std::string bytes = SerializeMaps(*outcome.maps);
+                             for (size_t at = 0; at < bytes.size(); at += kMapsChunkBytes) {
+                               events.emplace_back().set_maps_chunk(bytes.substr(at, kMapsChunkBytes));
+                             }
+                           }
+                           *events.emplace_back().mutable_summary() = Summarize(*problem, outcome);
+                           call->Finish(std::move(events), Status::OK);
+                         });
+             })) {
+    call->Fail(QueueFull(*deps_.pool));
+  }
+  return call.get();
+}
+
+grpc::ServerUnaryReactor* PlannerService::GetMapImage(grpc::CallbackServerContext* context,
+                                                      const v1::MapImageRequest* request,
+                                                      v1::MapImage* reply) {
+  auto call = UnaryCall<v1::MapImage>::Start(context, reply, "GetMapImage", deps_.recorder);
+  if (const std::optional<Status> denied = Admit(*context)) {
+    call->Finish(*denied);
+  } else if (!deps_.pool->TrySubmit([this, call, request = *request] {
+               std::shared_ptr<const Problem> problem;
+               try {
+                 problem = deps_.problems->Build(request.object(), request.params());
+                 if (request.kind() != v1::MAP_IMAGE_KIND_M2 &&
+                     request.kind() != v1::MAP_IMAGE_KIND_D3_SLICE) {
+                   throw std::invalid_argument("map image kind must be M2 or D3_SLICE, got " +
+                                               std::to_string(request.kind()));
+                 }
+               } catch (...) {
+                 call->Finish(CurrentExceptionStatus());
+                 return;
+               }
+               FetchMaps(problem, call->control(), nullptr,
+                         [call, problem, request](const Status& status, const MapOutcome& outcome) {
+                           if (!status.ok()) {
+                             call->Finish(status);
+                             return;
+                           }
+                           v1::MapImage image;
+                           try {
+                             const std::string& name = problem->object_name();
+                             const Figure figure =
+                                 request.kind() == v1::MAP_IMAGE_KIND_M2
+                                     ? M2Figure(*outcome.maps, "M_2 of " + name)
+                                     : D3SliceFigure(*outcome.maps, nullptr, request.slice_sample(),
+                                                     "D_3 of " + name + ", removed sample " +
+                                                         std::to_string(request.slice_sample()));
+                             image.set_width(figure.width);
+                             image.set_height(figure.height);
+                             image.set_png(EncodeFigure(figure));
+                           } catch (...) {
+                             call->Finish(CurrentExceptionStatus());
+                             return;
+                           }
+                           call->Finish(Status::OK, image);
+                         });
+             })) {
+    call->Finish(QueueFull(*deps_.pool));
+  }
+  return call.get();
+}
+
+grpc::ServerWriteReactor<v1::ExperimentEvent>* PlannerService::RunExperiment(
+    grpc::CallbackServerContext* context, const v1::ExperimentRequest*) {
+  auto call = StreamCall<v1::ExperimentEvent>::Start(context, "RunExperiment", deps_.recorder);
+  call->Fail(Admit(*context).value_or(
+      Status(StatusCode::UNIMPLEMENTED, "experiments are not served yet")));
+  return call.get();
+}
+
+grpc::ServerUnaryReactor* PlannerService::RegisterObject(grpc::CallbackServerContext* context,
+                                                         const v1::RegisterObjectRequest* request,
+                                                         v1::RegisterObjectReply* reply) {
+  return RunUnary(context, reply, "RegisterObject",
+                  [this, shape = request->shape()](v1::RegisterObjectReply& answer) {
+                    const std::shared_ptr<const Contour> contour =
+                        deps_.problems->Register(ShapeFromProto(shape));
+                    answer.set_object_id(ObjectId(*contour));
+                    answer.set_name(contour->name());
+                    answer.set_points(static_cast<int>(contour->points().size()));
+                    answer.set_perimeter_um(contour->perimeter_um());
+                    answer.set_area_um2(contour->area_um2());
+                    return Status::OK;
+                  });
+}
+
+grpc::ServerUnaryReactor* PlannerService::ListCache(grpc::CallbackServerContext* context,
+                                                    const v1::ListCacheRequest*,
+                                                    v1::ListCacheReply* reply) {
+  return RunUnary(context, reply, "ListCache", [this](v1::ListCacheReply& answer) {
+    for (const MapCache::ListedEntry& e : deps_.cache->List()) {
+      v1::CacheEntry* entry = answer.add_entries();
+      entry->set_map_key(e.key);
+      entry->set_object_name(e.info.object_name);
+      entry->set_samples(e.info.samples);
+      entry->set_bytes(e.bytes);
+      entry->set_in_memory(e.in_memory);
+      entry->set_on_disk(e.on_disk);
+    }
+    answer.set_memory_bytes(deps_.cache->stats().memory_bytes);
+    answer.set_memory_budget_bytes(deps_.cache->memory_budget_bytes());
+    return Status::OK;
+  });
+}
+
+grpc::ServerUnaryReactor* PlannerService::EvictCache(grpc::CallbackServerContext* context,
+                                                     const v1::EvictCacheRequest* request,
+                                                     v1::EvictCacheReply* reply) {
+  return RunUnary(context, reply, "EvictCache",
+                  [this, request = *request](v1::EvictCacheReply& answer) {
+                    if (!request.map_key().empty() && !IsContentKey(request.map_key())) {
+                      return Status(StatusCode::INVALID_ARGUMENT,
+                                    "map_key must be 64 lowercase hex digits, got '" +
+                                        request.map_key() + "'");
+                    }
+                    answer.set_evicted(deps_.cache->Evict(request.map_key(), request.from_disk()));
+                    deps_.problems->Clear();
+                    return Status::OK;
+                  });
+}
+
+grpc::ServerUnaryReactor* PlannerService::GetServerInfo(grpc::CallbackServerContext* context,
+                                                        const v1::ServerInfoRequest*,
+                                                        v1::ServerInfo* reply) {
+  auto call = UnaryCall<v1::ServerInfo>::Start(context, reply, "GetServerInfo", deps_.recorder);
+  if (const std::optional<Status> denied = Admit(*context)) {
+    call->Finish(*denied);
+    return call.get();
+  }
+  v1::ServerInfo info;
+  info.set_version(MICRODEX_VERSION);
+  info.set_model_version(std::string(kModelVersion));
+  v1::Limits* limits = info.mutable_limits();
+  limits->set_max_points(config_.limits.max_points);
+  limits->set_max_perimeter_um(config_.limits.max_perimeter_um);
+  limits->set_max_samples(config_.limits.max_samples);
+  limits->set_max_expansions(config_.limits.max_expansions);
+  limits->set_max_seconds(config_.limits.max_plan_seconds);
+  limits->set_queue_capacity(deps_.pool->capacity());
+  limits->set_workers(deps_.pool->workers());
+  info.set_auth_required(auth_.required());
+  info.set_tls(!config_.tls_cert_file.empty());
+  for (const std::string& name : BuiltinObjectNames()) info.add_builtin_objects(name);
+  call->Finish(Status::OK, info);
+  return call.get();
+}
+
+}  // namespace microdex::server

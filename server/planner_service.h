@@ -1,0 +1,80 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "microdex/v1/microdex.grpc.pb.h"
+#include "server/calls.h"
+#include "server/map_cache.h"
+#include "server/problem.h"
+#include "server/server_config.h"
+#include "server/token_auth.h"
+#include "server/worker_pool.h"
+
+namespace microdex::server {
+
+/// What the service runs on: the worker pool, the map cache, the problem builder and
+/// the call recorder (metrics), all owned by the caller and outliving the service.
+struct ServiceDeps {
+  WorkerPool* pool;
+  MapCache* cache;
+  ProblemBuilder* problems;
+  CallRecorder recorder;
+};
+
+/// microdex.v1.Planner over the planner library, on gRPC's callback API. Handlers
+/// only check the token and queue a task on the worker pool (RESOURCE_EXHAUSTED when
+/// the queue is full); the tasks validate, fetch the maps through the cache and plan,
+/// polling a stop condition that the call's deadline and the client's cancellation
+/// trigger.
+class PlannerService final : public v1::Planner::CallbackService {
+ public:
+  PlannerService(const ServerConfig& config, TokenAuth auth, ServiceDeps deps);
+
+  grpc::ServerUnaryReactor* RegisterObject(grpc::CallbackServerContext* context,
+                                           const v1::RegisterObjectRequest* request,
+                                           v1::RegisterObjectReply* reply) override;
+  grpc::ServerWriteReactor<v1::MapsEvent>* ComputeMaps(grpc::CallbackServerContext* context,
+                                                       const v1::MapsRequest* request) override;
+  grpc::ServerUnaryReactor* GetMapImage(grpc::CallbackServerContext* context,
+                                        const v1::MapImageRequest* request,
+                                        v1::MapImage* reply) override;
+  grpc::ServerUnaryReactor* Plan(grpc::CallbackServerContext* context,
+                                 const v1::PlanRequest* request, v1::PlanReply* reply) override;
+  grpc::ServerWriteReactor<v1::PlanEvent>* PlanStream(grpc::CallbackServerContext* context,
+                                                      const v1::PlanRequest* request) override;
+  grpc::ServerWriteReactor<v1::ExperimentEvent>* RunExperiment(
+      grpc::CallbackServerContext* context, const v1::ExperimentRequest* request) override;
+  grpc::ServerUnaryReactor* ListCache(grpc::CallbackServerContext* context,
+                                      const v1::ListCacheRequest* request,
+                                      v1::ListCacheReply* reply) override;
+  grpc::ServerUnaryReactor* EvictCache(grpc::CallbackServerContext* context,
+                                       const v1::EvictCacheRequest* request,
+                                       v1::EvictCacheReply* reply) override;
+  grpc::ServerUnaryReactor* GetServerInfo(grpc::CallbackServerContext* context,
+                                          const v1::ServerInfoRequest* request,
+                                          v1::ServerInfo* reply) override;
+
+ private:
+  // Receives the maps of a problem, or the status that says why there are none.
+  using MapsDone = std::function<void(const grpc::Status&, const MapOutcome&)>;
+
+  std::optional<grpc::Status> Admit(const grpc::CallbackServerContext& context) const;
+  template <typename Reply, typename Body>
+  grpc::ServerUnaryReactor* RunUnary(grpc::CallbackServerContext* context, Reply* reply,
+                                     const std::string& method, Body body);
+  void FetchMaps(const std::shared_ptr<const Problem>& problem,
+                 const std::shared_ptr<CallControl>& control,
+                 std::function<void(double)> progress, MapsDone done);
+  void StartPlan(const v1::PlanRequest& request, const std::shared_ptr<CallControl>& control,
+                 std::function<void(double)> progress,
+                 std::function<void(const grpc::Status&, const v1::PlanReply&)> done);
+  v1::PlanReply Search(const v1::PlanRequest& request, const Problem& problem,
+                       const MapOutcome& maps, const CallControl& control) const;
+
+  const ServerConfig config_;
+  const TokenAuth auth_;
+  const ServiceDeps deps_;
+};
+
+}  // namespace microdex::server

@@ -1,0 +1,219 @@
+#include "server/server_config.h"
+
+#include <arpa/inet.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace microdex::server {
+namespace {
+
+struct Option {
+  std::string name;  // the flag without "--"; the config key is the same with '_' for '-'
+  std::string value_name;
+  std::string help;
+  std::function<void(ServerConfig&, const std::string&)> set;
+};
+
+double ParseNumber(const std::string& name, const std::string& text) {
+  size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || !std::isfinite(value)) {
+    throw std::invalid_argument("--" + name + " expects a number, got '" + text + "'");
+  }
+  return value;
+}
+
+long long ParseInteger(const std::string& name, const std::string& text) {
+  const double value = ParseNumber(name, text);
+  if (value != std::floor(value) || std::abs(value) > 9e15) {
+    throw std::invalid_argument("--" + name + " expects an integer, got '" + text + "'");
+  }
+  return static_cast<long long>(value);
+}
+
+const std::vector<Option>& Options() {
+  static const std::vector<Option> options = {
+      {"listen", "HOST:PORT", "gRPC address (default 127.0.0.1:50051; port 0 picks one)",
+       [](ServerConfig& c, const std::string& v) { c.listen = v; }},
+      {"metrics", "HOST:PORT", "Prometheus endpoint, loopback only, or 'off' (default 127.0.0.1:9464)",
+       [](ServerConfig& c, const std::string& v) { c.metrics = v == "off" ? "" : v; }},
+      {"cache-dir", "DIR", "on-disk map cache (default $XDG_CACHE_HOME/microdex)",
+       [](ServerConfig& c, const std::string& v) { c.cache_dir = v; }},
+      {"cache-memory-mb", "N", "byte budget of the in-memory map cache, MiB (default 1024)",
+       [](ServerConfig& c, const std::string& v) {
+         c.cache_memory_bytes = static_cast<std::uint64_t>(ParseInteger("cache-memory-mb", v)) << 20;
+       }},
+      {"workers", "N", "worker threads (default: one per core)",
+       [](ServerConfig& c, const std::string& v) { c.workers = ParseInteger("workers", v); }},
+      {"queue-capacity", "N", "requests waiting for a worker before RESOURCE_EXHAUSTED (default 64)",
+       [](ServerConfig& c, const std::string& v) { c.queue_capacity = ParseInteger("queue-capacity", v); }},
+      {"map-threads", "N", "threads of one map computation (default 1)",
+       [](ServerConfig& c, const std::string& v) { c.map_threads = ParseInteger("map-threads", v); }},
+      {"tokens-file", "FILE", "accepted bearer tokens, one a line (default: no authentication)",
+       [](ServerConfig& c, const std::string& v) { c.tokens_file = v; }},
+      {"tls-cert", "FILE", "PEM certificate chain (with --tls-key: serve TLS)",
+       [](ServerConfig& c, const std::string& v) { c.tls_cert_file = v; }},
+      {"tls-key", "FILE", "PEM private key",
+       [](ServerConfig& c, const std::string& v) { c.tls_key_file = v; }},
+      {"ready-file", "FILE", "written once serving: 'grpc=PORT metrics=PORT'",
+       [](ServerConfig& c, const std::string& v) { c.ready_file = v; }},
+      {"max-points", "N", "largest contour, points",
+       [](ServerConfig& c, const std::string& v) { c.limits.max_points = ParseInteger("max-points", v); }},
+      {"max-perimeter-um", "X", "longest contour perimeter",
+       [](ServerConfig& c, const std::string& v) { c.limits.max_perimeter_um = ParseNumber("max-perimeter-um", v); }},
+      {"max-samples", "N", "most samples a step may give",
+       [](ServerConfig& c, const std::string& v) { c.limits.max_samples = ParseInteger("max-samples", v); }},
+      {"max-expansions", "N", "most A* expansions of one plan",
+       [](ServerConfig& c, const std::string& v) { c.limits.max_expansions = ParseInteger("max-expansions", v); }},
+      {"max-plan-seconds", "X", "longest search of one plan",
+       [](ServerConfig& c, const std::string& v) { c.limits.max_plan_seconds = ParseNumber("max-plan-seconds", v); }},
+      {"max-map-seconds", "X", "longest map computation",
+       [](ServerConfig& c, const std::string& v) { c.limits.max_map_seconds = ParseNumber("max-map-seconds", v); }},
+      {"max-map-mb", "N", "largest full maps of one problem, MiB",
+       [](ServerConfig& c, const std::string& v) {
+         c.limits.max_map_bytes = static_cast<std::uint64_t>(ParseInteger("max-map-mb", v)) << 20;
+       }},
+      {"test-write-pause-ms", "N", "fault-injection tests only: pause inside each cache write",
+       [](ServerConfig& c, const std::string& v) { c.test_write_pause_ms = ParseInteger("test-write-pause-ms", v); }},
+  };
+  return options;
+}
+
+const Option* FindOption(const std::string& name) {
+  for (const Option& option : Options()) {
+    if (option.name == name) return &option;
+  }
+  return nullptr;
+}
+
+void ApplyConfigFile(ServerConfig& config, const std::string& path) {
+  std::ifstream file(path);
+  std::ostringstream text;
+  if (!file || !(text << file.rdbuf())) {
+    throw std::invalid_argument("cannot read server config '" + path + "'");
+  }
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument("server config '" + path + "' is not valid JSON: " + e.what());
+  }
+  if (!document.is_object()) {
+    throw std::invalid_argument("server config '" + path + "' must be a JSON object");
+  }
+  for (const auto& [key, value] : document.items()) {
+    std::string name = key;
+    std::replace(name.begin(), name.end(), '_', '-');
+    const Option* option = FindOption(name);
+    if (option == nullptr) {
+      throw std::invalid_argument("unknown key '" + key + "' in server config '" + path + "'");
+    }
+    if (!value.is_string() && !value.is_number()) {
+      throw std::invalid_argument("server config key '" + key + "' must be a string or number, got " +
+                                  value.dump());
+    }
+    option->set(config, value.is_string() ? value.get<std::string>() : value.dump());
+  }
+}
+
+}  // namespace
+
+ServerConfig ParseServerArgs(std::span<const std::string> args) {
+  ServerConfig config;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (arg.rfind("--", 0) != 0) throw std::invalid_argument("unexpected argument '" + arg + "'");
+    std::string name = arg.substr(2);
+    std::optional<std::string> value;
+    if (const size_t eq = name.find('='); eq != std::string::npos) {
+      value = name.substr(eq + 1);
+      name = name.substr(0, eq);
+    }
+    const Option* option = FindOption(name);
+    if (option == nullptr && name != "config") {
+      throw std::invalid_argument("unknown flag '--" + name + "' (see --help)");
+    }
+    if (!value) {
+      if (i + 1 >= args.size()) throw std::invalid_argument("--" + name + " needs a value");
+      value = args[++i];
+    }
+    if (option == nullptr) {
+      ApplyConfigFile(config, *value);
+    } else {
+      option->set(config, *value);
+    }
+  }
+  return config;
+}
+
+std::string ServerUsage() {
+  std::string out =
+      "usage: microdex-server [--config FILE] [flags]\n"
+      "  --config FILE  JSON with the flags' names as keys (dashes as underscores)\n";
+  for (const Option& option : Options()) {
+    out += "  --" + option.name + " " + option.value_name + "  " + option.help + "\n";
+  }
+  return out;
+}
+
+bool IsLoopbackAddress(std::string_view address) {
+  std::string host(address);
+  if (const size_t colon = host.rfind(':'); colon != std::string::npos) host.resize(colon);
+  if (host.size() >= 2 && host.front() == '[' && host.back() == ']') {
+    host = host.substr(1, host.size() - 2);
+  }
+  if (host == "localhost") return true;
+  in_addr v4{};
+  if (inet_pton(AF_INET, host.c_str(), &v4) == 1) return (ntohl(v4.s_addr) >> 24) == 127;
+  in6_addr v6{};
+  return inet_pton(AF_INET6, host.c_str(), &v6) == 1 && IN6_IS_ADDR_LOOPBACK(&v6);
+}
+
+void ValidateServerConfig(const ServerConfig& config) {
+  auto positive = [](const std::string& name, double value) {
+    if (!(value > 0)) {
+      throw std::invalid_argument(name + " must be positive, got " + std::to_string(value));
+    }
+  };
+  if (config.workers < 0) {
+    throw std::invalid_argument("workers must be positive, got " + std::to_string(config.workers));
+  }
+  positive("queue_capacity", config.queue_capacity);
+  positive("map_threads", config.map_threads);
+  positive("max_points", config.limits.max_points);
+  positive("max_perimeter_um", config.limits.max_perimeter_um);
+  positive("max_samples", config.limits.max_samples);
+  positive("max_expansions", static_cast<double>(config.limits.max_expansions));
+  positive("max_plan_seconds", config.limits.max_plan_seconds);
+  positive("max_map_seconds", config.limits.max_map_seconds);
+  positive("max_map_mb", static_cast<double>(config.limits.max_map_bytes));
+  if (config.tls_cert_file.empty() != config.tls_key_file.empty()) {
+    throw std::invalid_argument("TLS needs both --tls-cert and --tls-key");
+  }
+  if (!IsLoopbackAddress(config.listen) &&
+      (config.tokens_file.empty() || config.tls_cert_file.empty())) {
+    throw std::invalid_argument("refusing to listen on non-loopback address '" + config.listen +
+                                "' without both token authentication (--tokens-file) and TLS "
+                                "(--tls-cert, --tls-key)");
+  }
+  if (!config.metrics.empty() && !IsLoopbackAddress(config.metrics)) {
+    throw std::invalid_argument("the metrics endpoint has no authentication and must be on "
+                                "loopback, got '" + config.metrics + "'");
+  }
+}
+
+}  // namespace microdex::server

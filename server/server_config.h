@@ -1,0 +1,57 @@
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace microdex::server {
+
+/// The largest request the server accepts (issue 5: per-request limits); a request
+/// over one gets RESOURCE_EXHAUSTED.
+struct ServerLimits {
+  int max_points = 100000;           ///< contour points
+  double max_perimeter_um = 100000;  ///< contour perimeter
+  int max_samples = 4000;            ///< samples that the step gives
+  std::uint64_t max_expansions = 20000000;  ///< A* expansions of one plan
+  double max_plan_seconds = 60;      ///< one plan's search
+  double max_map_seconds = 900;      ///< one map computation
+  std::uint64_t max_map_bytes = std::uint64_t{1} << 30;  ///< the full maps of one problem
+};
+
+/// Everything `microdex-server` is configured with: flags, or the same keys in a JSON
+/// file given by `--config` (flags given after it win).
+struct ServerConfig {
+  std::string listen = "127.0.0.1:50051";
+  std::string metrics = "127.0.0.1:9464";  ///< "" or "off": no metrics endpoint
+  std::string cache_dir;                   ///< "" : $XDG_CACHE_HOME/microdex or ~/.cache/microdex
+  std::uint64_t cache_memory_bytes = std::uint64_t{1} << 30;
+  int workers = 0;         ///< 0: one per core
+  int queue_capacity = 64;
+  int map_threads = 1;     ///< threads of one map computation
+  std::string tokens_file;    ///< one token a line; empty: no authentication
+  std::string tls_cert_file;  ///< PEM; with tls_key_file, serve TLS
+  std::string tls_key_file;
+  std::string ready_file;  ///< written once serving: "grpc=PORT metrics=PORT"
+  int test_write_pause_ms = 0;  ///< fault-injection tests only: pause inside cache writes
+  ServerLimits limits;
+};
+
+/// Parses the server's arguments (without the program name).
+/// @throws std::invalid_argument naming an unknown flag or key, or a bad value.
+ServerConfig ParseServerArgs(std::span<const std::string> args);
+
+/// The usage text of `microdex-server`.
+std::string ServerUsage();
+
+/// Checks `config` for starting: workers, queue and limits positive, TLS given as a
+/// certificate and key pair, and any non-loopback address (gRPC or metrics) only with
+/// both token authentication and TLS.
+/// @throws std::invalid_argument naming the value.
+void ValidateServerConfig(const ServerConfig& config);
+
+/// Whether `address` ("host:port") names a loopback host: 127.0.0.0/8, [::1] or
+/// localhost.
+bool IsLoopbackAddress(std::string_view address);
+
+}  // namespace microdex::server

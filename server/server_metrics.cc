@@ -1,0 +1,122 @@
+#include "server/server_metrics.h"
+
+#include <prometheus/collectable.h>
+#include <prometheus/counter.h>
+#include <prometheus/exposer.h>
+#include <prometheus/family.h>
+#include <prometheus/histogram.h>
+#include <prometheus/metric_family.h>
+#include <prometheus/registry.h>
+
+#include "server/map_cache.h"
+#include "server/worker_pool.h"
+
+namespace microdex::server {
+namespace {
+
+prometheus::MetricFamily Family(std::string name, std::string help, prometheus::MetricType type) {
+  prometheus::MetricFamily family;
+  family.name = std::move(name);
+  family.help = std::move(help);
+  family.type = type;
+  return family;
+}
+
+void AddValue(prometheus::MetricFamily& family, double value,
+              std::vector<prometheus::ClientMetric::Label> labels = {}) {
+  prometheus::ClientMetric metric;
+  metric.label = std::move(labels);
+  if (family.type == prometheus::MetricType::Counter) {
+    metric.counter.value = value;
+  } else {
+    metric.gauge.value = value;
+  }
+  family.metric.push_back(std::move(metric));
+}
+
+}  // namespace
+
+// Reads the cache's and the pool's counters at each scrape.
+class ServerMetrics::StatsCollector : public prometheus::Collectable {
+ public:
+  StatsCollector(const MapCache& cache, const WorkerPool& pool) : cache_(cache), pool_(pool) {}
+
+  std::vector<prometheus::MetricFamily> Collect() const override {
+    using prometheus::MetricType;
+    const MapCacheStats s = cache_.stats();
+    std::vector<prometheus::MetricFamily> out;
+    auto counter = [&out](std::string name, std::string help, double value) {
+      out.push_back(Family(std::move(name), std::move(help), MetricType::Counter));
+      AddValue(out.back(), value);
+    };
+    auto gauge = [&out](std::string name, std::string help, double value) {
+      out.push_back(Family(std::move(name), std::move(help), MetricType::Gauge));
+      AddValue(out.back(), value);
+    };
+    out.push_back(Family("microdex_cache_hits_total", "Map requests served from the cache, by tier",
+                         MetricType::Counter));
+    AddValue(out.back(), static_cast<double>(s.memory_hits), {{"tier", "memory"}});
+    AddValue(out.back(), static_cast<double>(s.disk_hits), {{"tier", "disk"}});
+    counter("microdex_cache_misses_total", "Map requests found neither in memory nor on disk",
+            static_cast<double>(s.misses));
+    counter("microdex_cache_coalesced_total",
+            "Map requests that joined an identical load or computation under way",
+            static_cast<double>(s.coalesced));
+    counter("microdex_cache_corrupt_entries_total",
+            "Disk entries that failed verification and were discarded",
+            static_cast<double>(s.corrupt_entries));
+    counter("microdex_cache_disk_write_errors_total", "Disk entries that could not be written",
+            static_cast<double>(s.disk_write_errors));
+    counter("microdex_map_computations_total", "Map computations started",
+            static_cast<double>(s.computations));
+    counter("microdex_map_computations_stopped_total",
+            "Map computations stopped before completion (cancelled, deadline, limit)",
+            static_cast<double>(s.stopped_computations));
+    gauge("microdex_cache_memory_bytes", "Bytes of maps held in memory",
+          static_cast<double>(s.memory_bytes));
+    gauge("microdex_cache_memory_entries", "Map entries held in memory",
+          static_cast<double>(s.memory_entries));
+    gauge("microdex_queue_depth", "Tasks waiting for a worker", static_cast<double>(pool_.queued()));
+    gauge("microdex_workers_busy", "Workers running a task", pool_.busy());
+    return out;
+  }
+
+ private:
+  const MapCache& cache_;
+  const WorkerPool& pool_;
+};
+
+ServerMetrics::ServerMetrics(const std::string& address, const MapCache& cache,
+                             const WorkerPool& pool)
+    : registry_(std::make_shared<prometheus::Registry>()),
+      stats_(std::make_shared<StatsCollector>(cache, pool)),
+      requests_(&prometheus::BuildCounter()
+                     .Name("microdex_requests_total")
+                     .Help("Finished calls by method and status code")
+                     .Register(*registry_)),
+      latency_(&prometheus::BuildHistogram()
+                    .Name("microdex_request_duration_seconds")
+                    .Help("Call latency by method")
+                    .Register(*registry_)) {
+  if (address.empty()) return;
+  exposer_ = std::make_unique<prometheus::Exposer>(address, 2);
+  exposer_->RegisterCollectable(registry_);
+  exposer_->RegisterCollectable(stats_);
+}
+
+ServerMetrics::~ServerMetrics() = default;
+
+void ServerMetrics::RecordRequest(std::string_view method, std::string_view code, double seconds) {
+  static const prometheus::Histogram::BucketBoundaries kBuckets = {
+      0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10, 30, 60, 120, 300};
+  requests_->Add({{"method", std::string(method)}, {"code", std::string(code)}}).Increment();
+  latency_->Add({{"method", std::string(method)}}, kBuckets).Observe(seconds);
+}
+
+int ServerMetrics::port() const {
+  if (exposer_ == nullptr) return 0;
+  const std::vector<int> ports = exposer_->GetListeningPorts();
+  return ports.empty() ? 0 : ports.front();
+}
+
+}  // namespace microdex::server

@@ -1,0 +1,28 @@
+# Cross-process tests of microdex-server: each test starts the real binary on
+# 127.0.0.1 (kernel-chosen ports) and talks to it through microdex::client.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(microdex_server_process STATIC server_process.cc)
+target_include_directories(microdex_server_process PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(microdex_server_process PUBLIC microdex::client)
+target_compile_definitions(microdex_server_process PRIVATE
+  MICRODEX_SERVER_BIN="$<TARGET_FILE:microdex-server>")
+
+add_executable(integration_tests service_test.cc remote_client_test.cc)
+target_link_libraries(integration_tests PRIVATE microdex_server_process GTest::gtest_main)
+add_dependencies(integration_tests microdex-server)
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The load benchmark (run by hand, see tests/bench/README.md): its own server and
+# 16 concurrent callers planning from cached maps.
+add_executable(microdex_load_bench load_bench.cc)
+target_link_libraries(microdex_load_bench PRIVATE microdex_server_process)
+add_dependencies(microdex_load_bench microdex-server)
+
+# The Python client and its example against the real server.
+add_test(NAME python_client
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_client_test.py
+                 $<TARGET_FILE:microdex-server> ${PROJECT_BINARY_DIR}/client/python/gen
+                 ${PROJECT_SOURCE_DIR}/client/python)
+set_tests_properties(python_client PROPERTIES TIMEOUT 300)

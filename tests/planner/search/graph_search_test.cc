@@ -1,0 +1,292 @@
+#include "planner/search/graph_search.h"
+
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "planner/io/builtin_objects.h"
+#include "planner/maps/lazy_maps.h"
+#include "planner/search/hand_model.h"
+#include "tests/planner/search/search_oracles.h"
+#include "tests/support/random_contacts.h"
+
+namespace microdex {
+namespace {
+
+// Small graphs (20 to 40 samples, a rotation step of 0.5 to 1 rad) on which the brute
+// force enumerates everything in well under a second.
+struct Config {
+  std::string object;
+  int samples;
+  double radius_um;
+  double mu;
+  double pull_off_uN;
+};
+
+const Config kStickyPolygon{"polygon", 24, 20.0, 0.26, 1.5};
+const Config kPolygon{"polygon", 36, 8.0, 0.26, 0.0};
+const Config kSquare{"square200", 32, 25.0, 0.3, 0.0};
+const Config kEllipse{"ellipse", 30, 10.0, 0.5, 0.0};
+
+struct SmallCase {
+  std::shared_ptr<const GraspModel> model;
+  std::unique_ptr<LazyMaps> maps;
+};
+
+SmallCase MakeCase(const Config& config, double readd_um = 8.0, int fingers = 3) {
+  ModelParams params = BuiltinScenarioParams(config.object);
+  params.radius_um = config.radius_um;
+  params.mu = config.mu;
+  params.pull_off_uN = config.pull_off_uN;
+  params.cost_readd_um = readd_um;
+  params.fingers = fingers;
+  SmallCase c;
+  c.model = test::ModelWithSamples(BuiltinObject(config.object), params, config.samples);
+  c.maps = std::make_unique<LazyMaps>(c.model);
+  return c;
+}
+
+std::string Describe(const Config& config, double deg) {
+  return config.object + " S=" + std::to_string(config.samples) +
+         " pull-off=" + std::to_string(config.pull_off_uN) + " " + std::to_string(deg) + " deg";
+}
+
+RotationGrid GridFor(const GraspModel& model, double deg) {
+  return MakeRotationGrid(model.sampled().step_um(), model.sampled().radius_um(), deg);
+}
+
+SearchProblem Problem(const GraspModel& model, double deg, bool canonical) {
+  SearchProblem problem;
+  problem.grid = GridFor(model, deg);
+  problem.fingers = model.params().fingers;
+  problem.canonical = canonical;
+  return problem;
+}
+
+// Expects the search and the brute force to agree exactly: both find a plan or
+// neither, with the same step counts (hence the same cost and gaiting steps).
+void ExpectSameOptimum(const SearchResult& result, const test::BruteForceOptimum& brute,
+                       const std::string& what) {
+  SCOPED_TRACE(what);
+  ASSERT_EQ(result.status == PlanStatus::kFound, brute.found) << ToString(result.status);
+  if (!brute.found) return;
+  EXPECT_EQ(result.counts.roll, brute.counts.roll);
+  EXPECT_EQ(result.counts.add, brute.counts.add);
+  EXPECT_EQ(result.counts.readd, brute.counts.readd);
+  EXPECT_EQ(result.counts.remove, brute.counts.remove);
+}
+
+// Verifies A* equals a brute-force Dijkstra over the same graph for the best start,
+// with canonical (finger-folding) and named states, sticky and not, polygon and curve.
+TEST(GraphSearchTest, BestStartCostEqualsBruteForceDijkstra) {
+  int with_gaiting = 0;
+  for (const Config& config : {kStickyPolygon, kPolygon, kSquare, kEllipse}) {
+    const SmallCase c = MakeCase(config);
+    for (double deg : {90.0, 206.0, -135.0}) {
+      test::BruteForceGraph brute(*c.model, 3, GridFor(*c.model, deg));
+      const test::BruteForceOptimum optimum = brute.Solve({});
+      with_gaiting += optimum.found && optimum.counts.gaiting() > 0;
+      for (bool canonical : {true, false}) {
+        const SearchResult result = SearchManipulationGraph(
+            *c.maps, Problem(*c.model, deg, canonical), StopCondition());
+        ExpectSameOptimum(result, optimum,
+                          Describe(config, deg) + " canonical " + std::to_string(canonical));
+      }
+    }
+  }
+  EXPECT_GE(with_gaiting, 3);
+}
+
+// Verifies the equality for explicit starts, most of which need gaiting.
+TEST(GraphSearchTest, ExplicitStartCostEqualsBruteForceDijkstra) {
+  int compared = 0, with_gaiting = 0;
+  for (const Config& config : {kStickyPolygon, kPolygon}) {
+    const SmallCase c = MakeCase(config);
+    const double deg = 206.0;
+    test::BruteForceGraph brute(*c.model, 3, GridFor(*c.model, deg));
+    std::mt19937_64 rng(7);
+    for (int attempt = 0, tried = 0; attempt < 2000 && tried < 6; ++attempt) {
+      const std::vector<int> set = test::RandomAdmissibleSet(*c.model, 2, rng);
+      if (set.empty()) continue;
+      GraphState start;
+      start.sample[0] = set[0];
+      start.sample[2] = set[1];
+      if (!brute.StartValid(start)) continue;
+      ++tried;
+      const test::BruteForceOptimum optimum = brute.Solve({start});
+      for (bool canonical : {true, false}) {
+        SearchProblem problem = Problem(*c.model, deg, canonical);
+        problem.starts = {start};
+        ExpectSameOptimum(SearchManipulationGraph(*c.maps, problem, StopCondition()), optimum,
+                          Describe(config, deg) + " start {" + std::to_string(set[0]) + ", " +
+                              std::to_string(set[1]) + "}");
+      }
+      ++compared;
+      with_gaiting += optimum.found && optimum.counts.gaiting() > 0;
+    }
+  }
+  EXPECT_EQ(compared, 12);
+  EXPECT_GE(with_gaiting, 6);
+}
+
+// Verifies the equality when re-adding costs more than adding another finger (the
+// canonical search must then add a finger other than the last removed one).
+TEST(GraphSearchTest, CostEqualsBruteForceWhenReaddIsDearerThanAdd) {
+  const SmallCase c = MakeCase(kStickyPolygon, /*readd_um=*/200.0);
+  for (double deg : {206.0, -135.0}) {
+    test::BruteForceGraph brute(*c.model, 3, GridFor(*c.model, deg));
+    const test::BruteForceOptimum optimum = brute.Solve({});
+    EXPECT_GT(optimum.counts.add, 0);
+    ExpectSameOptimum(SearchManipulationGraph(*c.maps, Problem(*c.model, deg, true),
+                                              StopCondition()),
+                      optimum, std::to_string(deg) + " deg");
+  }
+}
+
+// Verifies the equality with a hand whose travel regions make finger names matter.
+TEST(GraphSearchTest, CostEqualsBruteForceWithTravelRegions) {
+  for (const Config& config : {kStickyPolygon, kPolygon}) {
+    const SmallCase c = MakeCase(config);
+    const SampledContour& sampled = c.model->sampled();
+    HandSpec spec;
+    spec.preset = "triangular";
+    const HandModel hand(spec, 3, sampled.contour(), sampled.radius_um(), {});
+    for (double deg : {90.0, 206.0}) {
+      const RotationGrid grid = GridFor(*c.model, deg);
+      const auto reaches = [&](int f, int j, int t) {
+        return hand.Reaches(f, sampled.sample(j).centre_um, t * grid.dtheta_rad);
+      };
+      test::BruteForceGraph brute(*c.model, 3, grid, reaches);
+      SearchProblem problem = Problem(*c.model, deg, true);
+      problem.hooks.reaches = reaches;
+      ExpectSameOptimum(SearchManipulationGraph(*c.maps, problem, StopCondition()), brute.Solve({}),
+                        Describe(config, deg));
+    }
+  }
+}
+
+// Verifies that gaiting edges without a path are left out (validated lazily) and
+// that the result still equals the brute force over the graph without them.
+TEST(GraphSearchTest, EdgesWithoutGaitingPathAreNotTaken) {
+  // No gaiting path attaches to or detaches from a sample divisible by three.
+  const auto allowed = [](int sample) { return sample % 3 != 0; };
+  int with_gaiting = 0;
+  for (const Config& config : {kStickyPolygon, kPolygon}) {
+    const SmallCase c = MakeCase(config);
+    for (double deg : {206.0, -135.0}) {
+      test::BruteForceGraph brute(*c.model, 3, GridFor(*c.model, deg), {},
+                                  [&](int, int sample, const std::vector<int>&) {
+                                    return allowed(sample);
+                                  });
+      const test::BruteForceOptimum optimum = brute.Solve({});
+      with_gaiting += optimum.found && optimum.counts.gaiting() > 0;
+      SearchProblem problem = Problem(*c.model, deg, true);
+      problem.hooks.gaiting = [&](int finger, const GraphState& from, const GraphState& to) {
+        return allowed(to.sample[finger] >= 0 ? to.sample[finger] : from.sample[finger]);
+      };
+      const SearchResult result = SearchManipulationGraph(*c.maps, problem, StopCondition());
+      ExpectSameOptimum(result, optimum, Describe(config, deg));
+      for (std::size_t i = 1; i < result.steps.size(); ++i) {
+        const GraphStep& step = result.steps[i];
+        if (step.action == StepAction::kAdd) EXPECT_TRUE(allowed(step.state.sample[step.finger]));
+        if (step.action == StepAction::kRemove) {
+          EXPECT_TRUE(allowed(result.steps[i - 1].state.sample[step.finger]));
+        }
+      }
+    }
+  }
+  EXPECT_GE(with_gaiting, 2);
+}
+
+TEST(GraphSearchTest, TwoFingersWithoutRollingPathProveNoPath) {
+  const SmallCase c = MakeCase(kPolygon, 8.0, /*fingers=*/2);
+  const RotationGrid grid = GridFor(*c.model, 720.0);
+  test::BruteForceGraph brute(*c.model, 2, grid);
+  ASSERT_FALSE(brute.Solve({}).found);
+  SearchProblem problem = Problem(*c.model, 720.0, true);
+  problem.fingers = 2;
+  EXPECT_EQ(SearchManipulationGraph(*c.maps, problem, StopCondition()).status,
+            PlanStatus::kNoPath);
+}
+
+TEST(GraphSearchTest, ExpansionBudgetEndsInTimeout) {
+  const SmallCase c = MakeCase(kPolygon);
+  SearchProblem problem = Problem(*c.model, 300.0, true);
+  problem.max_expansions = 3;
+  const SearchResult result = SearchManipulationGraph(*c.maps, problem, StopCondition());
+  EXPECT_EQ(result.status, PlanStatus::kTimeout);
+  EXPECT_EQ(result.stop_reason, "expansions");
+  EXPECT_EQ(result.expansions, 3u);
+}
+
+TEST(GraphSearchTest, CancellationEndsInCancelled) {
+  const SmallCase c = MakeCase({"polygon", 120, 5.0, 0.26, 0.0});
+  std::atomic<bool> cancelled{true};
+  const StopCondition stop(StopCondition::Clock::time_point::max(), &cancelled);
+  const SearchResult result =
+      SearchManipulationGraph(*c.maps, Problem(*c.model, 300.0, false), stop);
+  EXPECT_EQ(result.status, PlanStatus::kCancelled);
+}
+
+TEST(GraphSearchTest, PassedDeadlineEndsInTimeout) {
+  const SmallCase c = MakeCase({"polygon", 120, 5.0, 0.26, 0.0});
+  const SearchResult result = SearchManipulationGraph(
+      *c.maps, Problem(*c.model, 300.0, false), StopCondition::After(-1.0));
+  EXPECT_EQ(result.status, PlanStatus::kTimeout);
+  EXPECT_EQ(result.stop_reason, "time");
+}
+
+TEST(GraphSearchTest, ZeroRotationIsReachedAtTheStart) {
+  const SmallCase c = MakeCase(kStickyPolygon);
+  const SearchResult result =
+      SearchManipulationGraph(*c.maps, Problem(*c.model, 0.0, true), StopCondition());
+  ASSERT_EQ(result.status, PlanStatus::kFound);
+  ASSERT_EQ(result.steps.size(), 1u);
+  EXPECT_EQ(result.counts, StepCounts{});
+}
+
+TEST(RotationGridTest, GoalIndexRoundsHalvesAwayFromZero) {
+  // dtheta = 1 / 2 rad; 1.25 steps -> 1, 2.5 steps -> 3, -2.5 steps -> -3.
+  const double step_deg = 0.5 * 180 / std::numbers::pi;
+  EXPECT_EQ(MakeRotationGrid(1.0, 2.0, 1.25 * step_deg).goal_index, 1);
+  EXPECT_EQ(MakeRotationGrid(1.0, 2.0, 2.5 * step_deg).goal_index, 3);
+  EXPECT_EQ(MakeRotationGrid(1.0, 2.0, -2.5 * step_deg).goal_index, -3);
+}
+
+TEST(RotationGridTest, BoundsExtendOneTurnBeyondStartAndGoal) {
+  // W = ceil(2 pi / 0.5) = 13.
+  const RotationGrid grid = MakeRotationGrid(1.0, 2.0, -90.0);
+  EXPECT_EQ(grid.goal_index, -3);
+  EXPECT_EQ(grid.t_min, -3 - 13);
+  EXPECT_EQ(grid.t_max, 13);
+}
+
+TEST(RotationGridTest, RotationThatIsNotANumberIsRejected) {
+  try {
+    MakeRotationGrid(1.0, 5.0, std::nan(""));
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "rotate_deg must be a finite number, got nan");
+  }
+  EXPECT_THROW(MakeRotationGrid(1.0, 5.0, INFINITY), std::invalid_argument);
+}
+
+TEST(RotationGridTest, HugeRotationIsRejectedWithItsValue) {
+  try {
+    MakeRotationGrid(1.0, 5.0, 1e12);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("rotate_deg 1e+12 needs "), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace microdex
