@@ -128,7 +128,7 @@ void PrintSummary(const ObjectSetup& setup, const Plan& plan, std::ostream& out)
         << "steps:\n";
     PrintSteps(plan, out);
   }
-  out << "search    " << plan.expansions << " expansions, " << Format("%.3f", plan.seconds) << " s\n";
+  out << "search    " << plan.expansions << " expansions, " << Format("%.3g", plan.seconds) << " s\n";
 }
 
 // Writes the storyboard, animation and trajectory that the options ask for; returns

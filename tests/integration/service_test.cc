@@ -312,11 +312,12 @@ TEST(ServiceTest, FullQueueAnswersResourceExhausted) {
     return ReadMaps(client, LongMapsRequest(), &summary, std::chrono::seconds(20));
   };
   auto running = std::async(std::launch::async, long_call);
+  // Generous waits: CI shares two cores between this server and other tests.
   ASSERT_TRUE(WaitUntil([&] { return server.Metric("microdex_workers_busy") == 1; },
-                        std::chrono::seconds(10)));
+                        std::chrono::seconds(30)));
   auto queued = std::async(std::launch::async, long_call);
   ASSERT_TRUE(WaitUntil([&] { return server.Metric("microdex_queue_depth") == 1; },
-                        std::chrono::seconds(10)));
+                        std::chrono::seconds(30)));
   v1::MapsSummary summary;
   v1::MapsRequest request;
   *request.mutable_object() = Builtin("polygon");

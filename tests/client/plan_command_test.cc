@@ -1,0 +1,71 @@
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/client/run_cli.h"
+
+namespace microdex {
+namespace {
+
+using testing::CliResult;
+using testing::RunCli;
+using testing::TestDir;
+using ::testing::HasSubstr;
+
+void ExpectBadInput(const CliResult& result, const std::string& message) {
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_THAT(result.err, HasSubstr("microdex: error: "));
+  EXPECT_THAT(result.err, HasSubstr(message));
+}
+
+// Verifies the paper's Fig. 8 result through the command line: with sticky fingers the
+// polygon turns 206 degrees on two fingers without gaiting, at the least cost any plan
+// can have (|T| rolls of d, the A* heuristic's bound), and the storyboard is written.
+TEST(PlanCommandTest, StickyPolygonTurns206DegreesByRollingAlone) {
+  const auto dir = TestDir();
+  const CliResult result = RunCli(dir, "plan --object builtin:polygon --rotate 206 --json --out out");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json plan = nlohmann::json::parse(result.out);
+  EXPECT_EQ(plan["status"], "found");
+  EXPECT_EQ(plan["gaiting_steps"], 0);
+  const double step_um = plan["step_um"];
+  const double dtheta = step_um / 5.0;  // MODEL.md section 6, r = 5 um
+  const int goal = static_cast<int>(std::round(206.0 * std::numbers::pi / 180.0 / dtheta));
+  EXPECT_EQ(plan["goal_index"], goal);
+  EXPECT_EQ(plan["roll_steps"], goal);
+  EXPECT_NEAR(plan["cost_um"].get<double>(), goal * step_um, 1e-9 * goal * step_um);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "polygon_plan.svg"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "polygon_plan.html"));
+}
+
+TEST(PlanCommandTest, SummaryNamesStatusCostAndFiles) {
+  const auto dir = TestDir();
+  const CliResult result = RunCli(dir, "plan --object builtin:polygon --rotate 90 --out out");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_THAT(result.out, HasSubstr("status    found"));
+  EXPECT_THAT(result.out, HasSubstr("cost      "));
+  EXPECT_THAT(result.out, HasSubstr("out/polygon_plan.png"));
+}
+
+TEST(PlanCommandTest, RejectsRotationThatIsNotANumber) {
+  ExpectBadInput(RunCli(TestDir(), "plan --rotate abc --no-files"), "abc");
+}
+
+TEST(PlanCommandTest, RejectsUnknownFinger) {
+  ExpectBadInput(RunCli(TestDir(), "plan --object builtin:polygon --start 7:10,0:100 --no-files"),
+                 "unknown finger 7");
+}
+
+TEST(PlanCommandTest, RejectsStartSampleOutOfRange) {
+  ExpectBadInput(
+      RunCli(TestDir(), "plan --object builtin:polygon --start 0:100000,1:10 --no-files"),
+      "start sample 100000");
+}
+
+}  // namespace
+}  // namespace microdex
