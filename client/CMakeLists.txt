@@ -1,7 +1,8 @@
-# microdex: the command-line client. Offline mode links the planner in-process.
+# microdex: the command-line client. Offline mode links the planner in-process;
+# --server mode calls microdex-server through microdex::client (client/lib).
 file(GLOB MICRODEX_CLIENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 if(MICRODEX_CLIENT_SOURCES)
   add_executable(microdex ${MICRODEX_CLIENT_SOURCES})
-  target_link_libraries(microdex PRIVATE microdex::planner)
+  target_link_libraries(microdex PRIVATE microdex::planner microdex::client)
   target_compile_options(microdex PRIVATE -Wall -Wextra)
 endif()

@@ -12,6 +12,7 @@
 
 #include "client/cli_options.h"
 #include "client/commands.h"
+#include "client/lib/remote_client.h"
 #include "client/object_setup.h"
 #include "planner/contact/grasp_model.h"
 #include "planner/io/animation_html.h"
@@ -39,6 +40,7 @@ struct PlanOptions {
   bool no_files = false;
   std::optional<std::string> svg, png, html, csv;
   std::optional<double> speed_um_per_s;
+  std::optional<std::string> server, token_file, ca_file;
   bool help = false;
 };
 
@@ -61,6 +63,9 @@ FlagParser MakeParser(PlanOptions& o) {
   p.AddString("html", &o.html, "FILE", "write the animation (HTML) here");
   p.AddString("csv", &o.csv, "FILE", "write the timed finger trajectory (CSV) here");
   p.AddDouble("speed-um-s", &o.speed_um_per_s, "X", "largest finger speed for the CSV [100]");
+  p.AddString("server", &o.server, "ADDR", "plan on microdex-server at ADDR [in-process]");
+  p.AddString("token-file", &o.token_file, "FILE", "bearer token for --server [$MICRODEX_TOKEN]");
+  p.AddString("ca-file", &o.ca_file, "FILE", "CA certificate of a TLS --server");
   p.AddBool("help", &o.help, "print this help");
   return p;
 }
@@ -167,6 +172,24 @@ std::vector<std::string> WriteFiles(const PlanOptions& o, const std::string& nam
   return written;
 }
 
+Plan PlanInProcess(std::shared_ptr<const SampledContour> sampled, const ModelParams& params,
+                   const HandModel& hand, const PlanRequest& request, const StopCondition& stop) {
+  const LazyMaps maps(std::make_shared<const GraspModel>(std::move(sampled), params));
+  return PlanRotation(maps, hand, request, stop);
+}
+
+// The same request through microdex-server: the server sees exactly these parameters,
+// so the plan (and all that is printed of it) is the in-process one.
+Plan PlanRemotely(const PlanOptions& o, const ObjectSetup& setup, const PlanRequest& request) {
+  const client::RemoteClient remote(
+      client::MakeConnectOptions(*o.server, o.token_file.value_or(""), o.ca_file.value_or("")));
+  if (!remote.WaitUntilServing(std::chrono::seconds(10))) {
+    throw std::runtime_error("microdex-server at " + *o.server +
+                             " is not serving: " + remote.HealthStatus());
+  }
+  return remote.PlanRotation(client::ObjectRefFor(o.object), setup.params, request);
+}
+
 }  // namespace
 
 int RunPlanCommand(std::span<const std::string> args) {
@@ -190,8 +213,6 @@ int RunPlanCommand(std::span<const std::string> args) {
   const ObjectSetup setup = LoadObjectSetup(o.object, o.config, o.step_um);
   const ModelParams& params = setup.params;
   auto sampled = std::make_shared<const SampledContour>(Contour::Make(setup.shape), params);
-  auto model = std::make_shared<const GraspModel>(sampled, params);
-  const LazyMaps maps(model);
   const HandModel hand(params.hand, params.fingers, sampled->contour(), params.radius_um,
                        params.object_position_um);
   PlanRequest request;
@@ -200,7 +221,7 @@ int RunPlanCommand(std::span<const std::string> args) {
   if (o.max_expansions) request.max_expansions = static_cast<std::uint64_t>(*o.max_expansions);
   const StopCondition stop = o.time_limit_s ? StopCondition::After(*o.time_limit_s) : StopCondition();
 
-  Plan plan = PlanRotation(maps, hand, request, stop);
+  Plan plan = o.server ? PlanRemotely(o, setup, request) : PlanInProcess(sampled, params, hand, request, stop);
   std::vector<std::string> written;
   if (plan.status == PlanStatus::kFound) {
     FillPlanGeometry(plan, *sampled, hand);
