@@ -69,15 +69,6 @@ std::string Usage(const FlagParser& parser) {
          parser.Help();
 }
 
-// A file name part made of the object name: letters, digits, '-' and '_' only.
-std::string FileStem(const std::string& name) {
-  std::string out;
-  for (const char c : name) {
-    out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
-  }
-  return out.empty() ? "object" : out;
-}
-
 std::string Format(const char* format, double value) {
   char text[64];
   std::snprintf(text, sizeof(text), format, value);

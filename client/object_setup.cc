@@ -1,5 +1,7 @@
 #include "client/object_setup.h"
 
+#include <cctype>
+
 #include "planner/io/config_file.h"
 #include "planner/io/object_file.h"
 
@@ -15,6 +17,14 @@ ObjectSetup LoadObjectSetup(const std::string& spec, const std::optional<std::st
   if (step_um) setup.params.step_um = *step_um;
   ValidateParams(setup.params);
   return setup;
+}
+
+std::string FileStem(const std::string& name) {
+  std::string out;
+  for (const char c : name) {
+    out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  }
+  return out.empty() ? "object" : out;
 }
 
 }  // namespace microdex::cli

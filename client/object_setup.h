@@ -23,4 +23,8 @@ struct ObjectSetup {
 ObjectSetup LoadObjectSetup(const std::string& spec, const std::optional<std::string>& config,
                             const std::optional<double>& step_um);
 
+/// A file name part made of an object name: its letters, digits, '-' and '_', other
+/// characters as '_'; "object" for an empty name.
+std::string FileStem(const std::string& name);
+
 }  // namespace microdex::cli

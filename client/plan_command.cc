@@ -144,7 +144,7 @@ std::vector<std::string> WriteFiles(const PlanOptions& o, const std::string& nam
   std::optional<std::string> svg = o.svg, png = o.png, html = o.html;
   if (!o.no_files) {
     std::filesystem::create_directories(o.out);
-    const std::string stem = (std::filesystem::path(o.out) / (name + "_plan")).string();
+    const std::string stem = (std::filesystem::path(o.out) / (FileStem(name) + "_plan")).string();
     if (!svg) svg = stem + ".svg";
     if (!png) png = stem + ".png";
     if (!html) html = stem + ".html";

@@ -27,20 +27,6 @@ Rgb Faint(Rgb c) {
   return {mix(c.r), mix(c.g), mix(c.b)};
 }
 
-const char* ActionName(StepAction action) {
-  switch (action) {
-    case StepAction::kStart:
-      return "start";
-    case StepAction::kRoll:
-      return "roll";
-    case StepAction::kAdd:
-      return "add";
-    case StepAction::kRemove:
-      return "remove";
-  }
-  return "?";
-}
-
 // Where finger f is drawn after step k: its contact, or its home when free.
 Vec2 FingerPosition(const PlanStep& step, const HandModel& hand, int f) {
   return step.fingers_world_um[f].value_or(hand.HomeWorld(f));
@@ -193,7 +179,7 @@ Rgb FingerColour(int finger) {
 
 std::string StepCaption(const Plan& plan, int k) {
   const PlanStep& step = plan.steps[k];
-  std::string caption = "step " + std::to_string(k) + ": " + ActionName(step.action);
+  std::string caption = "step " + std::to_string(k) + ": " + ToString(step.action);
   if (step.action == StepAction::kAdd || step.action == StepAction::kRemove) {
     caption += " finger " + std::to_string(step.finger);
   }
