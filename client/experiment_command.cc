@@ -18,14 +18,13 @@
 
 #include "client/cli_options.h"
 #include "client/commands.h"
+#include "client/object_setup.h"
 #include "client/progress_bar.h"
 #include "planner/experiment/cost_figure.h"
 #include "planner/experiment/experiment_csv.h"
 #include "planner/experiment/experiment_report.h"
 #include "planner/experiment/run_experiment.h"
-#include "planner/io/config_file.h"
 #include "planner/io/map_figures.h"
-#include "planner/io/object_file.h"
 
 namespace microdex::cli {
 namespace {
@@ -134,13 +133,9 @@ std::vector<std::string> SplitObjects(const std::string& text) {
 ExperimentSpec MakeSpec(const ExperimentFlags& o) {
   ExperimentSpec spec;
   for (const std::string& source : SplitObjects(o.objects)) {
-    ExperimentObject object;
-    object.source = source;
-    object.shape = ResolveObject(source);
-    if (object.shape.name.empty()) object.shape.name = "object" + std::to_string(spec.objects.size());
-    object.params = o.config ? ApplyConfigFile(*o.config, DefaultParamsFor(source)) : DefaultParamsFor(source);
-    if (o.step_um) object.params.step_um = *o.step_um;
-    spec.objects.push_back(std::move(object));
+    ObjectSetup setup = LoadObjectSetup(source, o.config, o.step_um);
+    setup.shape.name = setup.name;
+    spec.objects.push_back({source, std::move(setup.shape), setup.params});
   }
   spec.rotations_deg = ParseRotations(o.rotations);
   if (o.trials) spec.trials = *o.trials;
@@ -150,15 +145,6 @@ ExperimentSpec MakeSpec(const ExperimentFlags& o) {
   if (o.shard) spec.shard = ParseShard(*o.shard);
   ValidateExperimentSpec(spec);
   return spec;
-}
-
-// A file name part made of an object name: letters, digits, '-' and '_' only.
-std::string FileStem(const std::string& name) {
-  std::string out;
-  for (const char c : name) {
-    out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
-  }
-  return out;
 }
 
 template <typename... Args>
@@ -197,8 +183,9 @@ void WriteMapFigures(const ExperimentRun& run, const ExperimentSpec& spec, const
               stem.string() + "_m2_overlay", written);
     if (study.d3_slice_sample >= 0 && sticky->d3_share) {
       const int removed = study.d3_slice_sample;
-      const std::string title = "D_3 of " + name + ", removed s = " +
-                                Format("%.1f um", study.sampled->sample(removed).s_um);
+      const std::string title = name + ": D_3 at s = " +
+                                Format("%.1f um (%.1f %% of M_2)", study.sampled->sample(removed).s_um,
+                                       100 * sticky->d3_share->per_sample[removed].fraction());
       WriteBoth(D3SliceFigure(*sticky->full, &*non_sticky->full, removed, title),
                 stem.string() + "_d3_slice_" + std::to_string(removed), written);
     }

@@ -1,17 +1,14 @@
 #include "planner/experiment/experiment_csv.h"
 
-#include <charconv>
 #include <initializer_list>
 #include <string_view>
+
+#include "planner/experiment/number_text.h"
 
 namespace microdex {
 namespace {
 
-std::string Number(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
+std::string Number(double value) { return internal::NumberText(value); }
 
 std::string Number(std::uint64_t value) { return std::to_string(value); }
 std::string Number(int value) { return std::to_string(value); }

@@ -7,14 +7,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "planner/experiment/number_text.h"
+
 namespace microdex {
 namespace {
-
-std::string Format(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
 
 // The comma-separated entries of `text`, without surrounding blanks; empty entries kept.
 std::vector<std::string_view> SplitList(std::string_view text) {
@@ -102,7 +98,7 @@ ModelParams ConditionParams(const ExperimentObject& object, Condition condition)
     params.pull_off_uN = 0;
   } else if (!(params.pull_off_uN > 0)) {
     throw std::invalid_argument("condition 'sticky' needs pull_off_uN > 0, got " +
-                                Format(params.pull_off_uN) + " for object '" + object.shape.name +
+                                internal::NumberText(params.pull_off_uN) + " for object '" + object.shape.name +
                                 "' (set pull_off_uN in the configuration)");
   }
   return params;
@@ -114,10 +110,10 @@ void ValidateExperimentSpec(const ExperimentSpec& spec) {
   }
   for (auto it = spec.rotations_deg.begin(); it != spec.rotations_deg.end(); ++it) {
     if (!std::isfinite(*it)) {
-      throw std::invalid_argument("rotation amplitude must be finite, got " + Format(*it));
+      throw std::invalid_argument("rotation amplitude must be finite, got " + internal::NumberText(*it));
     }
     if (std::find(spec.rotations_deg.begin(), it, *it) != it) {
-      throw std::invalid_argument("rotation amplitude " + Format(*it) + " is given twice");
+      throw std::invalid_argument("rotation amplitude " + internal::NumberText(*it) + " is given twice");
     }
   }
   if (spec.trials < 1 || spec.trials > kMaxTrials) {

@@ -1,5 +1,9 @@
 #pragma once
 
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "planner/experiment/experiment_spec.h"
