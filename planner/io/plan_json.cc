@@ -8,10 +8,10 @@
 namespace microdex {
 namespace {
 
-using nlohmann::json;
 using internal::DescribeJson;
 using internal::ReadNumber;
 using internal::ReadPoint;
+using nlohmann::json;
 
 constexpr PlanStatus kStatuses[] = {PlanStatus::kFound, PlanStatus::kNoPath,
                                     PlanStatus::kInvalidStart, PlanStatus::kTimeout,
@@ -79,7 +79,8 @@ PlanStep ReadStep(const std::string& where, const json& in) {
   const auto name = [&](const std::string& key) { return where + "." + key; };
   PlanStep step;
   step.action = ReadName(name("action"), at("action"), kActions);
-  step.finger = at("finger").is_null() ? -1 : static_cast<int>(ReadInteger(name("finger"), at("finger")));
+  step.finger =
+      at("finger").is_null() ? -1 : static_cast<int>(ReadInteger(name("finger"), at("finger")));
   step.rotation_index = static_cast<int>(ReadInteger(name("rotation_index"), at("rotation_index")));
   step.rotation_deg = ReadNumber(name("rotation_deg"), at("rotation_deg"));
   const json& contacts = ReadArray(name("contacts"), at("contacts"));

@@ -4,62 +4,45 @@
 #include <cmath>
 
 namespace microdex {
-namespace {
 
-// The signed turning angle of the contour at vertex i (counter-clockwise positive).
-double TurningAt(const Contour& contour, int i) {
-  const int n = static_cast<int>(contour.points().size());
-  const Vec2 before = contour.EdgeTangent((i + n - 1) % n);
-  const Vec2 after = contour.EdgeTangent(i);
-  return std::atan2(Cross(before, after), Dot(before, after));
-}
-
-// The turning of the vertices with abscissa in (lo, hi], 0 <= lo <= hi <= L.
-double TurningIn(const Contour& contour, double lo_um, double hi_um) {
-  const int n = static_cast<int>(contour.points().size());
-  int i = 0;
-  // First vertex with abscissa > lo, by bisection (abscissas increase with i).
-  for (int count = n; count > 0;) {
-    const int half = count / 2;
-    if (contour.vertex_abscissa_um(i + half) <= lo_um) {
-      i += half + 1;
-      count -= half + 1;
-    } else {
-      count = half;
-    }
-  }
-  double turning = 0;
-  for (; i < n && contour.vertex_abscissa_um(i) <= hi_um; ++i) turning += TurningAt(contour, i);
-  return turning;
-}
-
-}  // namespace
-
-double SampleCurvature(const SampledContour& sampled, int j) {
+ContourCurvature::ContourCurvature(const SampledContour& sampled, double corner_deg)
+    : sampled_(sampled) {
   const Contour& contour = sampled.contour();
-  const double length = contour.perimeter_um();
-  const double d = sampled.step_um();
-  const double lo = sampled.sample(j).s_um - d / 2;
-  const double hi = sampled.sample(j).s_um + d / 2;
-  // The window taken modulo L: vertex 0 sits at abscissa 0, equivalently at L.
-  double turning;
-  if (lo < 0) {
-    turning = TurningIn(contour, lo + length, length) + TurningIn(contour, -1, hi);
-  } else if (hi >= length) {
-    turning = TurningIn(contour, lo, length) + TurningIn(contour, -1, hi - length);
-  } else {
-    turning = TurningIn(contour, lo, hi);
+  const int n = static_cast<int>(contour.points().size());
+  std::vector<bool> corner(n, false);
+  for (int i : contour.CornerIndices(corner_deg)) corner[i] = true;
+  double total = 0;
+  for (int k = 1; k <= n; ++k) {
+    const int i = k % n;  // vertex 0 last, at abscissa L
+    if (!corner[i]) {
+      const Vec2 before = contour.EdgeTangent((i + n - 1) % n), after = contour.EdgeTangent(i);
+      total += std::atan2(Cross(before, after), Dot(before, after));
+    }
+    abscissa_um_.push_back(i == 0 ? contour.perimeter_um() : contour.vertex_abscissa_um(i));
+    cumulative_.push_back(total);
   }
-  return turning / d;
 }
 
-double RollAdvanceUm(const SampledContour& sampled, int j) {
-  const double r = sampled.radius_um();
-  const double dtheta = sampled.step_um() / r;
-  const double denominator = SampleCurvature(sampled, j) + 1 / r;
-  // A concavity tighter than the finger cannot hold an admissible contact; guard the
-  // estimate anyway.
-  return denominator > 1e-12 ? dtheta / denominator : sampled.step_um();
+double ContourCurvature::TurningUpTo(double x_um) const {
+  const auto end = std::upper_bound(abscissa_um_.begin(), abscissa_um_.end(), x_um);
+  return end == abscissa_um_.begin() ? 0.0 : cumulative_[end - abscissa_um_.begin() - 1];
+}
+
+double ContourCurvature::Mean(double a_um, double b_um) const {
+  return (TurningUpTo(b_um) - TurningUpTo(a_um)) / (b_um - a_um);
+}
+
+double ContourCurvature::RollAdvanceUm(int from, int to) const {
+  const double length = sampled_.contour().perimeter_um();
+  // The step covers (s_lo, s_hi], where sample 0 as the upper end sits at L.
+  const int lo = sampled_.Wrap(to - from) == 1 ? from : to;
+  const int hi = sampled_.Wrap(lo + 1);
+  const double s_lo = sampled_.sample(lo).s_um;
+  const double s_hi = hi == 0 ? length : sampled_.sample(hi).s_um;
+  const double r = sampled_.radius_um();
+  const double denominator = Mean(s_lo, s_hi) + 1 / r;
+  // A concavity tighter than the finger holds no admissible contact; guard anyway.
+  return denominator > 1e-12 ? sampled_.step_um() / r / denominator : sampled_.step_um();
 }
 
 }  // namespace microdex

@@ -78,7 +78,9 @@ struct SearchHooks {
   std::function<bool(int finger, int sample, int t)> detach_reaches;
   /// Whether the add or remove of `finger` from `from` to `to` has a gaiting path
   /// (MODEL.md section 7). Asked lazily: for the gaiting steps of each path found, the
-  /// search repeating without the edges that fail (see graph_search.cc).
+  /// search repeating without the edges that fail (see graph_search.cc). Removing
+  /// other engaged fingers from `from` and `to` must never turn true into false (they
+  /// are obstacles).
   std::function<bool(int finger, const GraphState& from, const GraphState& to)> gaiting;
 };
 

@@ -13,8 +13,8 @@ constexpr int kRandomAttempts = 4096;
 
 // An unbiased draw in [0, n).
 std::uint64_t Below(std::mt19937_64& rng, std::uint64_t n) {
-  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() -
-                              std::numeric_limits<std::uint64_t>::max() % n;
+  const std::uint64_t limit =
+      std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % n;
   std::uint64_t x = rng();
   while (x >= limit) x = rng();
   return x % n;

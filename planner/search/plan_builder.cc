@@ -48,6 +48,7 @@ void FillPlanFromPath(const SearchResult& path, const GraspModel& model, const H
   plan.max_contact_drift_um = 0;
   plan.steps.clear();
 
+  const ContourCurvature curvature(sampled, params.corner_deg);
   std::array<double, kMaxPlanFingers> drift{};
   const GraphState* before = nullptr;
   for (const GraphStep& step : path.steps) {
@@ -80,20 +81,18 @@ void FillPlanFromPath(const SearchResult& path, const GraspModel& model, const H
       const bool add = step.action == StepAction::kAdd;
       const int contact = add ? s.sample[step.finger] : before->sample[step.finger];
       const GaitingEnd at_contact{true, contact}, home{false, 0};
-      const auto gaiting = PlanGaitingPath(sampled, hand, step.finger, theta,
-                                           add ? home : at_contact, add ? at_contact : home,
-                                           others, gaiting_clearance_um);
+      const auto gaiting =
+          PlanGaitingPath(sampled, hand, step.finger, theta, add ? home : at_contact,
+                          add ? at_contact : home, others, gaiting_clearance_um);
       if (gaiting) out.path_world_um = *gaiting;
       drift[step.finger] = 0;
     } else if (step.action == StepAction::kRoll) {
       // MODEL.md section 6: the contact truly advances dtheta / (kappa + 1/r), the
-      // model d; one roll step toward higher t moves contacts to lower abscissa. The
-      // advance is averaged over the sample left and the sample reached.
+      // model d; one roll step toward higher t moves contacts to lower abscissa.
       const int dir = s.t - before->t;
       for (int f = 0; f < fingers; ++f) {
         if (before->sample[f] < 0) continue;
-        const double advance =
-            (RollAdvanceUm(sampled, before->sample[f]) + RollAdvanceUm(sampled, s.sample[f])) / 2;
+        const double advance = curvature.RollAdvanceUm(before->sample[f], s.sample[f]);
         drift[f] += dir * (d - advance);
         plan.max_contact_drift_um = std::max(plan.max_contact_drift_um, std::abs(drift[f]));
       }

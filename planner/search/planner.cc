@@ -2,7 +2,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,24 +20,34 @@ namespace {
 constexpr int kMaxCachedRotations = 1 << 20;
 
 // Whether finger f's point at sample j (object frame; one point per sample) lies in
-// its travel region at rotation index t; the same arithmetic as HandModel::Reaches.
+// its travel region at rotation index t; the same arithmetic as HandModel::Reaches,
+// with the rotations of the grid's indices computed once (when there are not too many).
 class RegionTest {
  public:
-  RegionTest(std::vector<Vec2> points_um, const HandModel& hand, const RotationGrid& grid)
-      : points_um_(std::move(points_um)), hand_(hand), grid_(grid) {
-    const long long count = static_cast<long long>(grid.t_max) - grid.t_min + 1;
-    if (count <= kMaxCachedRotations) {
+  using Rotations = std::shared_ptr<const std::vector<Vec2>>;  // (cos, sin) per t - t_min
+
+  static Rotations RotationsOf(const RotationGrid& grid) {
+    auto rotations = std::make_shared<std::vector<Vec2>>();
+    if (static_cast<long long>(grid.t_max) - grid.t_min < kMaxCachedRotations) {
       for (int t = grid.t_min; t <= grid.t_max; ++t) {
         const double theta = t * grid.dtheta_rad;
-        cos_sin_.push_back({std::cos(theta), std::sin(theta)});
+        rotations->push_back({std::cos(theta), std::sin(theta)});
       }
     }
+    return rotations;
   }
+
+  RegionTest(std::vector<Vec2> points_um, const HandModel& hand, const RotationGrid& grid,
+             Rotations rotations)
+      : points_um_(std::move(points_um)),
+        hand_(hand),
+        grid_(grid),
+        rotations_(std::move(rotations)) {}
 
   bool operator()(int finger, int sample, int t) const {
     const Vec2 c = points_um_[sample];
-    if (cos_sin_.empty()) return hand_.Reaches(finger, c, t * grid_.dtheta_rad);
-    const Vec2 cs = cos_sin_[t - grid_.t_min];
+    if (rotations_->empty()) return hand_.Reaches(finger, c, t * grid_.dtheta_rad);
+    const Vec2 cs = (*rotations_)[t - grid_.t_min];
     const Vec2 world{cs.x * c.x - cs.y * c.y, cs.y * c.x + cs.x * c.y};
     return hand_.ReachesWorld(finger, world + hand_.object_position_um());
   }
@@ -44,8 +56,44 @@ class RegionTest {
   std::vector<Vec2> points_um_;
   const HandModel& hand_;
   RotationGrid grid_;
-  std::vector<Vec2> cos_sin_;
+  Rotations rotations_;
 };
+
+// The travel-region tests of `hand` (none for the default hand) and, when the request
+// checks them, the gaiting paths (MODEL.md section 7).
+SearchHooks HooksFor(const SampledContour& sampled, const HandModel& hand, const RotationGrid& grid,
+                     const PlanRequest& request) {
+  SearchHooks hooks;
+  if (!hand.unlimited()) {
+    std::vector<Vec2> centres, detach_points;
+    for (const Sample& s : sampled.samples()) {
+      centres.push_back(s.centre_um);
+      detach_points.push_back(s.centre_um + 2 * sampled.radius_um() * s.normal);
+    }
+    const RegionTest::Rotations rotations = RegionTest::RotationsOf(grid);
+    hooks.reaches = RegionTest(std::move(centres), hand, grid, rotations);
+    if (request.check_gaiting) {
+      hooks.detach_reaches = RegionTest(std::move(detach_points), hand, grid, rotations);
+    }
+  }
+  if (!request.check_gaiting) return hooks;
+  const double clearance_um = request.gaiting_clearance_um;
+  hooks.gaiting = [&sampled, &hand, grid, clearance_um](int finger, const GraphState& from,
+                                                        const GraphState& to) {
+    const bool add = to.sample[finger] >= 0;
+    const GraphState& engaged = add ? from : to;
+    std::vector<Vec2> others;
+    for (int f = 0; f < hand.fingers(); ++f) {
+      if (engaged.sample[f] >= 0) others.push_back(sampled.sample(engaged.sample[f]).centre_um);
+    }
+    const GaitingEnd contact{true, add ? to.sample[finger] : from.sample[finger]};
+    const GaitingEnd home{false, 0};
+    return PlanGaitingPath(sampled, hand, finger, to.t * grid.dtheta_rad, add ? home : contact,
+                           add ? contact : home, others, clearance_um)
+        .has_value();
+  };
+  return hooks;
+}
 
 }  // namespace
 
@@ -60,8 +108,9 @@ Plan PlanRotation(const LazyMaps& maps, const HandModel& hand, const PlanRequest
                                 " fingers but the model has " + std::to_string(fingers));
   }
   if (!(request.gaiting_clearance_um >= 0) || !std::isfinite(request.gaiting_clearance_um)) {
-    throw std::invalid_argument("gaiting_clearance_um must be non-negative, got " +
-                                std::to_string(request.gaiting_clearance_um));
+    std::ostringstream message;
+    message << "gaiting_clearance_um must be non-negative, got " << request.gaiting_clearance_um;
+    throw std::invalid_argument(message.str());
   }
   const RotationGrid grid =
       MakeRotationGrid(sampled.step_um(), sampled.radius_um(), request.rotate_deg);
@@ -107,33 +156,7 @@ Plan PlanRotation(const LazyMaps& maps, const HandModel& hand, const PlanRequest
     case StartMode::kBest:
       break;
   }
-  if (!hand.unlimited()) {
-    std::vector<Vec2> centres, detach_points;
-    for (const Sample& s : sampled.samples()) {
-      centres.push_back(s.centre_um);
-      detach_points.push_back(s.centre_um + 2 * sampled.radius_um() * s.normal);
-    }
-    problem.hooks.reaches = RegionTest(std::move(centres), hand, grid);
-    if (request.check_gaiting) {
-      problem.hooks.detach_reaches = RegionTest(std::move(detach_points), hand, grid);
-    }
-  }
-  if (request.check_gaiting) {
-    problem.hooks.gaiting = [&](int finger, const GraphState& from, const GraphState& to) {
-      const bool add = to.sample[finger] >= 0;
-      const GraphState& engaged = add ? from : to;
-      std::vector<Vec2> others;
-      for (int f = 0; f < fingers; ++f) {
-        if (engaged.sample[f] >= 0) others.push_back(sampled.sample(engaged.sample[f]).centre_um);
-      }
-      const GaitingEnd contact{true, add ? to.sample[finger] : from.sample[finger]};
-      const GaitingEnd home{false, 0};
-      return PlanGaitingPath(sampled, hand, finger, to.t * grid.dtheta_rad, add ? home : contact,
-                             add ? contact : home, others, request.gaiting_clearance_um)
-          .has_value();
-    };
-  }
-
+  problem.hooks = HooksFor(sampled, hand, grid, request);
   const SearchResult result = SearchManipulationGraph(maps, problem, stop);
   plan.status = result.status;
   plan.stop_reason = result.stop_reason;

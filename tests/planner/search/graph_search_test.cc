@@ -1,5 +1,7 @@
 #include "planner/search/graph_search.h"
 
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <cmath>
 #include <memory>
@@ -8,8 +10,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "planner/io/builtin_objects.h"
 #include "planner/maps/lazy_maps.h"
@@ -94,8 +94,8 @@ TEST(GraphSearchTest, BestStartCostEqualsBruteForceDijkstra) {
       const test::BruteForceOptimum optimum = brute.Solve({});
       with_gaiting += optimum.found && optimum.counts.gaiting() > 0;
       for (bool canonical : {true, false}) {
-        const SearchResult result = SearchManipulationGraph(
-            *c.maps, Problem(*c.model, deg, canonical), StopCondition());
+        const SearchResult result =
+            SearchManipulationGraph(*c.maps, Problem(*c.model, deg, canonical), StopCondition());
         ExpectSameOptimum(result, optimum,
                           Describe(config, deg) + " canonical " + std::to_string(canonical));
       }
@@ -144,9 +144,9 @@ TEST(GraphSearchTest, CostEqualsBruteForceWhenReaddIsDearerThanAdd) {
     test::BruteForceGraph brute(*c.model, 3, GridFor(*c.model, deg));
     const test::BruteForceOptimum optimum = brute.Solve({});
     EXPECT_GT(optimum.counts.add, 0);
-    ExpectSameOptimum(SearchManipulationGraph(*c.maps, Problem(*c.model, deg, true),
-                                              StopCondition()),
-                      optimum, std::to_string(deg) + " deg");
+    ExpectSameOptimum(
+        SearchManipulationGraph(*c.maps, Problem(*c.model, deg, true), StopCondition()), optimum,
+        std::to_string(deg) + " deg");
   }
 }
 
@@ -181,10 +181,9 @@ TEST(GraphSearchTest, EdgesWithoutGaitingPathAreNotTaken) {
   for (const Config& config : {kStickyPolygon, kPolygon}) {
     const SmallCase c = MakeCase(config);
     for (double deg : {206.0, -135.0}) {
-      test::BruteForceGraph brute(*c.model, 3, GridFor(*c.model, deg), {},
-                                  [&](int, int sample, const std::vector<int>&) {
-                                    return allowed(sample);
-                                  });
+      test::BruteForceGraph brute(
+          *c.model, 3, GridFor(*c.model, deg), {},
+          [&](int, int sample, const std::vector<int>&) { return allowed(sample); });
       const test::BruteForceOptimum optimum = brute.Solve({});
       with_gaiting += optimum.found && optimum.counts.gaiting() > 0;
       SearchProblem problem = Problem(*c.model, deg, true);
@@ -205,6 +204,24 @@ TEST(GraphSearchTest, EdgesWithoutGaitingPathAreNotTaken) {
   EXPECT_GE(with_gaiting, 2);
 }
 
+// Verifies the equality with four fingers, where several fingers may be free at once.
+TEST(GraphSearchTest, CostEqualsBruteForceWithFourFingers) {
+  int two_adds = 0;
+  for (const Config& config :
+       {Config{"polygon", 20, 15.0, 0.26, 1.5}, Config{"polygon", 24, 8.0, 0.26, 0.0}}) {
+    const SmallCase c = MakeCase(config, 8.0, /*fingers=*/4);
+    test::BruteForceGraph brute(*c.model, 4, GridFor(*c.model, -206.0));
+    const test::BruteForceOptimum optimum = brute.Solve({});
+    two_adds += optimum.counts.add >= 2;
+    for (bool canonical : {true, false}) {
+      ExpectSameOptimum(
+          SearchManipulationGraph(*c.maps, Problem(*c.model, -206.0, canonical), StopCondition()),
+          optimum, Describe(config, -206.0) + " canonical " + std::to_string(canonical));
+    }
+  }
+  EXPECT_GT(two_adds, 0);
+}
+
 TEST(GraphSearchTest, TwoFingersWithoutRollingPathProveNoPath) {
   const SmallCase c = MakeCase(kPolygon, 8.0, /*fingers=*/2);
   const RotationGrid grid = GridFor(*c.model, 720.0);
@@ -212,8 +229,7 @@ TEST(GraphSearchTest, TwoFingersWithoutRollingPathProveNoPath) {
   ASSERT_FALSE(brute.Solve({}).found);
   SearchProblem problem = Problem(*c.model, 720.0, true);
   problem.fingers = 2;
-  EXPECT_EQ(SearchManipulationGraph(*c.maps, problem, StopCondition()).status,
-            PlanStatus::kNoPath);
+  EXPECT_EQ(SearchManipulationGraph(*c.maps, problem, StopCondition()).status, PlanStatus::kNoPath);
 }
 
 TEST(GraphSearchTest, ExpansionBudgetEndsInTimeout) {
@@ -237,8 +253,8 @@ TEST(GraphSearchTest, CancellationEndsInCancelled) {
 
 TEST(GraphSearchTest, PassedDeadlineEndsInTimeout) {
   const SmallCase c = MakeCase({"polygon", 120, 5.0, 0.26, 0.0});
-  const SearchResult result = SearchManipulationGraph(
-      *c.maps, Problem(*c.model, 300.0, false), StopCondition::After(-1.0));
+  const SearchResult result =
+      SearchManipulationGraph(*c.maps, Problem(*c.model, 300.0, false), StopCondition::After(-1.0));
   EXPECT_EQ(result.status, PlanStatus::kTimeout);
   EXPECT_EQ(result.stop_reason, "time");
 }
@@ -283,8 +299,7 @@ TEST(RotationGridTest, HugeRotationIsRejectedWithItsValue) {
     MakeRotationGrid(1.0, 5.0, 1e12);
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("rotate_deg 1e+12 needs "), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("rotate_deg 1e+12 needs "), std::string::npos) << e.what();
   }
 }
 

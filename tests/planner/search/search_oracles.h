@@ -40,7 +40,10 @@ class BruteForceGraph {
 
   BruteForceGraph(const GraspModel& model, int fingers, RotationGrid grid, Reaches reaches = {},
                   Gaiting gaiting = {})
-      : model_(model), n_(fingers), grid_(grid), reaches_(std::move(reaches)),
+      : model_(model),
+        n_(fingers),
+        grid_(grid),
+        reaches_(std::move(reaches)),
         gaiting_(std::move(gaiting)) {}
 
   /// Dijkstra from `starts` (empty: every named two-finger grasp in I_2 that the hand
@@ -85,10 +88,18 @@ class BruteForceGraph {
       for (const auto& [next, step] : Successors(s)) {
         StepCounts nc = c;
         switch (step) {
-          case kRoll: ++nc.roll; break;
-          case kAdd: ++nc.add; break;
-          case kReadd: ++nc.readd; break;
-          case kRemove: ++nc.remove; break;
+          case kRoll:
+            ++nc.roll;
+            break;
+          case kAdd:
+            ++nc.add;
+            break;
+          case kReadd:
+            ++nc.readd;
+            break;
+          case kRemove:
+            ++nc.remove;
+            break;
         }
         const std::int64_t next_cost = CostKey(nc);
         const int next_gait = nc.gaiting();
@@ -115,15 +126,16 @@ class BruteForceGraph {
   int S() const { return model_.samples(); }
   double Cost(const StepCounts& c) const {
     const ModelParams& p = model_.params();
-    return model_.sampled().step_um() * c.roll + p.cost_add_um * c.add +
-           p.cost_readd_um * c.readd + p.cost_remove_um * c.remove;
+    return model_.sampled().step_um() * c.roll + p.cost_add_um * c.add + p.cost_readd_um * c.readd +
+           p.cost_remove_um * c.remove;
   }
   // Costs to 1e-6 um: values that are equal in exact arithmetic share a key.
   std::int64_t CostKey(const StepCounts& c) const { return std::llround(Cost(c) * 1e6); }
 
   std::uint64_t Pack(const GraphState& s) const {
     std::uint64_t key = static_cast<std::uint32_t>(s.t - grid_.t_min);
-    for (int f = 0; f < n_; ++f) key = key * (S() + 1) + static_cast<std::uint64_t>(s.sample[f] + 1);
+    for (int f = 0; f < n_; ++f)
+      key = key * (S() + 1) + static_cast<std::uint64_t>(s.sample[f] + 1);
     return key * (n_ + 1) + static_cast<std::uint64_t>(s.last_removed + 1);
   }
   GraphState Unpack(std::uint64_t key) const {
@@ -268,7 +280,8 @@ inline std::string CheckPlan(const Plan& plan, const GraspModel& model, const Ha
     const std::vector<int> set = engaged(s);
     const double theta = s.t * grid.dtheta_rad;
     for (const PlanContact& c : step.contacts) {
-      if (sampled.sample(c.sample).vertex) return where(i) + "vertex sample " + std::to_string(c.sample);
+      if (sampled.sample(c.sample).vertex)
+        return where(i) + "vertex sample " + std::to_string(c.sample);
       if (std::abs(c.s_um - sampled.sample(c.sample).s_um) > 1e-9) return where(i) + "wrong s_um";
       if (!hand.Reaches(c.finger, sampled.sample(c.sample).centre_um, theta)) {
         return where(i) + "finger " + std::to_string(c.finger) + " outside its region";
@@ -311,10 +324,11 @@ inline std::string CheckPlan(const Plan& plan, const GraspModel& model, const Ha
       last_removed = -1;
     } else if (step.action == StepAction::kRemove) {
       const int f = step.finger;
-      if (s.t != before.t || before.sample[f] < 0 || s.sample[f] >= 0) return where(i) + "bad remove";
+      if (s.t != before.t || before.sample[f] < 0 || s.sample[f] >= 0)
+        return where(i) + "bad remove";
       const std::vector<int> old = engaged(before);
-      const int removed = static_cast<int>(
-          std::find(old.begin(), old.end(), before.sample[f]) - old.begin());
+      const int removed =
+          static_cast<int>(std::find(old.begin(), old.end(), before.sample[f]) - old.begin());
       if (!model.InD(old, removed)) return where(i) + "removal not in D_k";
       step_cost = p.cost_remove_um;
       ++counts.remove;
