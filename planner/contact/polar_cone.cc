@@ -22,8 +22,9 @@ Vec3 EdgeRay(const Vec3& a, const Vec3& b, const Vec3& c) {
 }  // namespace
 
 void PolarCone::Cut(const Vec3& g) {
+  if (state_ == State::kZero) return;
   const Vec3 unit = Normalized(g);
-  if (unit == Vec3{} || state_ == State::kZero) return;
+  if (unit == Vec3{}) return;
   if (state_ == State::kRays) {
     ClipRays(unit);
     return;
@@ -65,14 +66,14 @@ void PolarCone::BuildFromPending() {
 
 // Sutherland-Hodgman on the spherical polygon of rays: keeps {y : y.g <= tol}.
 void PolarCone::ClipRays(const Vec3& unit_g) {
-  std::array<double, kMaxCuts + 3> d{};
+  std::array<double, kMaxCuts + 3> d;  // entries past ray_count_ are never read
   bool all_in = true;
   for (int i = 0; i < ray_count_; ++i) {
     d[i] = Dot(rays_[i], unit_g);
     all_in = all_in && d[i] <= kStrictTolerance;
   }
   if (all_in) return;
-  std::array<Vec3, kMaxCuts + 3> out{};
+  std::array<Vec3, kMaxCuts + 3> out;
   int count = 0;
   auto push = [&](const Vec3& r) {
     if (count == static_cast<int>(out.size())) throw std::length_error("PolarCone: too many rays");
