@@ -147,13 +147,6 @@ ExperimentSpec MakeSpec(const ExperimentFlags& o) {
   return spec;
 }
 
-template <typename... Args>
-std::string Format(const char* format, Args... args) {
-  char text[256];
-  std::snprintf(text, sizeof(text), format, args...);
-  return text;
-}
-
 void WriteText(const std::filesystem::path& path, const std::string& text) {
   std::ofstream file(path, std::ios::binary);
   file << text;

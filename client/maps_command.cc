@@ -69,12 +69,6 @@ std::string Usage(const FlagParser& parser) {
          parser.Help();
 }
 
-std::string Format(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof(text), format, value);
-  return text;
-}
-
 std::string Percent(double fraction) {
   if (fraction > 0 && fraction < 0.001) return Format("%.2g %%", 100 * fraction);
   return Format("%.1f %%", 100 * fraction);

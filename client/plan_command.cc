@@ -70,12 +70,6 @@ FlagParser MakeParser(PlanOptions& o) {
   return p;
 }
 
-std::string Format(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof(text), format, value);
-  return text;
-}
-
 double DefaultRotationDeg(const std::string& spec) {
   if (spec.starts_with(kBuiltinPrefix)) {
     return BuiltinDefaultRotationDeg(spec.substr(kBuiltinPrefix.size()));
