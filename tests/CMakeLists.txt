@@ -16,6 +16,7 @@ file(GLOB_RECURSE MICRODEX_PLANNER_TESTS CONFIGURE_DEPENDS
 add_executable(planner_tests ${MICRODEX_PLANNER_TESTS})
 target_link_libraries(planner_tests PRIVATE microdex_test_support GTest::gtest_main)
 target_compile_definitions(planner_tests PRIVATE
+  MICRODEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MICRODEX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
 

@@ -71,8 +71,8 @@ TEST(BuiltinObjectsTest, CoordinatesHaveAtMostThreeDecimals) {
 // Verifies that the compiled-in text is the committed planner/data file.
 TEST(BuiltinObjectsTest, EmbeddedObjectsMatchTheDataFiles) {
   for (const std::string& name : BuiltinObjectNames()) {
-    const ObjectShape file = ReadObjectFile(std::string(MICRODEX_TEST_DATA_DIR) +
-                                            "/../../planner/data/" + name + ".json");
+    const ObjectShape file = ReadObjectFile(std::string(MICRODEX_SOURCE_DIR) +
+                                            "/planner/data/" + name + ".json");
     EXPECT_EQ(file.points_um, BuiltinObject(name).points_um) << name;
   }
 }
