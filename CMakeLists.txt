@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.20)
-project(microdex VERSION 0.1.0 LANGUAGES CXX)
+# C is enabled for Cyclone DDS (its CMake package and idlc's generated C code).
+project(microdex VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -19,8 +20,13 @@ find_package(Protobuf REQUIRED)
 find_package(gRPC CONFIG REQUIRED)
 find_package(prometheus-cpp CONFIG REQUIRED)
 find_package(OpenSSL REQUIRED)
+# The device side (device/, vision/, the server's DDS bridge): Cyclone DDS and OpenCV.
+find_package(CycloneDDS REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc video calib3d)
 
 add_subdirectory(planner)
+add_subdirectory(vision)
+add_subdirectory(device)
 add_subdirectory(client)
 add_subdirectory(proto)
 add_subdirectory(server)

@@ -1,0 +1,1 @@
+# vision/: filled in by the vision work
