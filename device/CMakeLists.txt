@@ -1,1 +1,3 @@
-# device/: filled in by the device work
+# device/: the device side. core/ is the DDS-free part (stage driver, simulation,
+# follower, safety checks); dds/ holds the daemon over Cyclone DDS.
+add_subdirectory(core)
