@@ -1,0 +1,43 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "planner/geometry/contour.h"
+
+namespace microdex::vision {
+
+/// Tuning of ExtractContour and ExtractObject.
+struct ExtractionOptions {
+  /// True for an object darker than its background (inverts the image first).
+  bool dark_object = false;
+  /// Subpixel upsampling factor before the iso-contour is traced.
+  int upsample = 4;
+  /// Douglas-Peucker tolerance of the returned contour, in image pixels.
+  double tolerance_px = 0.25;
+  /// ExtractObject reports a polygon when a simplification within
+  /// `polygon_tolerance_px` has at most `max_polygon_vertices` vertices.
+  double polygon_tolerance_px = 1.0;
+  int max_polygon_vertices = 12;
+};
+
+/// The outer boundary of the largest object in a gray image (any depth; colour is
+/// converted to gray), in micrometres: an Otsu threshold, then the iso-contour at that
+/// level traced on an upsampled copy (subpixel), simplified within `tolerance_px`.
+/// Coordinates are not centred: x = column * um_per_px, y = -row * um_per_px (y up,
+/// as on the stage), counter-clockwise.
+/// @throws std::invalid_argument naming the problem: an empty image, a non-positive
+/// or non-finite `um_per_px`, a uniform image, or no object found.
+std::vector<Vec2> ExtractContour(const cv::Mat& image, double um_per_px,
+                                 const ExtractionOptions& options = {});
+
+/// ExtractContour as an object (write it with microdex::ObjectToJson, the planner's
+/// object-file writer): kind polygon with few vertices when the boundary is a polygon
+/// within `polygon_tolerance_px`, otherwise kind curve with the dense points.
+/// @throws std::invalid_argument as ExtractContour does.
+ObjectShape ExtractObject(const cv::Mat& image, double um_per_px, const std::string& name,
+                          const ExtractionOptions& options = {});
+
+}  // namespace microdex::vision

@@ -1,0 +1,81 @@
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/matx.hpp>
+
+#include "planner/geometry/pose.h"
+
+namespace microdex::vision {
+
+/// Tuning of PoseTracker.
+struct TrackerOptions {
+  /// Radius (um) of the disk around the object origin that holds the object: the
+  /// template covers it plus `margin_um` (use the contour's characteristic length).
+  double object_radius_um = 100.0;
+  double margin_um = 8.0;
+  /// Sampling of the rectified template, in um per template pixel.
+  double resolution_um_per_px = 0.5;
+  /// Coarse-to-fine levels; each coarser level halves the sampling.
+  int pyramid_levels = 2;
+  /// ECC iterations per level and the convergence threshold on the warp update.
+  int max_iterations = 40;
+  double epsilon = 1e-4;
+  /// Below this ECC correlation the track is reported lost.
+  double min_correlation = 0.85;
+  /// Radius of the finger disks (um), for masking them out when their positions are
+  /// given to Track; 0 disables masking.
+  double finger_radius_um = 0.0;
+  /// Extra mask radius around each finger (um): blur and residual motion.
+  double finger_mask_margin_um = 4.0;
+};
+
+/// One tracking answer.
+struct TrackResult {
+  /// The object pose in the stage frame; the previous pose when `ok` is false.
+  Pose2 pose_stage;
+  /// False when ECC failed to converge or its correlation fell below the threshold.
+  bool ok = false;
+  /// The ECC correlation coefficient of the final alignment (0 when it failed).
+  double score = 0.0;
+};
+
+/// Tracks the planar pose of an object from camera frames. The template is the first
+/// frame rectified into the object frame (through the homography and the initial
+/// pose); each new frame is rectified around the predicted pose (constant velocity)
+/// and aligned to the template by ECC with a Euclidean warp (cv::findTransformECC),
+/// coarse-to-fine. Rectifying through the homography makes the warp exactly rigid,
+/// even under perspective. Finger disks occlude the object: when their stage
+/// positions are given (and finger_radius_um > 0), pixels near them in either image
+/// are masked out; without positions the tracker relies on ECC's robustness.
+class PoseTracker {
+ public:
+  /// `first_frame` (CV_8UC1) shows the object at `initial_pose_stage`, with fingers at
+  /// `fingers_stage_um` (masked out of the template when finger_radius_um > 0).
+  /// @throws std::invalid_argument naming a bad frame, homography or option.
+  PoseTracker(const cv::Mat& first_frame, const Pose2& initial_pose_stage,
+              const cv::Matx33d& image_to_stage, const TrackerOptions& options = {},
+              std::span<const Vec2> fingers_stage_um = {});
+
+  /// The pose of the object in `frame` (CV_8UC1, the size of the first frame), with
+  /// the fingers at `fingers_stage_um` when known.
+  /// @throws std::invalid_argument for a frame of another size or type.
+  TrackResult Track(const cv::Mat& frame, std::span<const Vec2> fingers_stage_um = {});
+
+  /// The last pose tracked successfully (the initial pose at first).
+  const Pose2& pose_stage() const { return pose_; }
+
+ private:
+  TrackerOptions options_;
+  cv::Size frame_size_;
+  cv::Matx33d image_to_stage_;
+  cv::Matx33d stage_to_image_;
+  std::vector<cv::Mat> template_levels_;       // CV_32F, finest first
+  std::vector<cv::Mat> template_mask_levels_;  // CV_8U, finest first
+  Pose2 pose_;
+  Pose2 velocity_;  // change of pose over the last successful frame
+};
+
+}  // namespace microdex::vision
