@@ -1,0 +1,91 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "device/core/trajectory.h"
+#include "planner/geometry/pose.h"
+#include "planner/geometry/vec.h"
+
+namespace microdex::dds {
+
+/// The C++ side of the messages of device/dds/microdex_device.idl (see there for
+/// what each field means); device/dds/codec.h converts them to and from the C types
+/// that idlc generates. Positions are stage-frame micrometres, angles radians.
+
+/// A trajectory for the daemon to execute (topic microdex_goal).
+struct TrajectoryGoal {
+  std::string goal_id;
+  std::string executor;  ///< whose heartbeat must stay alive during execution
+  device::Trajectory trajectory;
+};
+
+/// Stop one goal (topic microdex_cancel).
+struct CancelGoal {
+  std::string goal_id;
+};
+
+/// The states of a goal, as in ROS 2 actions.
+enum class GoalState { kAccepted, kRejected, kExecuting, kSucceeded, kCanceled, kAborted };
+
+/// "accepted", "rejected", "executing", "succeeded", "canceled" or "aborted".
+std::string_view ToString(GoalState state);
+
+/// Whether a goal in `state` is over (rejected, succeeded, canceled or aborted).
+bool IsTerminal(GoalState state);
+
+/// Where a goal is (topic microdex_goal_status, one instance per goal).
+struct GoalStatus {
+  std::string goal_id;
+  GoalState state = GoalState::kAccepted;
+  std::string reason;     ///< why, for rejected, aborted and canceled
+  double progress = 0;    ///< fraction of the trajectory's duration executed, 0..1
+  std::int64_t stamp_ns = 0;
+};
+
+/// Progress of the executing goal (topic microdex_feedback).
+struct GoalFeedback {
+  std::string goal_id;
+  double t_s = 0;
+  int waypoint_index = 0;
+  int waypoint_count = 0;
+  double max_following_error_um = 0;
+};
+
+/// The measured finger centres (topic microdex_stage_state).
+struct StageState {
+  std::vector<device::FingerTarget> fingers;  ///< measured centre, commanded engaged flag
+  bool halted = false;
+  std::string halt_reason;
+  std::int64_t stamp_ns = 0;
+};
+
+/// The object's pose from the camera (topics microdex_object_pose and
+/// microdex_object_pose_latest).
+struct ObjectPose {
+  Pose2 pose_stage;          ///< object frame to stage frame
+  bool tracking_ok = false;  ///< false: the tracker lost the object, the pose is stale
+  double score = 0;          ///< tracker confidence, 0..1
+  std::int64_t frame = 0;
+  std::int64_t stamp_ns = 0;
+};
+
+/// Halt everything, or with `release` clear the halt (topic microdex_estop).
+struct EmergencyStop {
+  std::string source;
+  std::string reason;
+  bool release = false;
+};
+
+/// The executor is alive (topic microdex_executor_heartbeat).
+struct ExecutorHeartbeat {
+  std::string executor;
+  std::int64_t stamp_ns = 0;
+};
+
+/// Nanoseconds since the epoch on the system clock (the stamps of the messages).
+std::int64_t NowNs();
+
+}  // namespace microdex::dds
