@@ -9,12 +9,15 @@
 
 namespace microdex::device {
 
-/// When a follower gives up: the following error (largest distance between a
-/// finger's commanded and measured centre) above `stall_error_um` for longer than
-/// `stall_timeout_s` of follower time.
+/// When a follower gives up or is done. The following error is the largest distance
+/// between a finger's commanded and measured centre. The follower stalls when it is
+/// above `stall_error_um` for longer than `stall_timeout_s` of follower time; it
+/// succeeds once the last waypoint's time has passed and the error is at most
+/// `settle_error_um`, and aborts when that does not happen within `stall_timeout_s`.
 struct FollowerOptions {
   double stall_error_um = 20.0;
   double stall_timeout_s = 0.5;
+  double settle_error_um = 5.0;
 };
 
 /// The state of a follower.
@@ -38,9 +41,8 @@ class TrajectoryFollower {
   /// @throws std::invalid_argument for an empty trajectory.
   void Start(Trajectory trajectory);
   /// One control period of `dt_s` seconds: command, `stage.Update(dt_s)`, read,
-  /// compare. Once the last waypoint's time has passed the follower succeeds when the
-  /// following error is below the stall threshold; a stall stops the stage and aborts
-  /// with a reason. Does nothing unless running.
+  /// compare (see FollowerOptions). A stall or a failure to settle stops the stage and
+  /// aborts with a reason. Does nothing unless running.
   void Tick(double dt_s, StageDriver& stage);
   /// Aborts a running trajectory with reason "cancelled" and stops `stage`.
   void Cancel(StageDriver& stage);
@@ -61,12 +63,15 @@ class TrajectoryFollower {
   std::vector<FingerTarget> SetpointAt(double t_s) const;
 
  private:
+  void Abort(StageDriver& stage, std::string reason);
+
   FollowerOptions options_;
   Trajectory trajectory_;
   FollowerState state_ = FollowerState::kIdle;
   std::string reason_;
   double time_s_ = 0;
   double stalled_for_s_ = 0;
+  double settling_for_s_ = 0;
   std::size_t current_waypoint_ = 0;
   double max_error_um_ = 0;
 };
