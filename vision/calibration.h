@@ -8,6 +8,7 @@
 #include <opencv2/core/types.hpp>
 
 #include "planner/geometry/vec.h"
+#include "vision/stage_transforms.h"
 
 namespace microdex::vision {
 
@@ -43,10 +44,5 @@ HomographyEstimate CalibrateHomography(std::span<const cv::Point2d> image_px,
 /// @throws std::invalid_argument for an empty or non-8-bit frame, a non-positive
 /// count or radius, or fewer than `count` disks found (the message says how many).
 std::vector<cv::Point2d> DetectFingerCentres(const cv::Mat& frame, int count, double radius_px);
-
-/// The image point of stage point `stage_um` under `stage_to_image`.
-cv::Point2d ToImage(const cv::Matx33d& stage_to_image, Vec2 stage_um);
-/// The stage point of image point `image_px` under `image_to_stage`.
-Vec2 ToStage(const cv::Matx33d& image_to_stage, cv::Point2d image_px);
 
 }  // namespace microdex::vision

@@ -75,7 +75,7 @@ class PoseTracker {
   std::vector<cv::Mat> template_levels_;       // CV_32F, finest first
   std::vector<cv::Mat> template_mask_levels_;  // CV_8U, finest first
   Pose2 pose_;
-  Pose2 velocity_;  // change of pose over the last successful frame
+  Pose2 velocity_;  // change of pose over the last frame (zero after a failure)
 };
 
 }  // namespace microdex::vision
