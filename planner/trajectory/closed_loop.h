@@ -16,20 +16,23 @@ namespace microdex {
 std::vector<TrajectoryFrame> StepFrames(std::span<const TrajectoryFrame> frames, int step);
 
 /// The frames of plan step `step` (>= 1) re-planned from the object's measured pose
-/// (closed loop between steps, issue 6): the step's object-frame finger paths are
-/// placed in the world with `measured_pose` instead of the planned placement
-/// (hand.ToWorld at the planned rotation). For a roll the object is to end at the
-/// step's planned rotation theta_k: the rotation still missing, theta_k -
-/// measured_pose.theta_rad, is rolled, so each contact travels ds = -r (theta_k -
-/// theta_measured) along the contour (the planned roll's ds scaled) on the
-/// RollingCentrePath of BuildTrajectory, while the frame's rotation goes uniformly
-/// from the measured to the planned one and the position stays the measured one.
-/// For an add or remove step the gaiting waypoints are moved rigidly with the
-/// measured pose (relative to the planned placement). Times start at 0 and follow
-/// `options.max_speed_um_per_s` from the fingers' positions at the start of the step,
-/// which the first frame holds (`start_fingers_world_um`, one per finger).
+/// (closed loop between steps, issue 6). The first frame holds the fingers where they
+/// are (`start_fingers_world_um`, one per finger; engaged as after step - 1) at time
+/// 0; the following frames are timed at `options.max_speed_um_per_s` as in
+/// BuildTrajectory.
+/// - A roll is to end at the step's planned rotation theta_k, from the measured
+///   theta_m: the object-frame paths are placed in the world at the measured position
+///   (not the planned object position) while the rotation goes uniformly from theta_m
+///   to theta_k, and each contact rolls on the RollingCentrePath of BuildTrajectory by
+///   ds = -r (theta_k - theta_m) (the missing rotation: the travel is extended or
+///   shortened), from where rolling has brought it, s_(k-1) - r (theta_m -
+///   theta_(k-1)), so that it ends at the planned sample of step k.
+/// - An add or remove step moves its gaiting waypoints with the correction T =
+///   measured placement after the planned one (hand.ToWorld at theta_k) inverted, in
+///   full at the contact end and fading linearly to none at the home end.
 /// @throws std::invalid_argument for a step out of range, a count of start fingers
-/// other than the hand's, or the errors of BuildTrajectory, naming the step.
+/// other than the hand's, a roll that changes the rotation index by other than one,
+/// or the errors of FillPlanGeometry and BuildTrajectory, naming the step.
 std::vector<TrajectoryFrame> CorrectedStepFrames(const Plan& plan, const SampledContour& sampled,
                                                  const HandModel& hand, int step,
                                                  const Pose2& measured_pose,

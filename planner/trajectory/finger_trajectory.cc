@@ -42,8 +42,7 @@ void AppendRoll(std::vector<TrajectoryFrame>& frames, const Plan& plan, std::siz
     ThrowForStep(k, "a roll changes the rotation index by one, got " + std::to_string(dt));
   }
   const double ds = -dt * sampled.step_um();
-  std::vector<std::pair<int, std::vector<Vec2>>> paths;
-  double longest = 0;
+  std::vector<internal::RollingFinger> paths;
   for (const PlanContact& c : before.contacts) {
     const int next = ContactSample(after, c.finger);
     if (next != sampled.Wrap(c.sample - dt)) {
@@ -51,41 +50,63 @@ void AppendRoll(std::vector<TrajectoryFrame>& frames, const Plan& plan, std::siz
                           std::to_string(c.sample) + " to " + std::to_string(next) + ", not to " +
                           std::to_string(sampled.Wrap(c.sample - dt)));
     }
-    paths.emplace_back(c.finger, RollingCentrePath(sampled.contour(), sampled.radius_um(),
-                                                   sampled.sample(c.sample).s_um, ds));
-    longest = std::max(longest, PathLength(paths.back().second));
+    paths.push_back({c.finger, RollingCentrePath(sampled.contour(), sampled.radius_um(),
+                                                 sampled.sample(c.sample).s_um, ds)});
   }
   const double theta0 = RotationRad(sampled, before.rotation_index);
   const double dtheta = RotationRad(sampled, after.rotation_index) - theta0;
+  internal::AppendRollFrames(frames, static_cast<int>(k), paths, hand.object_position_um(), theta0,
+                             dtheta, sampled.radius_um(), speed);
+}
+
+}  // namespace
+
+namespace internal {
+
+void AppendRollFrames(std::vector<TrajectoryFrame>& frames, int step,
+                      std::span<const RollingFinger> fingers, Vec2 position_um, double theta0_rad,
+                      double dtheta_rad, double radius_um, double speed_um_per_s) {
+  double longest = 0;
+  for (const RollingFinger& f : fingers) longest = std::max(longest, PathLength(f.path_object_um));
   const int substeps = std::max(
-      {1, static_cast<int>(std::ceil(std::abs(dtheta) / kMaxRollSubstepRad)),
-       static_cast<int>(std::ceil(longest / (kMaxRollSubstepOfRadius * sampled.radius_um())))});
+      {1, static_cast<int>(std::ceil(std::abs(dtheta_rad) / kMaxRollSubstepRad)),
+       static_cast<int>(std::ceil(longest / (kMaxRollSubstepOfRadius * radius_um)))});
   for (int m = 1; m <= substeps; ++m) {
     const double alpha = static_cast<double>(m) / substeps;
     TrajectoryFrame frame = frames.back();
-    frame.step = static_cast<int>(k);
-    frame.theta_rad = theta0 + alpha * dtheta;
-    for (const auto& [finger, path] : paths) {
-      frame.fingers_world_um[finger] =
-          hand.ToWorld(PointAtLengthFraction(path, alpha), frame.theta_rad);
+    frame.step = step;
+    frame.theta_rad = theta0_rad + alpha * dtheta_rad;
+    const Pose2 placement{position_um, frame.theta_rad};
+    for (const RollingFinger& f : fingers) {
+      frame.fingers_world_um[f.finger] =
+          placement.Apply(PointAtLengthFraction(f.path_object_um, alpha));
     }
-    Append(frames, std::move(frame), speed);
+    Append(frames, std::move(frame), speed_um_per_s);
   }
 }
+
+void AppendGaitingFrames(std::vector<TrajectoryFrame>& frames, int step, int finger,
+                         std::span<const Vec2> path_world_um, bool add, double speed_um_per_s) {
+  for (std::size_t i = 0; i < path_world_um.size(); ++i) {
+    TrajectoryFrame frame = frames.back();
+    frame.step = step;
+    frame.fingers_world_um[finger] = path_world_um[i];
+    frame.engaged[finger] = add && i + 1 == path_world_um.size();
+    Append(frames, std::move(frame), speed_um_per_s);
+  }
+}
+
+}  // namespace internal
+
+namespace {
 
 void AppendGaiting(std::vector<TrajectoryFrame>& frames, const PlanStep& step, std::size_t k,
                    double speed) {
   if (step.path_world_um.empty()) {
     ThrowForStep(k, "no gaiting path for finger " + std::to_string(step.finger));
   }
-  const int f = step.finger;
-  for (std::size_t i = 0; i < step.path_world_um.size(); ++i) {
-    TrajectoryFrame frame = frames.back();
-    frame.step = static_cast<int>(k);
-    frame.fingers_world_um[f] = step.path_world_um[i];
-    frame.engaged[f] = step.action == StepAction::kAdd && i + 1 == step.path_world_um.size();
-    Append(frames, std::move(frame), speed);
-  }
+  internal::AppendGaitingFrames(frames, static_cast<int>(k), step.finger, step.path_world_um,
+                                step.action == StepAction::kAdd, speed);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <span>
 #include <vector>
 
+#include "planner/geometry/pose.h"
 #include "planner/geometry/sampling.h"
 #include "planner/search/hand_model.h"
 #include "planner/search/plan.h"
@@ -42,5 +43,29 @@ std::vector<TrajectoryFrame> BuildTrajectory(const Plan& plan, const SampledCont
 /// Writes `frames` as CSV, one row per frame and finger: time_s, step, finger, x_um,
 /// y_um (world frame), theta_deg (object rotation), engaged (0 or 1).
 void WriteTrajectoryCsv(std::span<const TrajectoryFrame> frames, std::ostream& out);
+
+namespace internal {
+
+/// One engaged finger's centre path during a roll, object frame (RollingCentrePath).
+struct RollingFinger {
+  int finger = 0;
+  std::vector<Vec2> path_object_um;
+};
+
+/// Appends to `frames` (not empty) the sub-steps of a roll, labelled `step`: the
+/// object at `position_um` turns uniformly from `theta0_rad` by `dtheta_rad` while each
+/// rolling finger's centre advances along its path in proportion (sub-steps of at most
+/// 0.5 degrees and r / 20 of centre travel); other fingers keep their last positions.
+void AppendRollFrames(std::vector<TrajectoryFrame>& frames, int step,
+                      std::span<const RollingFinger> fingers, Vec2 position_um, double theta0_rad,
+                      double dtheta_rad, double radius_um, double speed_um_per_s);
+
+/// Appends to `frames` (not empty) finger `finger` moving through `path_world_um`
+/// while the others keep still, labelled `step`; an added finger (`add`) engages at the
+/// last waypoint, a removed one disengages at the first.
+void AppendGaitingFrames(std::vector<TrajectoryFrame>& frames, int step, int finger,
+                         std::span<const Vec2> path_world_um, bool add, double speed_um_per_s);
+
+}  // namespace internal
 
 }  // namespace microdex

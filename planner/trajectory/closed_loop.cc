@@ -1,0 +1,110 @@
+#include "planner/trajectory/closed_loop.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "planner/trajectory/plan_geometry.h"
+#include "planner/trajectory/rolling_path.h"
+
+namespace microdex {
+namespace {
+
+using internal::ThrowForStep;
+
+void AppendCorrectedRoll(std::vector<TrajectoryFrame>& frames, const Plan& plan, int k,
+                         const SampledContour& sampled, const Pose2& measured, double speed) {
+  const PlanStep& before = plan.steps[k - 1];
+  const PlanStep& after = plan.steps[k];
+  const int dt = after.rotation_index - before.rotation_index;
+  if (dt != 1 && dt != -1) {
+    ThrowForStep(k, "a roll changes the rotation index by one, got " + std::to_string(dt));
+  }
+  const double r = sampled.radius_um();
+  const double theta_before = RotationRad(sampled, before.rotation_index);
+  const double theta_after = RotationRad(sampled, after.rotation_index);
+  const double missing = theta_after - measured.theta_rad;
+  std::vector<internal::RollingFinger> paths;
+  for (const PlanContact& c : before.contacts) {
+    const double s_now = sampled.sample(c.sample).s_um - r * (measured.theta_rad - theta_before);
+    paths.push_back({c.finger, RollingCentrePath(sampled.contour(), r, s_now, -r * missing)});
+  }
+  internal::AppendRollFrames(frames, k, paths, measured.position_um, measured.theta_rad, missing,
+                             r, speed);
+}
+
+void AppendCorrectedGaiting(std::vector<TrajectoryFrame>& frames, const PlanStep& step, int k,
+                            const HandModel& hand, const Pose2& measured, double speed) {
+  if (step.path_world_um.empty()) {
+    ThrowForStep(k, "no gaiting path for finger " + std::to_string(step.finger));
+  }
+  const bool add = step.action == StepAction::kAdd;
+  const Pose2 planned{hand.object_position_um(), step.rotation_deg * std::numbers::pi / 180.0};
+  const std::size_t n = step.path_world_um.size();
+  std::vector<Vec2> path;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 p = step.path_world_um[i];
+    const Vec2 moved = measured.Apply(planned.ApplyInverse(p));
+    // Weight 1 at the contact end (the last waypoint of an add, the first of a remove).
+    const double along = n > 1 ? static_cast<double>(i) / (n - 1) : 1.0;
+    const double weight = add ? along : 1.0 - along;
+    path.push_back(p + weight * (moved - p));
+  }
+  internal::AppendGaitingFrames(frames, k, step.finger, path, add, speed);
+}
+
+}  // namespace
+
+std::vector<TrajectoryFrame> StepFrames(std::span<const TrajectoryFrame> frames, int step) {
+  std::vector<TrajectoryFrame> out;
+  for (const TrajectoryFrame& frame : frames) {
+    if (frame.step == step) out.push_back(frame);
+  }
+  return out;
+}
+
+std::vector<TrajectoryFrame> CorrectedStepFrames(const Plan& plan, const SampledContour& sampled,
+                                                 const HandModel& hand, int step,
+                                                 const Pose2& measured_pose,
+                                                 std::span<const Vec2> start_fingers_world_um,
+                                                 const TrajectoryOptions& options) {
+  if (step < 1 || step >= static_cast<int>(plan.steps.size())) {
+    throw std::invalid_argument("plan step " + std::to_string(step) + " is out of range [1, " +
+                                std::to_string(plan.steps.size()) + ")");
+  }
+  if (static_cast<int>(start_fingers_world_um.size()) != hand.fingers()) {
+    ThrowForStep(step, std::to_string(start_fingers_world_um.size()) +
+                           " start finger positions for a hand of " +
+                           std::to_string(hand.fingers()));
+  }
+  if (!(options.max_speed_um_per_s > 0) || !std::isfinite(options.max_speed_um_per_s)) {
+    ThrowForStep(step, "max_speed_um_per_s must be positive");
+  }
+  Plan filled = plan;
+  FillPlanGeometry(filled, sampled, hand, options.clearance_um);
+  TrajectoryFrame first;
+  first.step = step;
+  first.theta_rad = measured_pose.theta_rad;
+  first.fingers_world_um.assign(start_fingers_world_um.begin(), start_fingers_world_um.end());
+  first.engaged.assign(hand.fingers(), false);
+  for (const PlanContact& c : filled.steps[step - 1].contacts) first.engaged[c.finger] = true;
+  std::vector<TrajectoryFrame> frames{first};
+  const PlanStep& current = filled.steps[step];
+  switch (current.action) {
+    case StepAction::kRoll:
+      AppendCorrectedRoll(frames, filled, step, sampled, measured_pose,
+                          options.max_speed_um_per_s);
+      break;
+    case StepAction::kAdd:
+    case StepAction::kRemove:
+      AppendCorrectedGaiting(frames, current, step, hand, measured_pose,
+                             options.max_speed_um_per_s);
+      break;
+    case StepAction::kStart:
+      ThrowForStep(step, "only the first step can be a start");
+  }
+  return frames;
+}
+
+}  // namespace microdex
