@@ -20,10 +20,12 @@
 #include "client/commands.h"
 #include "client/object_setup.h"
 #include "client/progress_bar.h"
+#include "client/server_flags.h"
 #include "planner/experiment/cost_figure.h"
 #include "planner/experiment/experiment_csv.h"
 #include "planner/experiment/experiment_report.h"
 #include "planner/experiment/run_experiment.h"
+#include "planner/experiment/study_figures.h"
 #include "planner/io/map_figures.h"
 
 namespace microdex::cli {
@@ -45,6 +47,7 @@ struct ExperimentFlags {
   std::string out = "microdex-out";
   bool json = false;
   bool no_images = false;
+  ServerFlags remote;
   bool help = false;
 };
 
@@ -65,6 +68,7 @@ FlagParser MakeParser(ExperimentFlags& o) {
   parser.AddString("out", &o.out, "DIR", "directory for the JSON, CSV and figures [microdex-out]");
   parser.AddBool("json", &o.json, "print the Experiment JSON instead of the summary");
   parser.AddBool("no-images", &o.no_images, "write no figures");
+  AddServerFlags(parser, o.remote, "run the study");
   parser.AddBool("help", &o.help, "print this help");
   return parser;
 }
@@ -165,23 +169,19 @@ void WriteBoth(const Figure& figure, const std::filesystem::path& stem, std::vec
 // The figures of Fig. 11 and 12 (maps of a run) for every object.
 void WriteMapFigures(const ExperimentRun& run, const ExperimentSpec& spec, const std::filesystem::path& dir,
                      std::vector<std::string>& written) {
-  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
-    const StudyObject& study = run.objects[i];
-    const auto& sticky = study.maps[static_cast<int>(Condition::kSticky)];
-    const auto& non_sticky = study.maps[static_cast<int>(Condition::kNonSticky)];
-    if (!sticky || !sticky->full || !non_sticky->full) continue;
-    const std::string name = spec.objects[i].shape.name;
-    const std::filesystem::path stem = dir / FileStem(name);
-    WriteBoth(M2OverlayFigure(*sticky->full, *non_sticky->full, "M_2 of " + name + ": sticky vs non-sticky"),
-              stem.string() + "_m2_overlay", written);
-    if (study.d3_slice_sample >= 0 && sticky->d3_share) {
-      const int removed = study.d3_slice_sample;
-      const std::string title = name + ": D_3 at s = " +
-                                Format("%.1f um (%.1f %% of M_2)", study.sampled->sample(removed).s_um,
-                                       100 * sticky->d3_share->per_sample[removed].fraction());
-      WriteBoth(D3SliceFigure(*sticky->full, &*non_sticky->full, removed, title),
-                stem.string() + "_d3_slice_" + std::to_string(removed), written);
-    }
+  for (const StudyFigure& figure : StudyMapFigures(run, spec)) {
+    WriteBoth(figure.figure, dir / (FileStem(figure.object) + figure.suffix), written);
+  }
+}
+
+// The same figures as the server drew them.
+void WriteMapFigures(const std::vector<v1::StudyFigure>& figures, const std::filesystem::path& dir,
+                     std::vector<std::string>& written) {
+  for (const v1::StudyFigure& figure : figures) {
+    const std::string stem = (dir / (FileStem(figure.object()) + figure.suffix())).string();
+    WriteText(stem + ".png", figure.png());
+    WriteText(stem + ".svg", figure.svg());
+    written.insert(written.end(), {stem + ".png", stem + ".svg"});
   }
 }
 
@@ -312,6 +312,59 @@ int RunMerge(std::span<const std::string> args) {
   return kExitOk;
 }
 
+// Writes the files of `report` into the directory of `options`: the shard file, or
+// the JSON, CSV and cost figures of a whole study.
+void WriteStudyFiles(const ExperimentFlags& options, const ExperimentSpec& spec,
+                     const ExperimentReport& report, std::vector<std::string>& written) {
+  const std::filesystem::path dir(options.out);
+  std::filesystem::create_directories(dir);
+  if (report.shard) {
+    const std::string name = "experiment.shard-" + std::to_string(spec.shard.index) + "-of-" +
+                             std::to_string(spec.shard.count) + ".json";
+    WriteText(dir / name, ExperimentReportToJson(report).dump(2) + "\n");
+    written.push_back((dir / name).string());
+  } else {
+    WriteReport(report, dir, !options.no_images, written);
+  }
+}
+
+ExperimentReport RunInProcess(const ExperimentFlags& options, int threads, const ExperimentSpec& spec,
+                              std::vector<std::string>& written) {
+  ExperimentRun run;
+  {
+    ProgressBar bar("experiment");
+    ExperimentOptions run_options;
+    run_options.threads = threads;
+    run_options.progress = [&bar](double f) { bar.Update(f); };
+    run = RunExperiment(spec, run_options);
+  }
+  ExperimentReport report = MakeExperimentReport(spec, run);
+  WriteStudyFiles(options, spec, report, written);
+  if (!report.shard && !options.no_images) WriteMapFigures(run, spec, options.out, written);
+  return report;
+}
+
+// The study run by microdex-server: the same report (but for its timing) and the same
+// map figures, drawn there from the maps it computed.
+ExperimentReport RunRemotely(const ExperimentFlags& options, const ExperimentSpec& spec,
+                             std::vector<std::string>& written) {
+  client::RemoteExperiment remote;
+  {
+    ProgressBar bar("experiment");
+    remote = ConnectToServer(options.remote)->RunExperiment(spec, [&bar](double f) { bar.Update(f); });
+  }
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(remote.report_json);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("the server's Experiment JSON is not valid JSON: ") + e.what());
+  }
+  ExperimentReport report = ParseExperimentReport(json, "the server's Experiment JSON");
+  WriteStudyFiles(options, spec, report, written);
+  if (!report.shard && !options.no_images) WriteMapFigures(remote.figures, options.out, written);
+  return report;
+}
+
 }  // namespace
 
 int RunExperimentCommand(std::span<const std::string> args) {
@@ -330,26 +383,9 @@ int RunExperimentCommand(std::span<const std::string> args) {
   if (threads < 1) throw UsageError("--threads must be at least 1, got " + std::to_string(threads));
   const ExperimentSpec spec = MakeSpec(options);
 
-  ExperimentRun run;
-  {
-    ProgressBar bar("experiment");
-    ExperimentOptions run_options;
-    run_options.threads = threads;
-    run_options.progress = [&bar](double f) { bar.Update(f); };
-    run = RunExperiment(spec, run_options);
-  }
-  const ExperimentReport report = MakeExperimentReport(spec, run);
-  std::filesystem::create_directories(options.out);
   std::vector<std::string> written;
-  if (report.shard) {
-    const std::string name = "experiment.shard-" + std::to_string(spec.shard.index) + "-of-" +
-                             std::to_string(spec.shard.count) + ".json";
-    WriteText(std::filesystem::path(options.out) / name, ExperimentReportToJson(report).dump(2) + "\n");
-    written.push_back((std::filesystem::path(options.out) / name).string());
-  } else {
-    WriteReport(report, options.out, !options.no_images, written);
-    if (!options.no_images) WriteMapFigures(run, spec, options.out, written);
-  }
+  const ExperimentReport report = options.remote.server ? RunRemotely(options, spec, written)
+                                                        : RunInProcess(options, threads, spec, written);
   if (options.json) {
     std::cout << ExperimentReportToJson(report).dump(2) << "\n";
   } else {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -17,6 +18,7 @@
 #include "client/commands.h"
 #include "client/object_setup.h"
 #include "client/progress_bar.h"
+#include "client/server_flags.h"
 #include "planner/contact/grasp_model.h"
 #include "planner/geometry/sampling.h"
 #include "planner/io/map_figures.h"
@@ -40,6 +42,7 @@ struct MapsOptions {
   std::string out = "microdex-out";
   bool no_images = false;
   std::optional<int> d3_removed_sample;
+  ServerFlags remote;
   bool help = false;
 };
 
@@ -56,6 +59,7 @@ FlagParser MakeParser(MapsOptions& options) {
   parser.AddBool("no-images", &options.no_images, "write no images");
   parser.AddInt("d3-removed-sample", &options.d3_removed_sample, "N",
                 "removed contact of the D_3 slice [the one with most D_3 entries]");
+  AddServerFlags(parser, options.remote, "compute (or fetch cached) maps");
   parser.AddBool("help", &options.help, "print this help");
   return parser;
 }
@@ -78,12 +82,32 @@ std::string Bytes(std::uint64_t bytes) {
   return Format("%.1f GiB", static_cast<double>(bytes) / (1u << 30));
 }
 
-// Computes the full maps up to k = 3 and their statistics, reporting progress on
-// [lo, hi] of `bar`.
-MapsStats ComputeStats(const GraspModel& model, int threads, ProgressBar& bar, double lo,
-                       double hi, FullMaps& maps, D3ShareTable& shares) {
+// Fills its last argument with the full maps up to k = 3 of a model, reporting progress.
+using MapsSource = std::function<void(const GraspModel&, const ProgressFn&, FullMaps&)>;
+
+// The maps computed in-process on `threads` threads.
+MapsSource LocalMaps(int threads) {
+  return [threads](const GraspModel& model, const ProgressFn& progress, FullMaps& maps) {
+    ComputeFullMaps(model, kMaxFullK, threads, StopCondition(), progress, maps);
+  };
+}
+
+// The maps of `object_spec` from microdex-server (computed there or its cache's): the
+// same maps, since the server sees every parameter.
+MapsSource RemoteMaps(const ServerFlags& flags, const std::string& object_spec) {
+  std::shared_ptr<const client::RemoteClient> remote = ConnectToServer(flags);
+  return [remote, object = client::ObjectRefFor(object_spec)](
+             const GraspModel& model, const ProgressFn& progress, FullMaps& maps) {
+    maps = std::move(remote->ComputeMaps(object, model.params(), true, progress).maps.value());
+  };
+}
+
+// Has `source` fill the maps of `model` and computes their statistics, reporting
+// progress on [lo, hi] of `bar`.
+MapsStats ComputeStats(const GraspModel& model, const MapsSource& source, ProgressBar& bar,
+                       double lo, double hi, FullMaps& maps, D3ShareTable& shares) {
   const auto start = std::chrono::steady_clock::now();
-  ComputeFullMaps(model, kMaxFullK, threads, StopCondition(), bar.Segment(lo, hi), maps);
+  source(model, bar.Segment(lo, hi), maps);
   MapsStats stats;
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stats.sizes = CountSizes(maps);
@@ -257,15 +281,18 @@ int RunMapsCommand(std::span<const std::string> args) {
     report.vertex_samples += sample.vertex;
   }
 
+  const MapsSource source =
+      options.remote.server ? RemoteMaps(options.remote, options.object) : LocalMaps(threads);
   D3ShareTable shares, non_sticky_shares;
   {
     ProgressBar bar("computing maps");
     const double split = non_sticky_model ? 0.5 : 1.0;
-    report.maps = ComputeStats(*model, threads, bar, 0.0, split, run.maps, shares);
+    report.maps = ComputeStats(*model, source, bar, 0.0, split, run.maps, shares);
     if (non_sticky_model) {
       run.non_sticky.emplace();
       report.non_sticky =
-          ComputeStats(*non_sticky_model, threads, bar, split, 1.0, *run.non_sticky, non_sticky_shares);
+          ComputeStats(*non_sticky_model, source, bar, split, 1.0, *run.non_sticky,
+                       non_sticky_shares);
     }
   }
   const int removed = options.d3_removed_sample.value_or(DefaultD3RemovedSample(shares, sampled));

@@ -14,6 +14,7 @@
 #include "client/commands.h"
 #include "client/lib/remote_client.h"
 #include "client/object_setup.h"
+#include "client/server_flags.h"
 #include "planner/contact/grasp_model.h"
 #include "planner/io/animation_html.h"
 #include "planner/io/builtin_objects.h"
@@ -40,7 +41,7 @@ struct PlanOptions {
   bool no_files = false;
   std::optional<std::string> svg, png, html, csv;
   std::optional<double> speed_um_per_s;
-  std::optional<std::string> server, token_file, ca_file;
+  ServerFlags remote;
   bool help = false;
 };
 
@@ -63,9 +64,7 @@ FlagParser MakeParser(PlanOptions& o) {
   p.AddString("html", &o.html, "FILE", "write the animation (HTML) here");
   p.AddString("csv", &o.csv, "FILE", "write the timed finger trajectory (CSV) here");
   p.AddDouble("speed-um-s", &o.speed_um_per_s, "X", "largest finger speed for the CSV [100]");
-  p.AddString("server", &o.server, "ADDR", "plan on microdex-server at ADDR [in-process]");
-  p.AddString("token-file", &o.token_file, "FILE", "bearer token for --server [$MICRODEX_TOKEN]");
-  p.AddString("ca-file", &o.ca_file, "FILE", "CA certificate of a TLS --server");
+  AddServerFlags(p, o.remote, "plan");
   p.AddBool("help", &o.help, "print this help");
   return p;
 }
@@ -175,13 +174,8 @@ Plan PlanInProcess(std::shared_ptr<const SampledContour> sampled, const ModelPar
 // The same request through microdex-server: the server sees exactly these parameters,
 // so the plan (and all that is printed of it) is the in-process one.
 Plan PlanRemotely(const PlanOptions& o, const ObjectSetup& setup, const PlanRequest& request) {
-  const client::RemoteClient remote(
-      client::MakeConnectOptions(*o.server, o.token_file.value_or(""), o.ca_file.value_or("")));
-  if (!remote.WaitUntilServing(std::chrono::seconds(10))) {
-    throw std::runtime_error("microdex-server at " + *o.server +
-                             " is not serving: " + remote.HealthStatus());
-  }
-  return remote.PlanRotation(client::ObjectRefFor(o.object), setup.params, request);
+  return ConnectToServer(o.remote)->PlanRotation(client::ObjectRefFor(o.object), setup.params,
+                                                 request);
 }
 
 }  // namespace
@@ -215,7 +209,8 @@ int RunPlanCommand(std::span<const std::string> args) {
   if (o.max_expansions) request.max_expansions = static_cast<std::uint64_t>(*o.max_expansions);
   const StopCondition stop = o.time_limit_s ? StopCondition::After(*o.time_limit_s) : StopCondition();
 
-  Plan plan = o.server ? PlanRemotely(o, setup, request) : PlanInProcess(sampled, params, hand, request, stop);
+  Plan plan = o.remote.server ? PlanRemotely(o, setup, request)
+                              : PlanInProcess(sampled, params, hand, request, stop);
   std::vector<std::string> written;
   if (plan.status == PlanStatus::kFound) {
     FillPlanGeometry(plan, *sampled, hand);

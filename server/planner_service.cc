@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <sstream>
 
 #include "planner/io/builtin_objects.h"
 #include "planner/io/map_figures.h"
 #include "planner/maps/map_sizes.h"
 #include "planner/search/planner.h"
 #include "proto/convert.h"
+#include "server/experiment_call.h"
 #include "server/map_key.h"
 
 namespace microdex::server {
@@ -43,6 +45,22 @@ Status QueueFull(const WorkerPool& pool) {
                     " requests waiting); retry later");
 }
 
+// The steady-clock time `seconds` from now.
+StopCondition::Clock::time_point SecondsFromNow(double seconds) {
+  return StopCondition::Clock::now() + std::chrono::duration_cast<StopCondition::Clock::duration>(
+                                           std::chrono::duration<double>(seconds));
+}
+
+// Why work for the call of `control` stopped early: the client cancelled, its
+// deadline passed, or else the server's time limit (`limit`) ran out.
+Status StoppedStatus(const CallControl& control, const std::string& limit) {
+  if (control.IsCancelled()) return Status(StatusCode::CANCELLED, "the client cancelled the call");
+  if (StopCondition::Clock::now() >= control.deadline()) {
+    return Status(StatusCode::DEADLINE_EXCEEDED, "the call's deadline passed");
+  }
+  return Status(StatusCode::RESOURCE_EXHAUSTED, limit);
+}
+
 Status MissingMapsStatus(const MapOutcome& outcome) {
   if (outcome.limit_exceeded) return Status(StatusCode::RESOURCE_EXHAUSTED, outcome.error);
   if (outcome.shutting_down) return Status(StatusCode::UNAVAILABLE, outcome.error);
@@ -65,13 +83,6 @@ v1::MapsSummary Summarize(const Problem& problem, const MapOutcome& outcome) {
   summary.set_cache_tier(std::string(ToString(outcome.source)));
   summary.set_bytes(maps.bytes());
   return summary;
-}
-
-std::string EncodeFigure(const Figure& figure) {
-  RgbImage image(figure.width, figure.height);
-  PngCanvas canvas(image);
-  figure.draw(canvas);
-  return EncodePng(image);
 }
 
 }  // namespace
@@ -154,10 +165,7 @@ v1::PlanReply PlannerService::Search(const v1::PlanRequest& request, const Probl
     }
     seconds = std::min(seconds, request.max_seconds());
   }
-  const auto deadline = std::min(
-      control.deadline(), StopCondition::Clock::now() +
-                              std::chrono::duration_cast<StopCondition::Clock::duration>(
-                                  std::chrono::duration<double>(seconds)));
+  const auto deadline = std::min(control.deadline(), SecondsFromNow(seconds));
   const StopCondition stop(deadline, control.cancelled());
   const std::shared_ptr<const LazyMaps> lazy = problem.Lazy(maps.maps);
   v1::PlanReply reply;
@@ -328,7 +336,7 @@ grpc::ServerUnaryReactor* PlannerService::GetMapImage(grpc::CallbackServerContex
                                                          std::to_string(request.slice_sample()));
                              image.set_width(figure.width);
                              image.set_height(figure.height);
-                             image.set_png(EncodeFigure(figure));
+                             image.set_png(FigurePng(figure));
                            } catch (...) {
                              call->Finish(CurrentExceptionStatus());
                              return;
@@ -341,11 +349,41 @@ grpc::ServerUnaryReactor* PlannerService::GetMapImage(grpc::CallbackServerContex
   return call.get();
 }
 
+void PlannerService::Experiment(const v1::ExperimentRequest& request,
+                                StreamCall<v1::ExperimentEvent>& call) const {
+  const ExperimentSpec spec = StudyFromProto(request, *deps_.problems, config_.limits);
+  const CallControl& control = *call.control();
+  const double limit = config_.limits.max_experiment_seconds;
+  const StopCondition stop(std::min(control.deadline(), SecondsFromNow(limit)), control.cancelled());
+  auto progress = [&call](double fraction) {
+    v1::ExperimentEvent event;
+    event.mutable_progress()->set_stage("experiment");
+    event.mutable_progress()->set_fraction_done(fraction);
+    call.Progress(std::move(event));
+  };
+  if (auto events = RunStudy(spec, config_.map_threads, stop, progress)) {
+    call.Finish(std::move(*events), Status::OK);
+  } else {
+    std::ostringstream why;
+    why << "the experiment ran longer than the server's limit of " << limit << " s";
+    call.Fail(StoppedStatus(control, why.str()));
+  }
+}
+
 grpc::ServerWriteReactor<v1::ExperimentEvent>* PlannerService::RunExperiment(
-    grpc::CallbackServerContext* context, const v1::ExperimentRequest*) {
+    grpc::CallbackServerContext* context, const v1::ExperimentRequest* request) {
   auto call = StreamCall<v1::ExperimentEvent>::Start(context, "RunExperiment", deps_.recorder);
-  call->Fail(Admit(*context).value_or(
-      Status(StatusCode::UNIMPLEMENTED, "experiments are not served yet")));
+  if (const std::optional<Status> denied = Admit(*context)) {
+    call->Fail(*denied);
+  } else if (!deps_.pool->TrySubmit([this, call, request = *request] {
+               try {
+                 Experiment(request, *call);
+               } catch (...) {
+                 call->Fail(CurrentExceptionStatus());
+               }
+             })) {
+    call->Fail(QueueFull(*deps_.pool));
+  }
   return call.get();
 }
 

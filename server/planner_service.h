@@ -69,6 +69,8 @@ class PlannerService final : public v1::Planner::CallbackService {
   void StartPlan(const v1::PlanRequest& request, const std::shared_ptr<CallControl>& control,
                  std::function<void(double)> progress,
                  std::function<void(const grpc::Status&, const v1::PlanReply&)> done);
+  // Runs the study of `request` on this worker and answers `call`.
+  void Experiment(const v1::ExperimentRequest& request, StreamCall<v1::ExperimentEvent>& call) const;
   v1::PlanReply Search(const v1::PlanRequest& request, const Problem& problem,
                        const MapOutcome& maps, const CallControl& control) const;
 

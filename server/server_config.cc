@@ -87,6 +87,14 @@ const std::vector<Option>& Options() {
        [](ServerConfig& c, const std::string& v) {
          c.limits.max_map_bytes = static_cast<std::uint64_t>(ParseInteger("max-map-mb", v)) << 20;
        }},
+      {"max-experiment-plans", "N", "most plans of one experiment",
+       [](ServerConfig& c, const std::string& v) {
+         c.limits.max_experiment_plans = ParseInteger("max-experiment-plans", v);
+       }},
+      {"max-experiment-seconds", "X", "longest experiment",
+       [](ServerConfig& c, const std::string& v) {
+         c.limits.max_experiment_seconds = ParseNumber("max-experiment-seconds", v);
+       }},
       {"test-write-pause-ms", "N", "fault-injection tests only: pause inside each cache write",
        [](ServerConfig& c, const std::string& v) { c.test_write_pause_ms = ParseInteger("test-write-pause-ms", v); }},
   };
@@ -201,6 +209,8 @@ void ValidateServerConfig(const ServerConfig& config) {
   positive("max_plan_seconds", config.limits.max_plan_seconds);
   positive("max_map_seconds", config.limits.max_map_seconds);
   positive("max_map_mb", static_cast<double>(config.limits.max_map_bytes));
+  positive("max_experiment_plans", static_cast<double>(config.limits.max_experiment_plans));
+  positive("max_experiment_seconds", config.limits.max_experiment_seconds);
   if (config.tls_cert_file.empty() != config.tls_key_file.empty()) {
     throw std::invalid_argument("TLS needs both --tls-cert and --tls-key");
   }

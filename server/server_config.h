@@ -17,6 +17,8 @@ struct ServerLimits {
   double max_plan_seconds = 60;      ///< one plan's search
   double max_map_seconds = 900;      ///< one map computation
   std::uint64_t max_map_bytes = std::uint64_t{1} << 30;  ///< the full maps of one problem
+  std::uint64_t max_experiment_plans = 1000000;  ///< objects x amplitudes x trials x conditions
+  double max_experiment_seconds = 3600;          ///< one experiment, maps and plans
 };
 
 /// Everything `microdex-server` is configured with: flags, or the same keys in a JSON

@@ -124,6 +124,38 @@ RemoteMaps RemoteClient::ComputeMaps(const v1::ObjectRef& object, const ModelPar
   return result;
 }
 
+RemoteExperiment RemoteClient::RunExperiment(const ExperimentSpec& spec,
+                                             const std::function<void(double)>& progress) const {
+  v1::ExperimentRequest message;
+  for (const ExperimentObject& object : spec.objects) {
+    v1::StudyObject* study = message.add_objects();
+    *study->mutable_object()->mutable_shape() = ShapeToProto(object.shape);
+    *study->mutable_params() = ParamsToProto(object.params);
+    study->set_source(object.source);
+  }
+  for (const double rotation : spec.rotations_deg) message.add_rotations_deg(rotation);
+  message.set_trials(spec.trials);
+  message.set_seed(spec.seed);
+  for (const Condition condition : spec.conditions) message.add_conditions(ToString(condition));
+  message.set_max_expansions(spec.max_expansions);
+  message.set_shard_index(spec.shard.index);
+  message.set_shard_count(spec.shard.count);
+  grpc::ClientContext context;
+  Prepare(context);
+  std::unique_ptr<grpc::ClientReader<v1::ExperimentEvent>> reader =
+      stub_->RunExperiment(&context, message);
+  RemoteExperiment result;
+  v1::ExperimentEvent event;
+  while (reader->Read(&event)) {
+    if (event.has_progress() && progress) progress(event.progress().fraction_done());
+    if (event.has_result()) result.results.push_back(event.result());
+    if (event.has_figure()) result.figures.push_back(event.figure());
+    if (event.has_report_json()) result.report_json = event.report_json();
+  }
+  ThrowIfFailed(reader->Finish());
+  return result;
+}
+
 std::string RemoteClient::RegisterObject(const ObjectShape& shape) const {
   v1::RegisterObjectRequest request;
   *request.mutable_shape() = ShapeToProto(shape);

@@ -5,10 +5,12 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <grpcpp/grpcpp.h>
 
 #include "microdex/v1/microdex.grpc.pb.h"
+#include "planner/experiment/experiment_spec.h"
 #include "planner/maps/full_maps.h"
 #include "planner/params.h"
 #include "planner/search/plan.h"
@@ -29,6 +31,13 @@ struct ConnectOptions {
 struct RemoteMaps {
   v1::MapsSummary summary;
   std::optional<FullMaps> maps;  ///< when asked for (checksum verified)
+};
+
+/// A server's answer to an experiment (the events of ExperimentEvent, gathered).
+struct RemoteExperiment {
+  std::vector<v1::ExperimentResult> results;
+  std::vector<v1::StudyFigure> figures;
+  std::string report_json;  ///< the Experiment JSON (ARCHITECTURE.md)
 };
 
 /// A small C++ client of microdex.v1.Planner: one channel, the token on every call, and
@@ -55,6 +64,10 @@ class RemoteClient {
   /// receives the computation's progress.
   RemoteMaps ComputeMaps(const v1::ObjectRef& object, const ModelParams& params,
                          bool include_maps, const std::function<void(double)>& progress) const;
+  /// Runs the study `spec` on the server (every object inline with every parameter, so
+  /// the server runs exactly `spec`); `progress` (may be null) receives its progress.
+  RemoteExperiment RunExperiment(const ExperimentSpec& spec,
+                                 const std::function<void(double)>& progress) const;
   /// Registers `shape`; returns its content id.
   std::string RegisterObject(const ObjectShape& shape) const;
   v1::ServerInfo ServerInfo() const;

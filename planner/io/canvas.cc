@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <stdexcept>
 #include <utility>
 
@@ -176,23 +177,36 @@ void SvgCanvas::Grid(Vec2 min, Vec2 max, const CategoryGrid& grid, std::span<con
   document_.EndGroup();
 }
 
+std::string FigurePng(const Figure& figure) {
+  RgbImage image(figure.width, figure.height);
+  PngCanvas canvas(image);
+  figure.draw(canvas);
+  return EncodePng(image);
+}
+
+std::string FigureSvg(const Figure& figure) {
+  SvgDocument document(figure.width, figure.height);
+  document.Rect({0, 0}, {static_cast<double>(figure.width), static_cast<double>(figure.height)},
+                FillStyle({255, 255, 255}));
+  SvgCanvas canvas(document);
+  figure.draw(canvas);
+  return document.ToString();
+}
+
 void WriteFigure(const Figure& figure, const std::string& path) {
   const auto ends_with = [&path](std::string_view suffix) {
     return path.size() >= suffix.size() &&
            path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
+  const auto write = [&path](const std::string& bytes, const char* kind) {
+    std::ofstream file(path, std::ios::binary);
+    file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!file) throw std::runtime_error(std::string("cannot write ") + kind + " file '" + path + "'");
+  };
   if (ends_with(".png")) {
-    RgbImage image(figure.width, figure.height);
-    PngCanvas canvas(image);
-    figure.draw(canvas);
-    WritePng(image, path);
+    write(FigurePng(figure), "PNG");
   } else if (ends_with(".svg")) {
-    SvgDocument document(figure.width, figure.height);
-    document.Rect({0, 0}, {static_cast<double>(figure.width), static_cast<double>(figure.height)},
-                  FillStyle({255, 255, 255}));
-    SvgCanvas canvas(document);
-    figure.draw(canvas);
-    document.WriteFile(path);
+    write(FigureSvg(figure), "SVG");
   } else {
     throw std::invalid_argument("figure file must end in .png or .svg, got '" + path + "'");
   }

@@ -108,6 +108,11 @@ struct Figure {
   std::function<void(Canvas&)> draw;
 };
 
+/// The PNG file of `figure` (the bytes that WriteFigure writes to a ".png").
+std::string FigurePng(const Figure& figure);
+/// The SVG file of `figure` (the text that WriteFigure writes to a ".svg").
+std::string FigureSvg(const Figure& figure);
+
 /// Writes `figure` as PNG or SVG, as the extension of `path` says (".png", ".svg").
 /// @throws std::invalid_argument for another extension; std::runtime_error naming
 /// `path` when it cannot be written.
