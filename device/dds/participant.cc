@@ -1,5 +1,6 @@
 #include "device/dds/participant.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <thread>
 
@@ -70,6 +71,29 @@ int MatchedCount(dds_entity_t endpoint, bool reader) {
 }
 
 }  // namespace internal
+
+WaitSet::WaitSet()
+    : waitset_(internal::Check(dds_create_waitset(DDS_CYCLONEDDS_HANDLE), "dds_create_waitset")) {
+  // Attached to itself, so that its trigger (Wake) wakes it.
+  internal::Check(dds_waitset_attach(waitset_.get(), waitset_.get(), 0), "dds_waitset_attach");
+}
+
+void WaitSet::AttachEntity(dds_entity_t reader) {
+  const dds_entity_t condition =
+      internal::Check(dds_create_readcondition(reader, DDS_ANY_STATE), "dds_create_readcondition");
+  internal::Check(dds_waitset_attach(waitset_.get(), condition, 1), "dds_waitset_attach");
+}
+
+bool WaitSet::Wait(std::chrono::nanoseconds timeout) const {
+  dds_attach_t triggered[8];
+  const dds_return_t n = dds_waitset_wait(waitset_.get(), triggered, 8, timeout.count());
+  for (dds_return_t i = 0; i < std::min<dds_return_t>(n, 8); ++i) {
+    if (triggered[i] == 1) return true;
+  }
+  return false;
+}
+
+void WaitSet::Wake() const { dds_waitset_set_trigger(waitset_.get(), true); }
 
 Participant::Participant(int domain_id) : domain_id_(domain_id) {
   if (domain_id < 0 || domain_id > kMaxDomainId) {

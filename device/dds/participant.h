@@ -123,6 +123,28 @@ class Reader {
   dds_entity_t condition_ = 0;  // a child of the reader
 };
 
+/// Waits on several readers at once (a Cyclone waitset with a read condition per
+/// reader), for a thread that serves them all.
+class WaitSet {
+ public:
+  WaitSet();
+  /// Wakes `Wait` when `reader` holds a message; the reader must outlive the waitset.
+  template <typename Message>
+  void Attach(const Reader<Message>& reader) {
+    AttachEntity(reader.entity());
+  }
+  /// Waits until an attached reader holds a message, `Wake` is called or `timeout`
+  /// passes; whether a reader holds one.
+  bool Wait(std::chrono::nanoseconds timeout) const;
+  /// Makes the current or next `Wait` return at once (for shutdown).
+  void Wake() const;
+
+ private:
+  void AttachEntity(dds_entity_t reader);
+
+  Entity waitset_;
+};
+
 /// A domain participant: joins DDS domain `domain_id` with the configuration that
 /// CYCLONEDDS_URI names (deploy/dds/cyclonedds-loopback.xml in tests and the demo),
 /// and makes typed readers and writers of the topics of device/dds/topics.h. Readers

@@ -1,0 +1,12 @@
+# microdex-device: the daemon on the stage computer. The library holds everything
+# but main(), so that tests could link the same code.
+add_library(microdex_device_daemon STATIC
+  daemon_config.cc device_node.cc scene_camera.cc simulated_lab.cc)
+add_library(microdex::device_daemon ALIAS microdex_device_daemon)
+target_link_libraries(microdex_device_daemon
+  PUBLIC microdex::device_dds microdex::device_core microdex::vision Threads::Threads)
+target_compile_options(microdex_device_daemon PRIVATE -Wall -Wextra)
+
+add_executable(microdex-device main.cc)
+target_link_libraries(microdex-device PRIVATE microdex::device_daemon)
+target_compile_options(microdex-device PRIVATE -Wall -Wextra)

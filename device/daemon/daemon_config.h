@@ -1,0 +1,38 @@
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "device/core/simulation_errors.h"
+
+namespace microdex::device {
+
+/// Everything `microdex-device` is configured with (its flags).
+struct DaemonConfig {
+  int domain_id = -1;                 ///< DDS domain (required)
+  std::string stage = "sim";          ///< the stage driver; only "sim" so far
+  double rate_hz = 200;               ///< control loop rate
+  double camera_hz = 10;              ///< camera frames (tracked poses) per second
+  double link_timeout_ms = 500;       ///< executor heartbeat timeout during a goal
+  double feedback_hz = 20;            ///< feedback and stage state rate
+  std::string object = "builtin:arbitrary";  ///< builtin:NAME or an object file
+  std::string config_file;            ///< configuration JSON over the object's defaults
+  double max_speed_um_per_s = 1000;   ///< the stage's speed limit
+  double start_tolerance_um = 5;      ///< how far a goal may start from the fingers
+  SimulationErrors errors;            ///< the simulation's error sources (defaults: issue 6)
+  std::string ready_file;             ///< written once serving: "domain=N"
+};
+
+/// Parses the daemon's arguments (without the program name): `--domain N --stage sim
+/// [--rate-hz X] [--camera-hz X] [--link-timeout-ms X] [--feedback-hz X] [--object
+/// SPEC] [--config FILE] [--max-speed-um-s X] [--start-tolerance-um X]
+/// [--radius-scale X] [--calibration-scale-error X] [--calibration-rotation-deg X]
+/// [--repeatability X] [--no-errors] [--seed N] [--ready-file FILE]`.
+/// @throws std::invalid_argument naming an unknown flag or a bad value.
+DaemonConfig ParseDaemonArgs(std::span<const std::string> args);
+
+/// The usage text of `microdex-device`.
+std::string DaemonUsage();
+
+}  // namespace microdex::device
