@@ -21,6 +21,7 @@
 #include "planner/io/builtin_objects.h"
 #include "planner/maps/full_maps.h"
 #include "planner/maps/map_sizes.h"
+#include "planner/maps/pair_tests.h"
 #include "tests/support/glpk_reference.h"
 #include "tests/support/random_contacts.h"
 
@@ -169,6 +170,133 @@ void BenchKernels(const char* label, const ModelParams& params) {
               disagreements, 2 * kPoolSize);
 }
 
+// The strict triple tests that ComputeFullMaps makes (TriplePass in map_passes.cc):
+// triples {a, x, c}, a < x < c, admissible with no pair in M_2 (the others are in M_3
+// by monotonicity). The pool takes windows of kWindow consecutive tests in the pass's
+// order (task x, then c, then a) from random tasks, each task with its pairs {a, x}
+// prepared as the pass prepares them, so that memory is touched as in the pass.
+struct MapPathPool {
+  static constexpr int kWindow = 256;
+  long long tests_in_maps = 0;   // strict triple tests of one full map run
+  long long pairs_prepared = 0;  // StrictPairTest::Reset calls of that run
+  std::vector<std::vector<internal::StrictPairTest>> tasks;  // per window, by a
+  std::vector<int> window;                                   // per test
+  std::vector<std::array<int, 3>> triples;
+  std::vector<PolarCone> pair_cones;           // G(a), G(x) cut, for the kernel alone
+  std::vector<std::vector<Vec3>> generators;  // G({a, x, c}) for GLPK
+};
+
+MapPathPool MakeMapPathPool(const GraspModel& model, const internal::UnitGenerators& units,
+                            const LpGraspReference& reference) {
+  const int n = model.samples();
+  // ok: admissible pair; open: admissible and not in M_2 (as the pass reads M_2).
+  std::vector<char> ok(n * n), open(n * n);
+  for (int b = 0; b < n; ++b) {
+    for (int a = 0; a < b; ++a) {
+      const int pair[] = {a, b};
+      ok[a * n + b] = model.IsAdmissibleSet(pair);
+      open[a * n + b] = ok[a * n + b] && !model.InM(pair);
+    }
+  }
+  MapPathPool pool;
+  std::vector<std::vector<std::array<int, 3>>> by_task(n);
+  for (int x = 1; x < n; ++x) {
+    for (int a = 0; a < x; ++a) pool.pairs_prepared += open[a * n + x];
+    for (int c = x + 1; c < n; ++c) {
+      if (!open[x * n + c]) continue;
+      for (int a = 0; a < x; ++a) {
+        if (open[a * n + x] && open[a * n + c]) by_task[x].push_back({a, x, c});
+      }
+    }
+    pool.tests_in_maps += by_task[x].size();
+  }
+  if (pool.tests_in_maps == 0) return pool;
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> pick_task(1, n - 1);
+  while (static_cast<int>(pool.triples.size()) < kPoolSize) {
+    const int x = pick_task(rng);
+    const auto& tests = by_task[x];
+    if (tests.empty()) continue;
+    const int start = std::uniform_int_distribution<int>(
+        0, std::max<int>(0, static_cast<int>(tests.size()) - MapPathPool::kWindow))(rng);
+    auto& pairs = pool.tasks.emplace_back(n);
+    for (int a = 0; a < x; ++a) {
+      if (open[a * n + x]) pairs[a].Reset(model, units, a, x);
+    }
+    const int end = std::min<int>(start + MapPathPool::kWindow, static_cast<int>(tests.size()));
+    for (int i = start; i < end && static_cast<int>(pool.triples.size()) < kPoolSize; ++i) {
+      const std::array<int, 3>& t = tests[i];
+      pool.window.push_back(static_cast<int>(pool.tasks.size()) - 1);
+      pool.triples.push_back(t);
+      PolarCone cone;
+      model.CutGenerators(cone, t[0]);
+      model.CutGenerators(cone, t[1]);
+      pool.pair_cones.push_back(cone);
+      pool.generators.push_back(reference.Generators(t));
+    }
+  }
+  return pool;
+}
+
+// The strict triple test as ComputeFullMaps makes it (the pair's PolarPolygon filter,
+// then PolarCone where the filter is unsure) against GLPK on the same triples.
+void BenchMapPath(const char* label, const ModelParams& params) {
+  const auto model = std::make_shared<const GraspModel>(
+      std::make_shared<const SampledContour>(Contour::Make(BuiltinObject("arbitrary")), params),
+      params);
+  const LpGraspReference reference(*model);
+  const internal::UnitGenerators units(*model);
+  MapPathPool pool = MakeMapPathPool(*model, units, reference);
+  std::printf(
+      "\n(a) strict triple tests of the full maps on `arbitrary`, %s (S = %d, pull_off = %g uN, "
+      "w_ext = (%g, %g, %g)): %lld tests, %lld pairs prepared\n",
+      label, model->samples(), params.pull_off_uN, params.w_ext.x, params.w_ext.y, params.w_ext.z,
+      pool.tests_in_maps, pool.pairs_prepared);
+  if (pool.tests_in_maps == 0) {
+    std::printf("  none: every admissible pair is in M_2, so every admissible triple is in M_3\n");
+    return;
+  }
+  std::printf("  %-44s %13s %15s %10s\n", "test (CPU ns per call)", "map path", "GLPK",
+              "speed-up");
+  internal::PolarPolygon::Scratch scratch;
+  auto map_path = [&](int i) {
+    return pool.tasks[pool.window[i]][pool.triples[i][0]].SpansWith(pool.triples[i][2], scratch);
+  };
+  long disagreements = 0, spanning = 0;
+  for (int i = 0; i < kPoolSize; ++i) {
+    const bool lp = LpOriginInterior(pool.generators[i]);
+    disagreements += map_path(i) != lp;
+    spanning += lp;
+  }
+  const double filtered = NanosecondsPerCall([&](int i) { benchmark::DoNotOptimize(map_path(i)); }, 0.2);
+  const double lp = NanosecondsPerCall(
+      [&](int i) { benchmark::DoNotOptimize(LpOriginInterior(pool.generators[i])); }, 0.5);
+  PrintRow("filter + kernel (StrictPairTest::SpansWith)", filtered, lp);
+  internal::StrictPairTest fresh;
+  const double reset = NanosecondsPerCall(
+      [&](int i) {
+        fresh.Reset(*model, units, pool.triples[i][0], pool.triples[i][1]);
+        benchmark::DoNotOptimize(fresh);
+      },
+      0.2);
+  const double tests_per_pair = static_cast<double>(pool.tests_in_maps) / pool.pairs_prepared;
+  const double amortized = filtered + reset / tests_per_pair;
+  char row[96];
+  std::snprintf(row, sizeof row, "with pair preparation (%.0f ns / %.0f tests)", reset,
+                tests_per_pair);
+  PrintRow(row, amortized, lp);
+  const double kernel = NanosecondsPerCall(
+      [&](int i) {
+        PolarCone cone = pool.pair_cones[i];
+        model->CutGenerators(cone, pool.triples[i][2]);
+        benchmark::DoNotOptimize(cone.IsZero());
+      },
+      0.2);
+  PrintRow("kernel alone (copy+cut+IsZero)", kernel, lp);
+  std::printf("  %ld of %d pool triples span; map path vs GLPK disagreements: %ld\n", spanning,
+              kPoolSize, disagreements);
+}
+
 // Kilobytes of a field of /proc/self/status ("VmHWM", "VmRSS").
 long StatusKb(const std::string& field) {
   std::ifstream status("/proc/self/status");
@@ -227,6 +355,11 @@ int main(int argc, char** argv) {
     plain.pull_off_uN = 0;
     BenchKernels("sticky (paper params)", sticky);
     BenchKernels("non-sticky", plain);
+    ModelParams loaded = sticky;
+    loaded.w_ext = {0.05, -0.1, 0.5};
+    BenchMapPath("sticky (paper params)", sticky);
+    BenchMapPath("sticky with a load", loaded);
+    BenchMapPath("non-sticky", plain);
   }
   if (part.empty() || part == "maps") {
     std::printf(
