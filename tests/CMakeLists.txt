@@ -20,6 +20,13 @@ target_compile_definitions(planner_tests PRIVATE
   MICRODEX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
 
+file(GLOB_RECURSE MICRODEX_VISION_TESTS CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/vision/*_test.cc)
+add_executable(vision_tests ${MICRODEX_VISION_TESTS})
+target_link_libraries(vision_tests PRIVATE microdex::vision GTest::gtest_main GTest::gmock)
+target_compile_options(vision_tests PRIVATE -Wall -Wextra)
+gtest_discover_tests(vision_tests DISCOVERY_TIMEOUT 60)
+
 file(GLOB_RECURSE MICRODEX_CLIENT_TESTS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/client/*_test.cc)
 if(MICRODEX_CLIENT_TESTS AND TARGET microdex)
@@ -31,5 +38,12 @@ if(MICRODEX_CLIENT_TESTS AND TARGET microdex)
   add_dependencies(client_tests microdex)
   gtest_discover_tests(client_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The device core (device/core): stage, simulation, follower, checks, execution.
+file(GLOB MICRODEX_DEVICE_CORE_TESTS CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/device/core/*_test.cc)
+add_executable(device_tests ${MICRODEX_DEVICE_CORE_TESTS})
+target_link_libraries(device_tests PRIVATE microdex::device_core GTest::gtest_main)
+gtest_discover_tests(device_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(bench)

@@ -102,12 +102,21 @@ void SimulatedStage::Update(double dt_s) {
   }
 }
 
+double SimulatedStage::CalibrationAngleRad() const {
+  return config_.calibration_rotation_deg * std::numbers::pi / 180.0;
+}
+
 std::vector<Vec2> SimulatedStage::TrueFingerCentres() const {
   const double scale = 1.0 + config_.calibration_scale_error;
-  const double angle = config_.calibration_rotation_deg * std::numbers::pi / 180.0;
   std::vector<Vec2> world;
-  for (const Vec2& p : positions_) world.push_back(scale * Rotate(p, angle));
+  for (const Vec2& p : positions_) world.push_back(scale * Rotate(p, CalibrationAngleRad()));
   return world;
+}
+
+Pose2 SimulatedStage::WorldToStage(const Pose2& world) const {
+  const double scale = 1.0 + config_.calibration_scale_error;
+  return {(1.0 / scale) * Rotate(world.position_um, -CalibrationAngleRad()),
+          world.theta_rad - CalibrationAngleRad()};
 }
 
 SimulatedStageConfig DefaultSimulatedStage(const HandModel& hand, const Contour& contour,

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "device/core/stage_driver.h"
+#include "planner/geometry/pose.h"
 #include "planner/search/hand_model.h"
 
 namespace microdex::device {
@@ -45,6 +46,9 @@ class SimulatedStage : public StageDriver {
   /// The world positions of the finger centres: the calibration error applied to
   /// the stage positions.
   std::vector<Vec2> TrueFingerCentres() const;
+  /// A world pose expressed in the stage frame (the calibration error undone): what a
+  /// camera calibrated on the fingers' stage positions reports.
+  Pose2 WorldToStage(const Pose2& world) const;
   /// The commanded engaged flags. The fingers are adhesive, so the simulated object
   /// takes them as the contact state: an engaged finger holds the object.
   const std::vector<bool>& Engaged() const { return engaged_; }
@@ -55,6 +59,7 @@ class SimulatedStage : public StageDriver {
     double actuator = 0;  // the drive's position; the finger lags it by the backlash
     double target = 0;
   };
+  double CalibrationAngleRad() const;
   void MoveAxis(Axis& axis, double& finger, double step_um);
 
   SimulatedStageConfig config_;

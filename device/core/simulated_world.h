@@ -29,6 +29,9 @@ class SimulatedWorld : public StageDriver {
   const SimulatedObject& object() const { return object_; }
   /// The object's true pose (world frame).
   const Pose2& ObjectPose() const { return object_.pose(); }
+  /// The object's true pose in the stage frame (SimulatedStage::WorldToStage): the
+  /// frame the plan and the pose sources speak.
+  Pose2 ObjectPoseInStage() const { return stage_.WorldToStage(object_.pose()); }
 
  private:
   SimulatedStage stage_;

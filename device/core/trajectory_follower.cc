@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "device/core/format_text.h"
+#include "device/core/trajectory_check.h"
 
 namespace microdex::device {
 
@@ -21,6 +22,13 @@ void TrajectoryFollower::Start(Trajectory trajectory) {
   settling_for_s_ = 0;
   current_waypoint_ = 0;
   max_error_um_ = 0;
+}
+
+std::optional<std::string> TrajectoryFollower::StartChecked(Trajectory trajectory,
+                                                            const StageLimits& limits) {
+  if (auto refusal = CheckTrajectory(trajectory, limits)) return refusal;
+  Start(std::move(trajectory));
+  return std::nullopt;
 }
 
 std::vector<FingerTarget> TrajectoryFollower::SetpointAt(double t_s) const {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,8 +32,8 @@ enum class FollowerState {
 /// A fixed-rate trajectory follower (the daemon calls `Tick` once per control period).
 /// Each tick advances the follower's clock, commands the setpoint interpolated at
 /// that time (linear between waypoints; engaged flags of the waypoint reached),
-/// advances the stage, and compares the commanded with the measured positions. It
-/// does not validate: run `CheckTrajectory` first.
+/// advances the stage, and compares the commanded with the measured positions.
+/// `Start` does not validate; `StartChecked` does.
 class TrajectoryFollower {
  public:
   explicit TrajectoryFollower(FollowerOptions options = {});
@@ -40,6 +41,9 @@ class TrajectoryFollower {
   /// Starts following `trajectory` (not empty) from its time 0.
   /// @throws std::invalid_argument for an empty trajectory.
   void Start(Trajectory trajectory);
+  /// Starts `trajectory` if CheckTrajectory accepts it for `limits`; otherwise leaves
+  /// the follower as it was (nothing moves) and returns the refusal.
+  std::optional<std::string> StartChecked(Trajectory trajectory, const StageLimits& limits);
   /// One control period of `dt_s` seconds: command, `stage.Update(dt_s)`, read,
   /// compare (see FollowerOptions). A stall or a failure to settle stops the stage and
   /// aborts with a reason. Does nothing unless running.
