@@ -7,11 +7,15 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/polygon_fit.h"
+
 namespace microdex::vision {
 namespace {
 
 constexpr int kRegionMarginPx = 3;
 constexpr double kMinObjectAreaPx = 9.0;
+// Polygon sides shorter than this are corners rounded by blur (see FitPolygon).
+constexpr double kMinPolygonSidePx = 4.0;
 
 // `image` as CV_32F gray scaled to 0..255, the object bright.
 cv::Mat NormalizedGray(const cv::Mat& image, bool dark_object) {
@@ -54,12 +58,15 @@ std::vector<cv::Point2f> TraceBoundaryPx(const cv::Mat& image, const ExtractionO
   const cv::Mat gray = NormalizedGray(image, options.dark_object);
   cv::Mat gray8, binary;
   gray.convertTo(gray8, CV_8U);
-  const double level = cv::threshold(gray8, binary, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+  const double otsu = cv::threshold(gray8, binary, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+  // The iso-level: halfway between the mean background and the mean object, where a
+  // blurred edge crosses its true position.
+  const double level = 0.5 * (cv::mean(gray, binary == 0)[0] + cv::mean(gray, binary)[0]);
   std::vector<std::vector<cv::Point>> coarse;
   cv::findContours(binary, coarse, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
   if (coarse.empty() || cv::contourArea(coarse[Largest(coarse)]) < kMinObjectAreaPx) {
     throw std::invalid_argument("contour extraction found no object above the threshold level " +
-                                std::to_string(level));
+                                std::to_string(otsu));
   }
   const cv::Rect box = cv::boundingRect(coarse[Largest(coarse)]);
   if (box.x == 0 || box.y == 0 || box.br().x == image.cols || box.br().y == image.rows) {
@@ -137,7 +144,12 @@ ObjectShape ExtractObject(const cv::Mat& image, double um_per_px, const std::str
                           const ExtractionOptions& options) {
   CheckInput(image, um_per_px);
   const std::vector<cv::Point2f> boundary = TraceBoundaryPx(image, options);
-  const std::vector<cv::Point2f> polygon = Simplify(boundary, options.polygon_tolerance_px);
+  if (!(options.polygon_tolerance_px > 0.0)) {
+    throw std::invalid_argument("polygon_tolerance_px must be positive, got " +
+                                std::to_string(options.polygon_tolerance_px));
+  }
+  const std::vector<cv::Point2f> polygon =
+      internal::FitPolygon(boundary, options.polygon_tolerance_px, kMinPolygonSidePx);
   if (polygon.size() >= 3 && static_cast<int>(polygon.size()) <= options.max_polygon_vertices) {
     return {name, ContourKind::kPolygon, ToMicrometres(polygon, um_per_px)};
   }

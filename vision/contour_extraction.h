@@ -18,7 +18,8 @@ struct ExtractionOptions {
   /// Douglas-Peucker tolerance of the returned contour, in image pixels.
   double tolerance_px = 0.25;
   /// ExtractObject reports a polygon when a simplification within
-  /// `polygon_tolerance_px` has at most `max_polygon_vertices` vertices.
+  /// `polygon_tolerance_px` has at most `max_polygon_vertices` sides (its vertices are
+  /// then the intersections of lines fitted to the sides, see internal::FitPolygon).
   double polygon_tolerance_px = 1.0;
   int max_polygon_vertices = 12;
 };
