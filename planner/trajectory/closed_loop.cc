@@ -1,10 +1,13 @@
 #include "planner/trajectory/closed_loop.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
+#include "planner/search/gaiting_path.h"
 #include "planner/trajectory/plan_geometry.h"
 #include "planner/trajectory/rolling_path.h"
 
@@ -12,6 +15,41 @@ namespace microdex {
 namespace {
 
 using internal::ThrowForStep;
+
+constexpr int kBisections = 50;
+
+// The abscissa of the contour point closest to `q` (object frame).
+double ClosestAbscissa(const Contour& contour, Vec2 q) {
+  const std::vector<Vec2>& p = contour.points();
+  const int n = static_cast<int>(p.size());
+  double best = std::numeric_limits<double>::infinity(), best_s = 0;
+  for (int i = 0; i < n; ++i) {
+    const Vec2 a = p[i], ab = p[(i + 1) % n] - p[i];
+    const double f = std::clamp(Dot(q - a, ab) / Dot(ab, ab), 0.0, 1.0);
+    const double d = Norm(q - (a + f * ab));
+    if (d < best) {
+      best = d;
+      best_s = contour.vertex_abscissa_um(i) + f * Norm(ab);
+    }
+  }
+  return best_s;
+}
+
+// The contour travel from `s_um` (signed as `direction`) whose rolling centre path is
+// `length_um` long, by bisection (the path grows with the travel).
+double TravelForPathLength(const Contour& contour, double radius_um, double s_um,
+                           double length_um, int direction) {
+  const auto length = [&](double travel) {
+    return PathLength(RollingCentrePath(contour, radius_um, s_um, direction * travel));
+  };
+  double lo = 0, hi = length_um;
+  while (length(hi) < length_um) hi *= 2;
+  for (int i = 0; i < kBisections; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (length(mid) < length_um ? lo : hi) = mid;
+  }
+  return direction * 0.5 * (lo + hi);
+}
 
 void AppendCorrectedRoll(std::vector<TrajectoryFrame>& frames, const Plan& plan, int k,
                          const SampledContour& sampled, const Pose2& measured, double speed) {
@@ -22,13 +60,15 @@ void AppendCorrectedRoll(std::vector<TrajectoryFrame>& frames, const Plan& plan,
     ThrowForStep(k, "a roll changes the rotation index by one, got " + std::to_string(dt));
   }
   const double r = sampled.radius_um();
-  const double theta_before = RotationRad(sampled, before.rotation_index);
-  const double theta_after = RotationRad(sampled, after.rotation_index);
-  const double missing = theta_after - measured.theta_rad;
+  const double missing = RotationRad(sampled, after.rotation_index) - measured.theta_rad;
   std::vector<internal::RollingFinger> paths;
   for (const PlanContact& c : before.contacts) {
-    const double s_now = sampled.sample(c.sample).s_um - r * (measured.theta_rad - theta_before);
-    paths.push_back({c.finger, RollingCentrePath(sampled.contour(), r, s_now, -r * missing)});
+    const Vec2 centre = measured.ApplyInverse(frames.front().fingers_world_um[c.finger]);
+    const double s_now = ClosestAbscissa(sampled.contour(), centre);
+    const double ds = missing == 0 ? 0.0
+                                   : TravelForPathLength(sampled.contour(), r, s_now,
+                                                         r * std::abs(missing), missing > 0 ? -1 : 1);
+    paths.push_back({c.finger, RollingCentrePath(sampled.contour(), r, s_now, ds)});
   }
   internal::AppendRollFrames(frames, k, paths, measured.position_um, measured.theta_rad, missing,
                              r, speed);

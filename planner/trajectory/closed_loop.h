@@ -23,10 +23,15 @@ std::vector<TrajectoryFrame> StepFrames(std::span<const TrajectoryFrame> frames,
 /// - A roll is to end at the step's planned rotation theta_k, from the measured
 ///   theta_m: the object-frame paths are placed in the world at the measured position
 ///   (not the planned object position) while the rotation goes uniformly from theta_m
-///   to theta_k, and each contact rolls on the RollingCentrePath of BuildTrajectory by
-///   ds = -r (theta_k - theta_m) (the missing rotation: the travel is extended or
-///   shortened), from where rolling has brought it, s_(k-1) - r (theta_m -
-///   theta_(k-1)), so that it ends at the planned sample of step k.
+///   to theta_k. Each engaged finger's contact starts where the finger is: the contour
+///   point closest to its centre in the measured object frame. It rolls on the
+///   RollingCentrePath of BuildTrajectory in the direction of the missing rotation,
+///   by the contour travel whose centre path is r |theta_k - theta_m| long: exact
+///   no-slip rolling of a non-rotating finger (dlambda = -r dtheta along the offset
+///   curve, see device/core/simulated_object.h), where BuildTrajectory moves the
+///   contact by ds = -r dtheta along the contour (the same on edges, shorter around
+///   convex vertices). So the travel is extended or shortened both for the rotation
+///   missing and for the contour's curvature.
 /// - An add or remove step moves its gaiting waypoints with the correction T =
 ///   measured placement after the planned one (hand.ToWorld at theta_k) inverted, in
 ///   full at the contact end and fading linearly to none at the home end.
