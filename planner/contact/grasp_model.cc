@@ -32,6 +32,7 @@ GraspModel::GraspModel(std::shared_ptr<const SampledContour> sampled, const Mode
   const double lc = sampled_->contour().characteristic_length_um();
   // MODEL.md section 4: e+- = v +- mu t with v = -n the inward normal; u = f_po n.
   wrenches_.reserve(sampled_->size());
+  units_.reserve(sampled_->size());
   for (const Sample& s : sampled_->samples()) {
     const Vec2 v = -s.normal;
     ContactWrenches w;
@@ -39,7 +40,9 @@ GraspModel::GraspModel(std::shared_ptr<const SampledContour> sampled, const Mode
     w.edge_minus = WrenchOf(v - params_.mu * s.tangent, s.point_um, lc);
     w.pull_off = WrenchOf(params_.pull_off_uN * s.normal, s.point_um, lc);
     wrenches_.push_back(w);
+    units_.push_back({Normalized(w.edge_plus), Normalized(w.edge_minus), Normalized(w.pull_off)});
   }
+  unit_count_ = sticky() ? 3 : 2;
   // Torques of the external and substrate wrenches are given in uN um.
   w_ext_ = {params_.w_ext.x, params_.w_ext.y, params_.w_ext.z / lc};
   w_sub_ = {params_.w_sub.x, params_.w_sub.y, params_.w_sub.z / lc};
@@ -63,15 +66,11 @@ bool GraspModel::IsAdmissibleSet(std::span<const int> set) const {
 }
 
 void GraspModel::CutGenerators(PolarCone& cone, int j) const {
-  const ContactWrenches& w = wrenches_[j];
-  cone.Cut(w.edge_plus);
-  cone.Cut(w.edge_minus);
-  if (sticky()) cone.Cut(w.pull_off);
+  for (const Vec3& unit : UnitGenerators(j)) cone.CutUnit(unit);
 }
 
 void GraspModel::CutEdges(PolarCone& cone, int j) const {
-  cone.Cut(wrenches_[j].edge_plus);
-  cone.Cut(wrenches_[j].edge_minus);
+  for (const Vec3& unit : UnitEdges(j)) cone.CutUnit(unit);
 }
 
 Vec3 GraspModel::PullOffSum(std::span<const int> set) const {
@@ -128,10 +127,7 @@ double GraspModel::Margin(std::span<const int> set) const {
   std::array<Vec3, PolarCone::kMaxCuts> unit{};
   int count = 0;
   for (int j : set) {
-    const ContactWrenches& w = wrenches_[j];
-    unit[count++] = Normalized(w.edge_plus);
-    unit[count++] = Normalized(w.edge_minus);
-    if (sticky()) unit[count++] = Normalized(w.pull_off);
+    for (const Vec3& u : UnitGenerators(j)) unit[count++] = u;
   }
   return HullMargin(std::span<const Vec3>(unit.data(), count));
 }

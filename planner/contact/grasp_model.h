@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <memory>
 #include <span>
 #include <vector>
@@ -43,6 +44,11 @@ class GraspModel {
   /// distinct, no two discs overlapping.
   bool IsAdmissibleSet(std::span<const int> set) const;
 
+  /// The unit generators G(j) of a contact at `j`, normalized once as
+  /// PolarCone::Cut would: e+, e-, and u when sticky.
+  std::span<const Vec3> UnitGenerators(int j) const { return {units_[j].data(), unit_count_}; }
+  /// The unit friction edges e+, e- of `j`.
+  std::span<const Vec3> UnitEdges(int j) const { return {units_[j].data(), 2}; }
   /// Cuts `cone` by the unit generators G(j) of a contact at `j` (e+, e-, and u
   /// when sticky): the strict test.
   void CutGenerators(PolarCone& cone, int j) const;
@@ -71,6 +77,8 @@ class GraspModel {
   std::shared_ptr<const SampledContour> sampled_;
   ModelParams params_;
   std::vector<ContactWrenches> wrenches_;
+  std::vector<std::array<Vec3, 3>> units_;  // e+, e-, u of each sample, normalized
+  std::size_t unit_count_ = 2;
   Vec3 w_ext_;  // wrenches with torque / L_c
   Vec3 w_sub_;
   double min_clear_sq_um2_ = 0;

@@ -19,12 +19,39 @@ Vec3 EdgeRay(const Vec3& a, const Vec3& b, const Vec3& c) {
   return Dot(r, c) > 0 ? -r : r;
 }
 
+// Room for kMaxRays rays, left uninitialised (a Vec3 zero-initialises): scratch that
+// clipping writes before it reads.
+class RayScratch {
+ public:
+  Vec3* data() { return reinterpret_cast<Vec3*>(storage_); }
+
+ private:
+  alignas(Vec3) unsigned char storage_[PolarCone::kMaxRays * sizeof(Vec3)];
+};
+
+// Sutherland-Hodgman on the spherical polygon of `count` rays in cyclic order, whose
+// dots with the unit generator are `d`: writes the rays of {y : y.g <= tol} to `out`
+// (room for kMaxRays) and returns how many.
+int ClipPolygon(const Vec3* rays, const double* d, int count, Vec3* out) {
+  int kept = 0;
+  auto push = [&](const Vec3& r) {
+    if (kept == PolarCone::kMaxRays) throw std::length_error("PolarCone: too many rays");
+    out[kept++] = r;
+  };
+  for (int i = 0; i < count; ++i) {
+    const int next = i + 1 == count ? 0 : i + 1;
+    if (d[i] <= kStrictTolerance) push(rays[i]);
+    const bool crosses = (d[i] < -kStrictTolerance && d[next] > kStrictTolerance) ||
+                         (d[i] > kStrictTolerance && d[next] < -kStrictTolerance);
+    if (crosses) push(Normalized(std::abs(d[next]) * rays[i] + std::abs(d[i]) * rays[next]));
+  }
+  return kept;
+}
+
 }  // namespace
 
-void PolarCone::Cut(const Vec3& g) {
-  if (state_ == State::kZero) return;
-  const Vec3 unit = Normalized(g);
-  if (unit == Vec3{}) return;
+void PolarCone::CutUnit(const Vec3& unit) {
+  if (state_ == State::kZero || unit == Vec3{}) return;
   if (state_ == State::kRays) {
     ClipRays(unit);
     return;
@@ -64,31 +91,62 @@ void PolarCone::BuildFromPending() {
   }
 }
 
-// Sutherland-Hodgman on the spherical polygon of rays: keeps {y : y.g <= tol}.
 void PolarCone::ClipRays(const Vec3& unit_g) {
-  std::array<double, kMaxCuts + 3> d;  // entries past ray_count_ are never read
+  std::array<double, kMaxRays> d;  // entries past ray_count_ are never read
   bool all_in = true;
   for (int i = 0; i < ray_count_; ++i) {
     d[i] = Dot(rays_[i], unit_g);
     all_in = all_in && d[i] <= kStrictTolerance;
   }
   if (all_in) return;
-  std::array<Vec3, kMaxCuts + 3> out;
-  int count = 0;
-  auto push = [&](const Vec3& r) {
-    if (count == static_cast<int>(out.size())) throw std::length_error("PolarCone: too many rays");
-    out[count++] = r;
-  };
-  for (int i = 0; i < ray_count_; ++i) {
-    const int next = (i + 1) % ray_count_;
-    if (d[i] <= kStrictTolerance) push(rays_[i]);
-    const bool crosses = (d[i] < -kStrictTolerance && d[next] > kStrictTolerance) ||
-                         (d[i] > kStrictTolerance && d[next] < -kStrictTolerance);
-    if (crosses) push(Normalized(std::abs(d[next]) * rays_[i] + std::abs(d[i]) * rays_[next]));
-  }
-  ray_count_ = count;
-  std::copy(out.begin(), out.begin() + count, rays_.begin());
+  RayScratch out;
+  ray_count_ = ClipPolygon(rays_.data(), d.data(), ray_count_, out.data());
+  std::copy_n(out.data(), ray_count_, rays_.begin());
   if (ray_count_ == 0) state_ = State::kZero;
+}
+
+bool PolarCone::IsZeroWith(std::span<const Vec3> units) const {
+  const int m = static_cast<int>(units.size());
+  if (m > kMaxCutsWith) throw std::length_error("PolarCone: too many cuts at once");
+  if (state_ == State::kZero) return true;
+  if (state_ == State::kPending) {
+    PolarCone cone = *this;
+    for (const Vec3& u : units) cone.CutUnit(u);
+    return cone.IsZero();
+  }
+  // The dots of P's rays with every cut. A ray within all of them is kept unchanged
+  // by every cut, so P cannot become {0}.
+  std::array<std::array<double, kMaxRays>, kMaxCutsWith> d;
+  for (int i = 0; i < ray_count_; ++i) {
+    bool kept = true;
+    for (int k = 0; k < m; ++k) {
+      d[k][i] = Dot(rays_[i], units[k]);
+      kept = kept && d[k][i] <= kStrictTolerance;
+    }
+    if (kept) return false;
+  }
+  // Then cut as ClipRays does, into scratch; a cut keeps no ray exactly when every
+  // ray is outside it.
+  std::array<RayScratch, 2> scratch;
+  const Vec3* rays = rays_.data();
+  int count = ray_count_;
+  for (int k = 0; k < m; ++k) {
+    if (rays != rays_.data()) {
+      for (int i = 0; i < count; ++i) d[k][i] = Dot(rays[i], units[k]);
+    }
+    bool all_in = true, all_out = true;
+    for (int i = 0; i < count; ++i) {
+      all_in = all_in && d[k][i] <= kStrictTolerance;
+      all_out = all_out && !(d[k][i] <= kStrictTolerance);
+    }
+    if (all_out) return true;
+    if (all_in) continue;
+    if (k + 1 == m) return false;
+    Vec3* out = scratch[k % 2].data();
+    count = ClipPolygon(rays, d[k].data(), count, out);
+    rays = out;
+  }
+  return false;
 }
 
 bool PolarCone::ConeContains(const Vec3& q) const {

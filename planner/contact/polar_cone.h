@@ -32,11 +32,23 @@ class PolarCone {
 
   /// Intersects P with {y : y.g <= 0}. `g` need not be normalized; a zero `g` is
   /// ignored.
-  void Cut(const Vec3& g);
+  void Cut(const Vec3& g) {
+    if (!IsZero()) CutUnit(Normalized(g));
+  }
+  /// Cut for a `unit_g` already normalized as `Normalized` does (or zero, ignored).
+  void CutUnit(const Vec3& unit_g);
 
   /// True when P is {0} up to the tolerance: the generators cut so far positively
   /// span R^3 (the origin is interior to their convex hull).
   bool IsZero() const { return state_ == State::kZero; }
+  /// Whether P would be {0} after `CutUnit` of each of `unit_generators` in order
+  /// (at most kMaxCutsWith, e.g. the generators of one more contact), decided
+  /// exactly as those cuts decide it but without changing or copying P.
+  bool IsZeroWith(std::span<const Vec3> unit_generators) const;
+  /// The most generators IsZeroWith takes.
+  static constexpr int kMaxCutsWith = 3;
+  /// The most extreme rays P keeps.
+  static constexpr int kMaxRays = kMaxCuts + 3;
 
   /// True when `q` lies in cone(generators cut so far) up to `kMembershipTolerance`.
   bool ConeContains(const Vec3& q) const;
@@ -51,7 +63,7 @@ class PolarCone {
   std::array<Vec3, kMaxCuts> pending_{};
   int pending_count_ = 0;
   // The extreme rays of P (unit), in cyclic order, when state_ == kRays.
-  std::array<Vec3, kMaxCuts + 3> rays_{};
+  std::array<Vec3, kMaxRays> rays_{};
   int ray_count_ = 0;
 };
 

@@ -34,8 +34,7 @@ MapPassInput::MapPassInput(const GraspModel& model_in, FullMaps& out_in)
       out(out_in),
       samples(model_in.samples()),
       sticky(model_in.sticky()),
-      nominal(model_in.params().adhesion == AdhesionMode::kNominal),
-      units(model_in) {
+      nominal(model_in.params().adhesion == AdhesionMode::kNominal) {
   const ModelLoads loads = LoadsOf(model);
   confirm_m = model.params().min_margin > 0 || loads.w_ext != Vec3{};
   minus_w_ext = -loads.w_ext;
@@ -99,9 +98,9 @@ void TriplePass::operator()(int x) {
 void TriplePass::PreparePairs(int x) {
   ForEachSetBit(ok_x_.data(), ok_x_.size(), [&](int a) {
     if (!Test(m_x_, a)) {
-      strict_[a].Reset(in_.model, in_.units, a, x);
+      strict_[a].Reset(in_.model, a, x);
     } else if (in_.sticky) {
-      edges_[a].Reset(in_.model, in_.units, a, x);
+      edges_[a].Reset(in_.model, a, x);
       pull_off_sum_[a] = (Vec3{} + in_.model.wrenches(a).pull_off) + in_.model.wrenches(x).pull_off;
     }
   });
@@ -167,7 +166,7 @@ void TriplePass::FillD(int x, int c, bool m_xc, std::uint64_t rank_base) {
   const std::uint64_t words = WordsFor(x);
   d_row_.assign(WordsFor(3 * static_cast<std::uint64_t>(x)), 0);
   if (m_xc) {
-    if (in_.sticky) edges_xc_.Reset(model, in_.units, x, c);
+    if (in_.sticky) edges_xc_.Reset(model, x, c);
     const Vec3 sum_xc = (Vec3{} + model.wrenches(x).pull_off) + model.wrenches(c).pull_off;
     ForEachSetBit(valid_.data(), words, [&](int a) {
       if (in_.sticky) {

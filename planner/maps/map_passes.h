@@ -27,7 +27,6 @@ struct MapPassInput {
   std::vector<char> admissible;
   /// By pair rank: both samples admissible and their discs clear.
   BitVector admissible_pairs;
-  UnitGenerators units;
 };
 
 /// Pass 1, task b: M_1 and I_1 of {b}, and M_2, I_2 and the admissible pairs {a, b}

@@ -15,26 +15,17 @@ std::optional<PolarPolygon> PolygonOf(std::span<const Vec3> first, std::span<con
 
 }  // namespace
 
-UnitGenerators::UnitGenerators(const GraspModel& model)
-    : all_(model.samples()), count_(model.sticky() ? 3 : 2) {
-  for (int j = 0; j < model.samples(); ++j) {
-    const ContactWrenches& w = model.wrenches(j);
-    all_[j] = {Normalized(w.edge_plus), Normalized(w.edge_minus), Normalized(w.pull_off)};
-  }
-}
-
-void StrictPairTest::Reset(const GraspModel& model, const UnitGenerators& units, int lo, int hi) {
+void StrictPairTest::Reset(const GraspModel& model, int lo, int hi) {
   model_ = &model;
-  units_ = &units;
   lo_ = lo;
   hi_ = hi;
-  polygon_ = PolygonOf(units.Generators(lo), units.Generators(hi));
+  polygon_ = PolygonOf(model.UnitGenerators(lo), model.UnitGenerators(hi));
   exact_.reset();
 }
 
 bool StrictPairTest::SpansWith(int c, PolarPolygon::Scratch& scratch) {
   if (polygon_) {
-    const Verdict verdict = polygon_->StrictWith(units_->Generators(c), scratch);
+    const Verdict verdict = polygon_->StrictWith(model_->UnitGenerators(c), scratch);
     if (verdict != Verdict::kUnsure) return verdict == Verdict::kIn;
   }
   if (!exact_) {
@@ -42,16 +33,14 @@ bool StrictPairTest::SpansWith(int c, PolarPolygon::Scratch& scratch) {
     model_->CutGenerators(*exact_, lo_);
     model_->CutGenerators(*exact_, hi_);
   }
-  PolarCone cone = *exact_;
-  model_->CutGenerators(cone, c);
-  return cone.IsZero();
+  return exact_->IsZeroWith(model_->UnitGenerators(c));
 }
 
-void EdgePairTest::Reset(const GraspModel& model, const UnitGenerators& units, int lo, int hi) {
+void EdgePairTest::Reset(const GraspModel& model, int lo, int hi) {
   model_ = &model;
   lo_ = lo;
   hi_ = hi;
-  polygon_ = PolygonOf(units.Edges(lo), units.Edges(hi));
+  polygon_ = PolygonOf(model.UnitEdges(lo), model.UnitEdges(hi));
   exact_.reset();
 }
 

@@ -125,23 +125,21 @@ void BenchKernels(const char* label, const ModelParams& params) {
 
   long disagreements = 0;
   for (int i = 0; i < kPoolSize; ++i) {
-    PolarCone cone = pool.pair_cones[i];
-    model->CutGenerators(cone, pool.triples[i][2]);
-    disagreements += cone.IsZero() != LpOriginInterior(pool.generators[i]);
+    const bool strict = pool.pair_cones[i].IsZeroWith(model->UnitGenerators(pool.triples[i][2]));
+    disagreements += strict != LpOriginInterior(pool.generators[i]);
     disagreements += pool.pair_edge_cones[i].ConeContains(pool.removal_q[i]) !=
                      (LpWrenchResidual(pool.rest[i], pool.removal_q_lp[i]) <= kMembershipTolerance);
   }
 
   const double strict = NanosecondsPerCall(
       [&](int i) {
-        PolarCone cone = pool.pair_cones[i];
-        model->CutGenerators(cone, pool.triples[i][2]);
-        benchmark::DoNotOptimize(cone.IsZero());
+        benchmark::DoNotOptimize(
+            pool.pair_cones[i].IsZeroWith(model->UnitGenerators(pool.triples[i][2])));
       },
       0.2);
   const double strict_lp = NanosecondsPerCall(
       [&](int i) { benchmark::DoNotOptimize(LpOriginInterior(pool.generators[i])); }, 0.5);
-  PrintRow("strict test, pair cone given (copy+cut+IsZero)", strict, strict_lp);
+  PrintRow("strict test, pair cone given (IsZeroWith)", strict, strict_lp);
 
   const double member = NanosecondsPerCall(
       [&](int i) {
@@ -186,8 +184,7 @@ struct MapPathPool {
   std::vector<std::vector<Vec3>> generators;  // G({a, x, c}) for GLPK
 };
 
-MapPathPool MakeMapPathPool(const GraspModel& model, const internal::UnitGenerators& units,
-                            const LpGraspReference& reference) {
+MapPathPool MakeMapPathPool(const GraspModel& model, const LpGraspReference& reference) {
   const int n = model.samples();
   // ok: admissible pair; open: admissible and not in M_2 (as the pass reads M_2).
   std::vector<char> ok(n * n), open(n * n);
@@ -221,7 +218,7 @@ MapPathPool MakeMapPathPool(const GraspModel& model, const internal::UnitGenerat
         0, std::max<int>(0, static_cast<int>(tests.size()) - MapPathPool::kWindow))(rng);
     auto& pairs = pool.tasks.emplace_back(n);
     for (int a = 0; a < x; ++a) {
-      if (open[a * n + x]) pairs[a].Reset(model, units, a, x);
+      if (open[a * n + x]) pairs[a].Reset(model, a, x);
     }
     const int end = std::min<int>(start + MapPathPool::kWindow, static_cast<int>(tests.size()));
     for (int i = start; i < end && static_cast<int>(pool.triples.size()) < kPoolSize; ++i) {
@@ -245,8 +242,7 @@ void BenchMapPath(const char* label, const ModelParams& params) {
       std::make_shared<const SampledContour>(Contour::Make(BuiltinObject("arbitrary")), params),
       params);
   const LpGraspReference reference(*model);
-  const internal::UnitGenerators units(*model);
-  MapPathPool pool = MakeMapPathPool(*model, units, reference);
+  MapPathPool pool = MakeMapPathPool(*model, reference);
   std::printf(
       "\n(a) strict triple tests of the full maps on `arbitrary`, %s (S = %d, pull_off = %g uN, "
       "w_ext = (%g, %g, %g)): %lld tests, %lld pairs prepared\n",
@@ -275,7 +271,7 @@ void BenchMapPath(const char* label, const ModelParams& params) {
   internal::StrictPairTest fresh;
   const double reset = NanosecondsPerCall(
       [&](int i) {
-        fresh.Reset(*model, units, pool.triples[i][0], pool.triples[i][1]);
+        fresh.Reset(*model, pool.triples[i][0], pool.triples[i][1]);
         benchmark::DoNotOptimize(fresh);
       },
       0.2);
@@ -287,12 +283,11 @@ void BenchMapPath(const char* label, const ModelParams& params) {
   PrintRow(row, amortized, lp);
   const double kernel = NanosecondsPerCall(
       [&](int i) {
-        PolarCone cone = pool.pair_cones[i];
-        model->CutGenerators(cone, pool.triples[i][2]);
-        benchmark::DoNotOptimize(cone.IsZero());
+        benchmark::DoNotOptimize(
+            pool.pair_cones[i].IsZeroWith(model->UnitGenerators(pool.triples[i][2])));
       },
       0.2);
-  PrintRow("kernel alone (copy+cut+IsZero)", kernel, lp);
+  PrintRow("kernel alone (IsZeroWith, pair cone given)", kernel, lp);
   std::printf("  %ld of %d pool triples span; map path vs GLPK disagreements: %ld\n", spanning,
               kPoolSize, disagreements);
 }
