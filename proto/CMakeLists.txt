@@ -3,7 +3,8 @@
 # examples/cpp/route_guide does.
 find_program(MICRODEX_GRPC_CPP_PLUGIN grpc_cpp_plugin REQUIRED)
 
-set(MICRODEX_PROTOS microdex/v1/microdex.proto grpc/health/v1/health.proto)
+set(MICRODEX_PROTOS microdex/v1/microdex.proto microdex/v1/device.proto
+                    grpc/health/v1/health.proto)
 set(MICRODEX_PROTO_OUT ${CMAKE_CURRENT_BINARY_DIR}/gen)
 file(MAKE_DIRECTORY ${MICRODEX_PROTO_OUT})
 set(MICRODEX_PROTO_SOURCES "")

@@ -98,9 +98,9 @@ class UnaryCall : public grpc::ServerUnaryReactor {
   std::shared_ptr<UnaryCall> self_;
 };
 
-/// A server-streaming call's reactor: progress events (only the latest one waits
-/// while a write is under way), then the final events and the status. Owned and safe
-/// from any thread like `UnaryCall`.
+/// A server-streaming call's reactor: queued events (in order) and progress events
+/// (only the latest one waits while a write is under way), then the final events and
+/// the status. Owned and safe from any thread like `UnaryCall`.
 template <typename Event>
 class StreamCall : public grpc::ServerWriteReactor<Event> {
  public:
@@ -119,6 +119,16 @@ class StreamCall : public grpc::ServerWriteReactor<Event> {
       std::lock_guard lock(mutex_);
       if (status_) return;
       progress_ = std::move(event);
+    }
+    Pump();
+  }
+
+  /// Sends `event` after every event sent before it; never replaced, unlike Progress.
+  void Send(Event event) {
+    {
+      std::lock_guard lock(mutex_);
+      if (status_) return;
+      queued_.push_back(std::move(event));
     }
     Pump();
   }
@@ -144,7 +154,10 @@ class StreamCall : public grpc::ServerWriteReactor<Event> {
       if (!ok && !status_) {
         status_ = grpc::Status(grpc::StatusCode::CANCELLED, "the client went away");
       }
-      if (!ok) finals_.clear();
+      if (!ok) {
+        finals_.clear();
+        queued_.clear();
+      }
     }
     Pump();
   }
@@ -167,7 +180,11 @@ class StreamCall : public grpc::ServerWriteReactor<Event> {
     {
       std::lock_guard lock(mutex_);
       if (writing_ || finished_) return;
-      if (!finals_.empty()) {
+      if (!queued_.empty()) {
+        current_ = std::move(queued_.front());
+        queued_.pop_front();
+        writing_ = true;
+      } else if (!finals_.empty()) {
         current_ = std::move(finals_.front());
         finals_.pop_front();
         writing_ = true;
@@ -200,6 +217,7 @@ class StreamCall : public grpc::ServerWriteReactor<Event> {
   bool finished_ = false;
   Event current_;
   std::optional<Event> progress_;
+  std::deque<Event> queued_;
   std::deque<Event> finals_;
   std::optional<grpc::Status> status_;
   std::shared_ptr<StreamCall> self_;

@@ -20,6 +20,8 @@
 
 #include "proto/status_code.h"
 #include "server/calls.h"
+#include "server/device_bridge.h"
+#include "server/device_bridge_service.h"
 #include "server/disk_store.h"
 #include "server/map_cache.h"
 #include "server/planner_service.h"
@@ -84,11 +86,18 @@ int Serve(const ServerConfig& config) {
   MapCache cache({config.cache_memory_bytes, config.limits.max_map_seconds}, disk);
   ProblemBuilder problems(config.limits, disk);
   ServerMetrics metrics(config.metrics, cache, *pool);
-  PlannerService service(config, std::move(auth),
-                         {pool.get(), &cache, &problems,
-                          [&metrics](const std::string& method, grpc::StatusCode code, double s) {
-                            metrics.RecordRequest(method, StatusCodeName(code), s);
-                          }});
+  const ServiceDeps deps{pool.get(), &cache, &problems,
+                         [&metrics](const std::string& method, grpc::StatusCode code, double s) {
+                           metrics.RecordRequest(method, StatusCodeName(code), s);
+                         }};
+  PlannerService service(config, std::move(auth), deps);
+  // With --device-domain: the DDS bridge to microdex-device and the Device service.
+  std::unique_ptr<DeviceBridge> bridge;
+  std::unique_ptr<DeviceService> device;
+  if (config.device_domain >= 0) {
+    bridge = std::make_unique<DeviceBridge>(config.device_domain);
+    device = std::make_unique<DeviceService>(service, *bridge, deps);
+  }
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
@@ -96,6 +105,7 @@ int Serve(const ServerConfig& config) {
   int port = 0;
   builder.AddListeningPort(config.listen, Credentials(config), &port);
   builder.RegisterService(&service);
+  if (device != nullptr) builder.RegisterService(device.get());
   builder.SetMaxReceiveMessageSize(64 << 20);
   std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
   if (server == nullptr || port == 0) {
@@ -116,6 +126,7 @@ int Serve(const ServerConfig& config) {
             << disk->List().size() << " entries on disk, " << disk->removed_temporaries()
             << " stale temporaries removed)";
   if (metrics.port() != 0) std::cout << ", metrics on port " << metrics.port();
+  if (bridge != nullptr) std::cout << ", device on DDS domain " << bridge->domain_id();
   std::cout << std::endl;
 
   sigset_t signals;

@@ -55,20 +55,26 @@ class PlannerService final : public v1::Planner::CallbackService {
                                           const v1::ServerInfoRequest* request,
                                           v1::ServerInfo* reply) override;
 
+  /// Plans `request` as Plan does (problem, cached maps, search), on the worker pool;
+  /// `progress` (may be null) receives the maps' progress, `done` the reply or the
+  /// status that says why there is none. For other services that plan (Execute).
+  void StartPlan(const v1::PlanRequest& request, const std::shared_ptr<CallControl>& control,
+                 std::function<void(double)> progress,
+                 std::function<void(const grpc::Status&, const v1::PlanReply&)> done);
+  /// Nothing when the call's bearer token is accepted (or none is required), else
+  /// UNAUTHENTICATED with the reason.
+  std::optional<grpc::Status> Admit(const grpc::CallbackServerContext& context) const;
+
  private:
   // Receives the maps of a problem, or the status that says why there are none.
   using MapsDone = std::function<void(const grpc::Status&, const MapOutcome&)>;
 
-  std::optional<grpc::Status> Admit(const grpc::CallbackServerContext& context) const;
   template <typename Reply, typename Body>
   grpc::ServerUnaryReactor* RunUnary(grpc::CallbackServerContext* context, Reply* reply,
                                      const std::string& method, Body body);
   void FetchMaps(const std::shared_ptr<const Problem>& problem,
                  const std::shared_ptr<CallControl>& control,
                  std::function<void(double)> progress, MapsDone done);
-  void StartPlan(const v1::PlanRequest& request, const std::shared_ptr<CallControl>& control,
-                 std::function<void(double)> progress,
-                 std::function<void(const grpc::Status&, const v1::PlanReply&)> done);
   // Runs the study of `request` on this worker and answers `call`.
   void Experiment(const v1::ExperimentRequest& request, StreamCall<v1::ExperimentEvent>& call) const;
   v1::PlanReply Search(const v1::PlanRequest& request, const Problem& problem,

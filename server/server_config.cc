@@ -95,6 +95,8 @@ const std::vector<Option>& Options() {
        [](ServerConfig& c, const std::string& v) {
          c.limits.max_experiment_seconds = ParseNumber("max-experiment-seconds", v);
        }},
+      {"device-domain", "N", "join this DDS domain and serve the Device service (CYCLONEDDS_URI: config)",
+       [](ServerConfig& c, const std::string& v) { c.device_domain = ParseInteger("device-domain", v); }},
       {"test-write-pause-ms", "N", "fault-injection tests only: pause inside each cache write",
        [](ServerConfig& c, const std::string& v) { c.test_write_pause_ms = ParseInteger("test-write-pause-ms", v); }},
   };
@@ -211,6 +213,10 @@ void ValidateServerConfig(const ServerConfig& config) {
   positive("max_map_mb", static_cast<double>(config.limits.max_map_bytes));
   positive("max_experiment_plans", static_cast<double>(config.limits.max_experiment_plans));
   positive("max_experiment_seconds", config.limits.max_experiment_seconds);
+  if (config.device_domain < -1 || config.device_domain > 230) {
+    throw std::invalid_argument("device_domain must be a DDS domain id in 0..230, got " +
+                                std::to_string(config.device_domain));
+  }
   if (config.tls_cert_file.empty() != config.tls_key_file.empty()) {
     throw std::invalid_argument("TLS needs both --tls-cert and --tls-key");
   }

@@ -36,6 +36,7 @@ struct ServerConfig {
   std::string tls_key_file;
   std::string ready_file;  ///< written once serving: "grpc=PORT metrics=PORT"
   int test_write_pause_ms = 0;  ///< fault-injection tests only: pause inside cache writes
+  int device_domain = -1;  ///< DDS domain of the device (serve microdex.v1.Device); -1: none
   ServerLimits limits;
 };
 

@@ -131,6 +131,10 @@ void DeviceNode::CameraLoop() {
 
 std::optional<std::string> DeviceNode::Refusal(const dds::TrajectoryGoal& goal) const {
   if (goal.goal_id.empty()) return "the goal has no id";
+  if (!std::isfinite(goal.link_timeout_ms) || goal.link_timeout_ms < 0) {
+    return "link_timeout_ms must be 0 (the daemon's default) or positive, got " +
+           Format("%g", goal.link_timeout_ms);
+  }
   if (estop_reason_) return "emergency stop latched (" + *estop_reason_ + "); release it first";
   if (active_) return "goal '" + active_->goal_id + "' is executing";
   if (std::optional<std::string> reason = CheckTrajectory(goal.trajectory, world_.Limits())) {
@@ -156,8 +160,10 @@ void DeviceNode::Handle(dds::TrajectoryGoal goal) {
     return;
   }
   PublishStatus(goal.goal_id, dds::GoalState::kAccepted, "", 0);
-  active_ = ActiveGoal{goal.goal_id, goal.executor, Clock::now(), goal.trajectory.back().t_s,
-                       static_cast<int>(goal.trajectory.size())};
+  const double link_timeout_ms =
+      goal.link_timeout_ms > 0 ? goal.link_timeout_ms : config_.link_timeout_ms;
+  active_ = ActiveGoal{goal.goal_id, goal.executor, Clock::now(), link_timeout_ms,
+                       goal.trajectory.back().t_s, static_cast<int>(goal.trajectory.size())};
   fault_reason_.clear();
   Log("goal '" + goal.goal_id + "' from '" + goal.executor + "': " +
       std::to_string(goal.trajectory.size()) + " waypoints, " +
@@ -196,11 +202,11 @@ void DeviceNode::CheckLink() {
     if (it != last_beat_.end() && it->second > last) last = it->second;
   }
   const double silent_ms = std::chrono::duration<double, std::milli>(Clock::now() - last).count();
-  if (silent_ms <= config_.link_timeout_ms) return;
+  if (silent_ms <= active_->link_timeout_ms) return;
   follower_.Cancel(world_);
   fault_reason_ = "lost the executor link: no heartbeat from '" + active_->executor + "' for " +
                   Format("%.0f", silent_ms) + " ms (link timeout " +
-                  Format("%.0f", config_.link_timeout_ms) + " ms)";
+                  Format("%.0f", active_->link_timeout_ms) + " ms)";
   Finish(dds::GoalState::kAborted, fault_reason_);
 }
 

@@ -49,6 +49,7 @@ class DeviceNode {
     std::string goal_id;
     std::string executor;
     Clock::time_point accepted_at;
+    double link_timeout_ms = 0;
     double duration_s = 0;
     int waypoints = 0;
   };

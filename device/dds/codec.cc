@@ -130,6 +130,7 @@ dds_return_t WriteSample(dds_entity_t writer, const TrajectoryGoal& message) {
   microdex_dds_TrajectoryGoal sample{};
   sample.goal_id = Borrow(message.goal_id);
   sample.executor = Borrow(message.executor);
+  sample.link_timeout_ms = message.link_timeout_ms;
   BorrowSequence(sample.waypoints, waypoints);
   return dds_write(writer, &sample);
 }
@@ -187,6 +188,7 @@ void FromSample(const void* sample, TrajectoryGoal& out) {
   const auto& wire = *static_cast<const microdex_dds_TrajectoryGoal*>(sample);
   out.goal_id = Text(wire.goal_id);
   out.executor = Text(wire.executor);
+  out.link_timeout_ms = wire.link_timeout_ms;
   out.trajectory.clear();
   out.trajectory.reserve(wire.waypoints._length);
   for (uint32_t i = 0; i < wire.waypoints._length; ++i) {

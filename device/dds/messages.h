@@ -19,6 +19,7 @@ namespace microdex::dds {
 struct TrajectoryGoal {
   std::string goal_id;
   std::string executor;  ///< whose heartbeat must stay alive during execution
+  double link_timeout_ms = 0;  ///< halt when the executor is silent this long; 0: the daemon's
   device::Trajectory trajectory;
 };
 

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <functional>
+#include <stdexcept>
+
+#include "microdex/v1/device.pb.h"
+#include "planner/search/plan.h"
+#include "server/calls.h"
+#include "server/device_bridge.h"
+#include "server/problem.h"
+
+namespace microdex::server {
+
+/// No device answers in the bridge's domain (UNAVAILABLE).
+class DeviceUnavailable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Where an execution reports as it goes: `send` in order (goal updates), `latest`
+/// newest only (feedback and tracked poses).
+struct ExecutionSink {
+  std::function<void(v1::ExecuteEvent)> send;
+  std::function<void(v1::ExecuteEvent)> latest;
+};
+
+/// Executes the found `plan` of `problem` on the device behind `bridge`, on the
+/// calling thread (a worker of the pool; it blocks until the device is done). Open
+/// loop: one goal, an approach from the fingers' current positions to the start
+/// grasp followed by the planned trajectory (BuildTrajectory at the request's finger
+/// speed). Closed loop: the approach and start grasp, then one goal per plan step
+/// built by CorrectedStepFrames from the tracked pose after the previous step.
+/// Heartbeats go out while it runs; the client's cancellation (`control`) cancels the
+/// goal. The tracked rotation is unwrapped over the pose stream, from the pose at
+/// the start.
+/// @throws std::invalid_argument for a bad finger speed or link timeout;
+/// DeviceUnavailable when no device answers.
+v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& plan, const Problem& problem,
+                               const v1::ExecuteRequest& request, const CallControl& control,
+                               const ExecutionSink& sink);
+
+/// The tracked pose message of a DDS pose.
+v1::TrackedPose PoseToProto(const dds::ObjectPose& pose);
+/// The goal update message of a DDS goal status.
+v1::GoalUpdate GoalToProto(const dds::GoalStatus& status);
+
+}  // namespace microdex::server
