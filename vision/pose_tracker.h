@@ -17,7 +17,7 @@ struct TrackerOptions {
   double object_radius_um = 100.0;
   double margin_um = 8.0;
   /// Sampling of the rectified template, in um per template pixel.
-  double resolution_um_per_px = 0.5;
+  double resolution_um_per_px = 0.6;
   /// Coarse-to-fine levels; each coarser level halves the sampling.
   int pyramid_levels = 2;
   /// ECC iterations per level and the convergence threshold on the warp update.
