@@ -76,8 +76,9 @@ void PairPass::operator()(int b) {
 // is in M_3; with a pair in I_2 and in M_3, it is in I_3), so only triples without
 // such a pair need the strict test; D_3 (eq. 9) needs the remaining pair in M_2 and
 // q in W(pair), with q formed exactly as GraspModel::InD forms it. Without adhesion,
-// q = -w_ext, which M_2 already holds. The per-pair PolarPolygon filter decides
-// clear cases; the rest go to PolarCone, cut exactly as GraspModel cuts it.
+// q = -w_ext, which M_2 already holds. The strict test cuts the pair's PolarCone
+// exactly as GraspModel cuts it; for W(pair), the pair's PolarPolygon filter decides
+// clear cases and the rest go to PolarCone.
 TriplePass::TriplePass(MapPassInput& input)
     : in_(input), strict_(input.samples), edges_(input.samples), pull_off_sum_(input.samples) {}
 
@@ -130,7 +131,7 @@ void TriplePass::TriplesWithLargest(int x, int c) {
     ForEachSetBit(&candidates, 1, [&](int bit) {
       const int a = static_cast<int>(w * 64) + bit;
       const int triple[] = {a, x, c};
-      if (strict_[a].SpansWith(c, scratch_) && (!in_.confirm_m || in_.model.InM(triple))) {
+      if (strict_[a].SpansWith(c) && (!in_.confirm_m || in_.model.InM(triple))) {
         m3_[w] |= std::uint64_t{1} << bit;
       }
     });

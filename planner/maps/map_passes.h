@@ -6,7 +6,6 @@
 #include "planner/contact/grasp_model.h"
 #include "planner/maps/full_maps.h"
 #include "planner/maps/pair_tests.h"
-#include "planner/maps/polar_polygon.h"
 
 namespace microdex::internal {
 
@@ -61,7 +60,6 @@ class TriplePass {
   std::vector<EdgePairTest> edges_;     // pairs in M_2, with adhesion
   std::vector<Vec3> pull_off_sum_;
   EdgePairTest edges_xc_;
-  PolarPolygon::Scratch scratch_;
   // Bit rows (a < x or a < b) of the current task.
   std::vector<std::uint64_t> ok_x_, m_x_, i_x_, ok_c_, m_c_, i_c_, ok_b_, valid_, m3_, i3_, d_row_;
 };

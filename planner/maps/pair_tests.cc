@@ -17,23 +17,9 @@ std::optional<PolarPolygon> PolygonOf(std::span<const Vec3> first, std::span<con
 
 void StrictPairTest::Reset(const GraspModel& model, int lo, int hi) {
   model_ = &model;
-  lo_ = lo;
-  hi_ = hi;
-  polygon_ = PolygonOf(model.UnitGenerators(lo), model.UnitGenerators(hi));
-  exact_.reset();
-}
-
-bool StrictPairTest::SpansWith(int c, PolarPolygon::Scratch& scratch) {
-  if (polygon_) {
-    const Verdict verdict = polygon_->StrictWith(model_->UnitGenerators(c), scratch);
-    if (verdict != Verdict::kUnsure) return verdict == Verdict::kIn;
-  }
-  if (!exact_) {
-    exact_ = std::make_unique<PolarCone>();
-    model_->CutGenerators(*exact_, lo_);
-    model_->CutGenerators(*exact_, hi_);
-  }
-  return exact_->IsZeroWith(model_->UnitGenerators(c));
+  cone_ = PolarCone();
+  model.CutGenerators(cone_, lo);
+  model.CutGenerators(cone_, hi);
 }
 
 void EdgePairTest::Reset(const GraspModel& model, int lo, int hi) {

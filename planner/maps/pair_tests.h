@@ -13,21 +13,18 @@
 namespace microdex::internal {
 
 /// The strict test (MODEL.md section 5) of a pair {lo, hi}, lo < hi, plus a third
-/// contact c > hi, decided as GraspModel::InM decides the sorted triple: by the
-/// PolarPolygon filter where it is certain, else by PolarCone cut in sorted order.
+/// contact c > hi, decided exactly as GraspModel::InM decides the sorted triple: the
+/// PolarCone of the pair, cut once, then PolarCone::IsZeroWith G(c).
 class StrictPairTest {
  public:
-  /// Prepares the pair (not positively spanning by itself) of `model`, which must
-  /// outlive the test.
+  /// Prepares the pair of `model`, which must outlive the test.
   void Reset(const GraspModel& model, int lo, int hi);
   /// Whether G(lo), G(hi), G(c) positively span the wrench space.
-  bool SpansWith(int c, PolarPolygon::Scratch& scratch);
+  bool SpansWith(int c) const { return cone_.IsZeroWith(model_->UnitGenerators(c)); }
 
  private:
   const GraspModel* model_ = nullptr;
-  int lo_ = 0, hi_ = 0;
-  std::optional<PolarPolygon> polygon_;
-  std::unique_ptr<PolarCone> exact_;  // cut by G(lo), G(hi); made on first need
+  PolarCone cone_;  // cut by G(lo), G(hi)
 };
 
 /// The test q in cone(friction edges of {lo, hi}) that W(C) membership reduces to

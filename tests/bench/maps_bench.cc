@@ -180,7 +180,6 @@ struct MapPathPool {
   std::vector<std::vector<internal::StrictPairTest>> tasks;  // per window, by a
   std::vector<int> window;                                   // per test
   std::vector<std::array<int, 3>> triples;
-  std::vector<PolarCone> pair_cones;           // G(a), G(x) cut, for the kernel alone
   std::vector<std::vector<Vec3>> generators;  // G({a, x, c}) for GLPK
 };
 
@@ -225,18 +224,14 @@ MapPathPool MakeMapPathPool(const GraspModel& model, const LpGraspReference& ref
       const std::array<int, 3>& t = tests[i];
       pool.window.push_back(static_cast<int>(pool.tasks.size()) - 1);
       pool.triples.push_back(t);
-      PolarCone cone;
-      model.CutGenerators(cone, t[0]);
-      model.CutGenerators(cone, t[1]);
-      pool.pair_cones.push_back(cone);
       pool.generators.push_back(reference.Generators(t));
     }
   }
   return pool;
 }
 
-// The strict triple test as ComputeFullMaps makes it (the pair's PolarPolygon filter,
-// then PolarCone where the filter is unsure) against GLPK on the same triples.
+// The strict triple test as ComputeFullMaps makes it (StrictPairTest: the pair's
+// PolarCone, then IsZeroWith the third contact) against GLPK on the same triples.
 void BenchMapPath(const char* label, const ModelParams& params) {
   const auto model = std::make_shared<const GraspModel>(
       std::make_shared<const SampledContour>(Contour::Make(BuiltinObject("arbitrary")), params),
@@ -254,9 +249,8 @@ void BenchMapPath(const char* label, const ModelParams& params) {
   }
   std::printf("  %-44s %13s %15s %10s\n", "test (CPU ns per call)", "map path", "GLPK",
               "speed-up");
-  internal::PolarPolygon::Scratch scratch;
   auto map_path = [&](int i) {
-    return pool.tasks[pool.window[i]][pool.triples[i][0]].SpansWith(pool.triples[i][2], scratch);
+    return pool.tasks[pool.window[i]][pool.triples[i][0]].SpansWith(pool.triples[i][2]);
   };
   long disagreements = 0, spanning = 0;
   for (int i = 0; i < kPoolSize; ++i) {
@@ -264,10 +258,11 @@ void BenchMapPath(const char* label, const ModelParams& params) {
     disagreements += map_path(i) != lp;
     spanning += lp;
   }
-  const double filtered = NanosecondsPerCall([&](int i) { benchmark::DoNotOptimize(map_path(i)); }, 0.2);
+  const double spans =
+      NanosecondsPerCall([&](int i) { benchmark::DoNotOptimize(map_path(i)); }, 0.2);
   const double lp = NanosecondsPerCall(
       [&](int i) { benchmark::DoNotOptimize(LpOriginInterior(pool.generators[i])); }, 0.5);
-  PrintRow("filter + kernel (StrictPairTest::SpansWith)", filtered, lp);
+  PrintRow("StrictPairTest::SpansWith, pair prepared", spans, lp);
   internal::StrictPairTest fresh;
   const double reset = NanosecondsPerCall(
       [&](int i) {
@@ -276,18 +271,11 @@ void BenchMapPath(const char* label, const ModelParams& params) {
       },
       0.2);
   const double tests_per_pair = static_cast<double>(pool.tests_in_maps) / pool.pairs_prepared;
-  const double amortized = filtered + reset / tests_per_pair;
+  const double amortized = spans + reset / tests_per_pair;
   char row[96];
   std::snprintf(row, sizeof row, "with pair preparation (%.0f ns / %.0f tests)", reset,
                 tests_per_pair);
   PrintRow(row, amortized, lp);
-  const double kernel = NanosecondsPerCall(
-      [&](int i) {
-        benchmark::DoNotOptimize(
-            pool.pair_cones[i].IsZeroWith(model->UnitGenerators(pool.triples[i][2])));
-      },
-      0.2);
-  PrintRow("kernel alone (IsZeroWith, pair cone given)", kernel, lp);
   std::printf("  %ld of %d pool triples span; map path vs GLPK disagreements: %ld\n", spanning,
               kPoolSize, disagreements);
 }

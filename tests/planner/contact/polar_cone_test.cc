@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 namespace microdex {
@@ -186,6 +187,51 @@ TEST(PolarConeTest, IsZeroAgreesWithHullMarginOnRandomSets) {
   }
   EXPECT_GT(spanning, 2000);
   EXPECT_GT(not_spanning, 2000);
+}
+
+// Verifies IsZeroWith as the cuts it stands for: on random cones in every state
+// (pending, rays, zero) and one to three more generators (some zero), it answers as
+// cutting a copy does, and, away from the tolerance, as exact facet enumeration does.
+TEST(PolarConeTest, IsZeroWithAnswersAsCuttingACopy) {
+  std::mt19937_64 rng(13);
+  std::normal_distribution<double> normal;
+  int spanning = 0, not_spanning = 0, checked_by_margin = 0;
+  for (int trial = 0; trial < 40000; ++trial) {
+    const Vec3 bias{normal(rng), normal(rng), normal(rng)};
+    auto random_unit = [&] {
+      return Normalized(Vec3{normal(rng), normal(rng), normal(rng)} + 0.8 * bias);
+    };
+    std::vector<Vec3> all;
+    PolarCone cone;
+    for (int i = 0, n = trial % 7; i < n; ++i) {
+      all.push_back(random_unit());
+      cone.CutUnit(all.back());
+    }
+    std::vector<Vec3> more;
+    for (int i = 0, m = 1 + trial % PolarCone::kMaxCutsWith; i < m; ++i) {
+      more.push_back(trial % 11 == 0 && i == 0 ? Vec3{} : random_unit());
+    }
+    PolarCone copy = cone;
+    for (const Vec3& g : more) copy.CutUnit(g);
+    const bool zero = cone.IsZeroWith(more);
+    ASSERT_EQ(zero, copy.IsZero()) << "trial " << trial;
+    (zero ? spanning : not_spanning)++;
+    for (const Vec3& g : more) {
+      if (!(g == Vec3{})) all.push_back(g);
+    }
+    const double margin = HullMargin(all);
+    if (std::abs(margin - kStrictTolerance) < 1e-6) continue;
+    ASSERT_EQ(zero, margin > kStrictTolerance) << "trial " << trial << ", margin " << margin;
+    ++checked_by_margin;
+  }
+  EXPECT_GT(spanning, 3000);
+  EXPECT_GT(not_spanning, 3000);
+  EXPECT_GT(checked_by_margin, 30000);
+}
+
+TEST(PolarConeTest, IsZeroWithRejectsMoreThanOneContact) {
+  const std::vector<Vec3> four(PolarCone::kMaxCutsWith + 1, Vec3{1, 0, 0});
+  EXPECT_THROW(PolarCone().IsZeroWith(four), std::length_error);
 }
 
 // Verifies ConeContains against the exact distance on random cones and points.
