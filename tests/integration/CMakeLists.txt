@@ -9,10 +9,19 @@ target_link_libraries(microdex_server_process PUBLIC microdex::client)
 target_compile_definitions(microdex_server_process PRIVATE
   MICRODEX_SERVER_BIN="$<TARGET_FILE:microdex-server>")
 
-add_executable(integration_tests service_test.cc remote_client_test.cc)
+add_executable(integration_tests service_test.cc remote_client_test.cc experiment_rpc_test.cc
+  map_image_test.cc)
 target_link_libraries(integration_tests PRIVATE microdex_server_process GTest::gtest_main)
 add_dependencies(integration_tests microdex-server)
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The real `microdex` binary offline and with --server against a real server: the
+# same stdout and files.
+add_executable(cli_integration_tests cli_test.cc cli_process.cc)
+target_link_libraries(cli_integration_tests PRIVATE microdex_server_process GTest::gtest_main)
+target_compile_definitions(cli_integration_tests PRIVATE MICRODEX_CLI_BIN="$<TARGET_FILE:microdex>")
+add_dependencies(cli_integration_tests microdex microdex-server)
+gtest_discover_tests(cli_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The load benchmark (run by hand, see tests/bench/README.md): its own server and
 # 16 concurrent callers planning from cached maps.
