@@ -34,4 +34,20 @@ int RunPlanCommand(std::span<const std::string> args);
 /// the merge of their shards (client/experiment_command.cc).
 int RunExperimentCommand(std::span<const std::string> args);
 
+/// `microdex contour`: an object file from an image of the object
+/// (client/contour_command.cc).
+int RunContourCommand(std::span<const std::string> args);
+
+/// `microdex report`: the paper's two rotations executed open and closed loop on the
+/// simulated stage, with the tracked errors against the paper's (client/report_command.cc).
+int RunReportCommand(std::span<const std::string> args);
+
+/// `microdex execute`: plans on microdex-server and executes the plan on its device,
+/// printing the tracked final rotation and its errors (client/execute_command.cc).
+int RunExecuteCommand(std::span<const std::string> args);
+
+/// `microdex watch`: streams the device's tracked pose and goal updates through
+/// microdex-server (client/watch_command.cc).
+int RunWatchCommand(std::span<const std::string> args);
+
 }  // namespace microdex::cli

@@ -21,6 +21,14 @@ constexpr Command kCommands[] = {
      RunPlanCommand},
     {"experiment", "run a Monte-Carlo study of sticky vs non-sticky fingers (Fig. 11-14)",
      RunExperimentCommand},
+    {"contour", "extract an object file from an image of the object (vision)",
+     RunContourCommand},
+    {"report", "execute the paper's two rotations on the simulated stage and report the errors",
+     RunReportCommand},
+    {"execute", "plan on the server and execute the plan on its device (DDS), print the errors",
+     RunExecuteCommand},
+    {"watch", "stream the device's tracked pose and goal updates through the server",
+     RunWatchCommand},
 };
 
 std::string Usage() {

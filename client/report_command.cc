@@ -1,0 +1,196 @@
+// `microdex report`: the paper's two rotations executed on the simulated stage, open
+// loop and closed loop, with the default error sources of issue 6, against the
+// paper's figures (1.79 % for 132 degrees, 3.3 % for 206).
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "client/cli_options.h"
+#include "client/commands.h"
+#include "client/object_setup.h"
+#include "device/core/sim_execution.h"
+#include "planner/contact/grasp_model.h"
+#include "planner/io/builtin_objects.h"
+#include "planner/maps/lazy_maps.h"
+#include "planner/search/planner.h"
+
+namespace microdex::cli {
+namespace {
+
+using device::ExecutionMode;
+using device::ExecutionResult;
+
+// The paper's scenarios: built-in object and its reported error in percent
+// (129.64 of 132 degrees; 199.25 of 206).
+struct PaperScenario {
+  const char* object;
+  double paper_error_percent;
+};
+constexpr PaperScenario kScenarios[] = {{"arbitrary", 100.0 * (132.0 - 129.64) / 132.0},
+                                        {"polygon", 100.0 * (206.0 - 199.25) / 206.0}};
+
+// Stand-in tracking noise of the pose source (sd per axis and of the rotation).
+constexpr double kTrackingSdUm = 0.1;
+constexpr double kTrackingSdDeg = 0.02;
+
+struct ReportOptions {
+  bool json = false;
+  std::optional<std::string> out;
+  std::optional<int> seed;
+  bool help = false;
+};
+
+struct Row {
+  std::string scenario;
+  ExecutionMode mode;
+  double paper_error_percent;
+  ExecutionResult result;
+};
+
+Row RunScenario(const PaperScenario& scenario, ExecutionMode mode,
+                const device::SimulationErrors& errors) {
+  const ObjectSetup setup =
+      LoadObjectSetup(std::string(kBuiltinPrefix) + scenario.object, std::nullopt, std::nullopt);
+  auto sampled = std::make_shared<const SampledContour>(Contour::Make(setup.shape), setup.params);
+  const HandModel hand(setup.params.hand, setup.params.fingers, sampled->contour(),
+                       setup.params.radius_um, setup.params.object_position_um);
+  PlanRequest request;
+  request.rotate_deg = BuiltinDefaultRotationDeg(scenario.object);
+  const LazyMaps maps(std::make_shared<const GraspModel>(sampled, setup.params));
+  const Plan plan = PlanRotation(maps, hand, request, StopCondition());
+  if (plan.status != PlanStatus::kFound) {
+    throw std::runtime_error(std::string("no plan for ") + scenario.object + ": " +
+                             ToString(plan.status));
+  }
+  device::ExecutionOptions options;
+  options.mode = mode;
+  options.errors = errors;
+  const device::PoseSource measure =
+      device::NoisyTruthPoseSource(kTrackingSdUm, kTrackingSdDeg, errors.seed + 1);
+  return {scenario.object, mode, scenario.paper_error_percent,
+          device::ExecuteInSimulation(plan, *sampled, hand, options, measure)};
+}
+
+std::string ErrorSources(const device::SimulationErrors& e) {
+  return "finger radius x" + Format("%.3f", e.finger_radius_scale) + ", calibration scale " +
+         Format("%+.2f", 100 * e.calibration_scale_error) + " % and rotation " +
+         Format("%.2f", e.calibration_rotation_deg) + " deg, repeatability " +
+         Format("%.2f", 100 * e.repeatability_fraction_of_radius) + " % of r, seed " +
+         std::to_string(e.seed);
+}
+
+std::string PoseSourceText() {
+  return "truth + Gaussian tracking noise (" + Format("%.2f", kTrackingSdUm) + " um, " +
+         Format("%.3f", kTrackingSdDeg) + " deg sd)";
+}
+
+void PrintTable(const std::vector<Row>& rows, const device::SimulationErrors& errors,
+                std::ostream& out) {
+  out << "execution on the simulated stage\n"
+      << "error sources  " << ErrorSources(errors) << "\n"
+      << "pose source    " << PoseSourceText() << "\n\n"
+      << Format("%-10s %-12s %9s %9s %9s %9s %10s %10s %7s\n", "scenario", "mode", "requested",
+                "planned", "tracked", "true", "err/plan", "err/req", "paper");
+  for (const Row& row : rows) {
+    const ExecutionResult& r = row.result;
+    out << Format("%-10s %-12s %9.2f %9.2f %9.2f %9.2f %8.3f %% %8.3f %% %5.2f %%\n",
+                  row.scenario.c_str(), device::ToString(row.mode).c_str(), r.requested_deg,
+                  r.planned_reached_deg, r.tracked_final_deg, r.true_final_deg,
+                  r.ErrorVsPlannedPercent(), r.ErrorVsRequestedPercent(),
+                  row.paper_error_percent);
+    if (!r.completed) out << "  not completed: " << r.reason << "\n";
+  }
+  out << "\nrotations in degrees; errors of the tracked final rotation against the planned "
+         "reached one and the requested one; paper: its reported error against the "
+         "requested rotation (open loop on the real stage)\n";
+}
+
+nlohmann::json RowJson(const Row& row) {
+  const ExecutionResult& r = row.result;
+  nlohmann::json steps = nlohmann::json::array();
+  for (const device::StepRecord& s : r.steps) {
+    steps.push_back({{"step", s.step},
+                     {"action", ToString(s.action)},
+                     {"planned_deg", s.planned_deg},
+                     {"true_deg", s.true_deg},
+                     {"tracked_deg", s.measured_deg}});
+  }
+  return {{"scenario", row.scenario},
+          {"mode", device::ToString(row.mode)},
+          {"completed", r.completed},
+          {"reason", r.reason},
+          {"requested_deg", r.requested_deg},
+          {"planned_reached_deg", r.planned_reached_deg},
+          {"tracked_final_deg", r.tracked_final_deg},
+          {"true_final_deg", r.true_final_deg},
+          {"error_vs_planned_percent", r.ErrorVsPlannedPercent()},
+          {"error_vs_requested_percent", r.ErrorVsRequestedPercent()},
+          {"paper_error_percent", row.paper_error_percent},
+          {"duration_s", r.duration_s},
+          {"steps", steps}};
+}
+
+nlohmann::json ReportJson(const std::vector<Row>& rows, const device::SimulationErrors& errors) {
+  nlohmann::json results = nlohmann::json::array();
+  for (const Row& row : rows) results.push_back(RowJson(row));
+  return {{"error_sources",
+           {{"finger_radius_scale", errors.finger_radius_scale},
+            {"calibration_scale_error", errors.calibration_scale_error},
+            {"calibration_rotation_deg", errors.calibration_rotation_deg},
+            {"repeatability_fraction_of_radius", errors.repeatability_fraction_of_radius},
+            {"seed", errors.seed}}},
+          {"pose_source", PoseSourceText()},
+          {"results", results}};
+}
+
+}  // namespace
+
+int RunReportCommand(std::span<const std::string> args) {
+  ReportOptions o;
+  FlagParser parser;
+  parser.AddBool("json", &o.json, "print the report as JSON instead of the table");
+  parser.AddString("out", &o.out, "DIR", "also write report.txt and report.json here");
+  parser.AddInt("seed", &o.seed, "N", "seed of the simulated noise [1]");
+  parser.AddBool("help", &o.help, "print this help");
+  const std::vector<std::string> positional = parser.Parse(args);
+  if (o.help) {
+    std::cout << "usage: microdex report [flags]\n\nExecutes the paper's two rotations "
+                 "(arbitrary 132 deg, polygon 206 deg) open and closed loop on the simulated "
+                 "stage with the default error sources, and compares the tracked errors with "
+                 "the paper's.\n\nflags:\n"
+              << parser.Help();
+    return kExitOk;
+  }
+  if (!positional.empty()) throw UsageError("unexpected argument '" + positional[0] + "'");
+  if (o.seed && *o.seed < 0) {
+    throw UsageError("--seed must not be negative, got " + std::to_string(*o.seed));
+  }
+  device::SimulationErrors errors;
+  if (o.seed) errors.seed = static_cast<std::uint64_t>(*o.seed);
+  std::vector<Row> rows;
+  for (const PaperScenario& scenario : kScenarios) {
+    for (ExecutionMode mode : {ExecutionMode::kOpenLoop, ExecutionMode::kClosedLoop}) {
+      rows.push_back(RunScenario(scenario, mode, errors));
+    }
+  }
+  const nlohmann::json json = ReportJson(rows, errors);
+  if (o.json) {
+    std::cout << json.dump(2) << "\n";
+  } else {
+    PrintTable(rows, errors, std::cout);
+  }
+  if (o.out) {
+    std::filesystem::create_directories(*o.out);
+    std::ofstream(std::filesystem::path(*o.out) / "report.json") << json.dump(2) << "\n";
+    std::ofstream text(std::filesystem::path(*o.out) / "report.txt");
+    PrintTable(rows, errors, text);
+  }
+  return kExitOk;
+}
+
+}  // namespace microdex::cli
