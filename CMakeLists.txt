@@ -22,7 +22,7 @@ find_package(prometheus-cpp CONFIG REQUIRED)
 find_package(OpenSSL REQUIRED)
 # The device side (device/, vision/, the server's DDS bridge): Cyclone DDS and OpenCV.
 find_package(CycloneDDS REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc video calib3d)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc video calib3d imgcodecs)
 
 add_subdirectory(planner)
 add_subdirectory(vision)

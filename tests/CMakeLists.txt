@@ -36,6 +36,8 @@ if(MICRODEX_CLIENT_TESTS AND TARGET microdex)
     MICRODEX_CLI="$<TARGET_FILE:microdex>"
     MICRODEX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   add_dependencies(client_tests microdex)
+  # contour_command_test renders and writes images.
+  target_link_libraries(client_tests PRIVATE microdex::vision opencv_imgcodecs)
   gtest_discover_tests(client_tests DISCOVERY_TIMEOUT 60)
 endif()
 

@@ -1,6 +1,7 @@
 #pragma once
 
-#include <opencv2/core/matx.hpp>
+// opencv2/core.hpp, not only matx.hpp: it defines Matx operations such as inv().
+#include <opencv2/core.hpp>
 
 namespace microdex::vision {
 

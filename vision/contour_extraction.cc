@@ -115,10 +115,12 @@ std::vector<cv::Point2f> Simplify(const std::vector<cv::Point2f>& boundary, doub
   return simplified;
 }
 
-// Image pixels to micrometres with y up, counter-clockwise.
+// Image pixels to micrometres (to 0.001 um, as Contour::Make rounds) with y up,
+// counter-clockwise.
 std::vector<Vec2> ToMicrometres(const std::vector<cv::Point2f>& points_px, double um_per_px) {
+  const auto round = [](double um) { return std::round(um * 1000.0) / 1000.0; };
   std::vector<Vec2> points;
-  for (const cv::Point2f& p : points_px) points.push_back({p.x * um_per_px, -p.y * um_per_px});
+  for (const cv::Point2f& p : points_px) points.push_back({round(p.x * um_per_px), round(-p.y * um_per_px)});
   double twice_area = 0;
   for (std::size_t i = 0; i < points.size(); ++i) twice_area += Cross(points[i], points[(i + 1) % points.size()]);
   if (twice_area < 0) std::reverse(points.begin(), points.end());

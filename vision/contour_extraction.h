@@ -28,7 +28,7 @@ struct ExtractionOptions {
 /// converted to gray), in micrometres: an Otsu threshold, then the iso-contour at that
 /// level traced on an upsampled copy (subpixel), simplified within `tolerance_px`.
 /// Coordinates are not centred: x = column * um_per_px, y = -row * um_per_px (y up,
-/// as on the stage), counter-clockwise.
+/// as on the stage), rounded to 0.001 um, counter-clockwise.
 /// @throws std::invalid_argument naming the problem: an empty image, a non-positive
 /// or non-finite `um_per_px`, a uniform image, or no object found.
 std::vector<Vec2> ExtractContour(const cv::Mat& image, double um_per_px,

@@ -3,8 +3,8 @@
 #include <span>
 #include <vector>
 
-#include <opencv2/core/mat.hpp>
-#include <opencv2/core/matx.hpp>
+// opencv2/core.hpp, not only matx.hpp: it defines Matx operations such as inv().
+#include <opencv2/core.hpp>
 
 #include "planner/geometry/pose.h"
 

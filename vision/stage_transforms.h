@@ -1,7 +1,7 @@
 #pragma once
 
-#include <opencv2/core/matx.hpp>
-#include <opencv2/core/types.hpp>
+// opencv2/core.hpp, not only matx.hpp: it defines Matx operations such as inv().
+#include <opencv2/core.hpp>
 
 #include "planner/geometry/pose.h"
 

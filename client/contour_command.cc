@@ -1,0 +1,86 @@
+// `microdex contour`: an object file from an image of the object (vision/), for
+// `microdex plan --object FILE`.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "client/cli_options.h"
+#include "client/commands.h"
+#include "planner/io/object_file.h"
+#include "vision/contour_extraction.h"
+
+namespace microdex::cli {
+namespace {
+
+struct ContourOptions {
+  std::optional<double> um_per_px;
+  std::optional<std::string> out;
+  std::optional<std::string> name;
+  bool dark_object = false;
+  bool help = false;
+};
+
+FlagParser MakeParser(ContourOptions& o) {
+  FlagParser p;
+  p.AddDouble("um-per-px", &o.um_per_px, "X", "image scale in micrometres per pixel (required)");
+  p.AddString("out", &o.out, "FILE", "write the object JSON here [standard output]");
+  p.AddString("name", &o.name, "N", "object name [the image file stem]");
+  p.AddBool("dark-object", &o.dark_object, "the object is darker than the background");
+  p.AddBool("help", &o.help, "print this help");
+  return p;
+}
+
+std::string Usage(const FlagParser& parser) {
+  return "usage: microdex contour IMAGE --um-per-px X [flags]\n\n"
+         "Extracts the outer contour of the largest object in IMAGE (any format OpenCV reads;\n"
+         "the object brighter than the background unless --dark-object) and writes it as an\n"
+         "object file (ARCHITECTURE.md): kind polygon when a few straight sides fit it,\n"
+         "otherwise kind curve. y points up: y = -row * scale.\n\nflags:\n" +
+         parser.Help();
+}
+
+}  // namespace
+
+int RunContourCommand(std::span<const std::string> args) {
+  ContourOptions options;
+  const FlagParser parser = MakeParser(options);
+  const std::vector<std::string> positional = parser.Parse(args);
+  if (options.help) {
+    std::cout << Usage(parser);
+    return kExitOk;
+  }
+  if (positional.size() != 1) {
+    throw UsageError("contour expects one IMAGE argument, got " + std::to_string(positional.size()) +
+                     " (see 'microdex contour --help')");
+  }
+  if (!options.um_per_px) throw UsageError("contour needs --um-per-px (the image scale)");
+  const std::string& path = positional[0];
+  const cv::Mat image = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
+  if (image.empty()) throw std::invalid_argument("cannot read an image from '" + path + "'");
+
+  vision::ExtractionOptions extraction;
+  extraction.dark_object = options.dark_object;
+  const std::string name = options.name.value_or(std::filesystem::path(path).stem().string());
+  const ObjectShape shape = vision::ExtractObject(image, *options.um_per_px, name, extraction);
+  const Contour contour = Contour::Make(shape);  // what `plan` will check
+  const std::string json = ObjectToJson(shape);
+  if (!options.out) {
+    std::cout << json;
+    return kExitOk;
+  }
+  std::ofstream file(*options.out, std::ios::binary);
+  file << json;
+  if (!file) throw std::runtime_error("cannot write '" + *options.out + "'");
+  std::cout << "wrote " << *options.out << ": " << (shape.kind == ContourKind::kPolygon ? "polygon" : "curve")
+            << ", " << shape.points_um.size() << " points, area " << Format("%.1f", contour.area_um2())
+            << " um^2, perimeter " << Format("%.1f", contour.perimeter_um()) << " um\n";
+  return kExitOk;
+}
+
+}  // namespace microdex::cli
