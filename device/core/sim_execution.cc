@@ -17,8 +17,7 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 SimulatedWorld MakeWorld(const Plan& plan, const SampledContour& sampled, const HandModel& hand,
                          const TrajectoryFrame& start, const SimulationErrors& errors) {
-  SimulatedStageConfig stage =
-      DefaultSimulatedStage(hand, sampled.contour(), sampled.radius_um());
+  SimulatedStageConfig stage = DefaultSimulatedStage(hand, sampled.contour(), sampled.radius_um());
   stage.initial_um = start.fingers_world_um;
   stage.calibration_scale_error = errors.calibration_scale_error;
   stage.calibration_rotation_deg = errors.calibration_rotation_deg;
@@ -28,8 +27,7 @@ SimulatedWorld MakeWorld(const Plan& plan, const SampledContour& sampled, const 
                       RotationRad(sampled, plan.steps.front().rotation_index)};
   return SimulatedWorld(SimulatedStage(std::move(stage)),
                         SimulatedObject(sampled.contour(),
-                                        errors.finger_radius_scale * sampled.radius_um(),
-                                        initial));
+                                        errors.finger_radius_scale * sampled.radius_um(), initial));
 }
 
 // Runs the trajectory of one step; the reason when it was refused or aborted.
@@ -59,14 +57,14 @@ std::string ToString(ExecutionMode mode) {
   return mode == ExecutionMode::kOpenLoop ? "open loop" : "closed loop";
 }
 
-PoseSource NoisyTruthPoseSource(double position_sd_um, double rotation_sd_deg,
-                                std::uint64_t seed) {
+PoseSource NoisyTruthPoseSource(double position_sd_um, double rotation_sd_deg, std::uint64_t seed) {
   auto rng = std::make_shared<std::mt19937_64>(seed);
   return [=](const SimulatedWorld& world) {
     std::normal_distribution<double> position(0.0, position_sd_um);
     std::normal_distribution<double> rotation(0.0, rotation_sd_deg / kDegPerRad);
     Pose2 pose = world.ObjectPoseInStage();
-    if (position_sd_um > 0) pose.position_um = pose.position_um + Vec2{position(*rng), position(*rng)};
+    if (position_sd_um > 0)
+      pose.position_um = pose.position_um + Vec2{position(*rng), position(*rng)};
     if (rotation_sd_deg > 0) pose.theta_rad += rotation(*rng);
     return pose;
   };
@@ -88,13 +86,14 @@ ExecutionResult ExecuteInSimulation(const Plan& plan, const SampledContour& samp
                                 ToString(plan.status));
   }
   if (!(options.control_period_s > 0) || !(options.tracking_period_s > 0)) {
-    throw std::invalid_argument(internal::FormatText(
-        "the control and tracking periods must be positive, got %g s and %g s",
-        options.control_period_s, options.tracking_period_s));
+    throw std::invalid_argument(
+        internal::FormatText("the control and tracking periods must be positive, got %g s and %g s",
+                             options.control_period_s, options.tracking_period_s));
   }
   Plan filled = plan;
   FillPlanGeometry(filled, sampled, hand, options.trajectory.clearance_um);
-  const std::vector<TrajectoryFrame> planned = BuildTrajectory(filled, sampled, hand, options.trajectory);
+  const std::vector<TrajectoryFrame> planned =
+      BuildTrajectory(filled, sampled, hand, options.trajectory);
   SimulatedWorld world = MakeWorld(filled, sampled, hand, planned.front(), options.errors);
   const double theta_start = world.ObjectPose().theta_rad;  // the planned start
 
@@ -111,8 +110,8 @@ ExecutionResult ExecuteInSimulation(const Plan& plan, const SampledContour& samp
       if (k > 0) frames.insert(frames.begin(), last_planned);
       last_planned = frames.back();
     } else {
-      frames = CorrectedStepFrames(filled, sampled, hand, k, measured, world.Read(),
-                                   options.trajectory);
+      frames =
+          CorrectedStepFrames(filled, sampled, hand, k, measured, world.Read(), options.trajectory);
     }
     if (auto failure = RunStep(ToStageTrajectory(frames), world, options, measure, clock_s,
                                next_track_s, measured)) {

@@ -30,16 +30,15 @@ using PoseSource = std::function<Pose2(const SimulatedWorld& world)>;
 
 /// The true pose plus independent Gaussian noise of sd `position_sd_um` per axis and
 /// `rotation_sd_deg`, drawn from `seed` (a stand-in for a camera tracker).
-PoseSource NoisyTruthPoseSource(double position_sd_um, double rotation_sd_deg,
-                                std::uint64_t seed);
+PoseSource NoisyTruthPoseSource(double position_sd_um, double rotation_sd_deg, std::uint64_t seed);
 
 /// The settings of a simulated execution.
 struct ExecutionOptions {
   ExecutionMode mode = ExecutionMode::kOpenLoop;
   SimulationErrors errors;
-  double control_period_s = 0.002;   ///< the follower's fixed rate (virtual time)
+  double control_period_s = 0.002;        ///< the follower's fixed rate (virtual time)
   double tracking_period_s = 1.0 / 30.0;  ///< how often the pose source is asked
-  TrajectoryOptions trajectory;      ///< speed of the planned motion (the stage allows 10x)
+  TrajectoryOptions trajectory;           ///< speed of the planned motion (the stage allows 10x)
   FollowerOptions follower;
 };
 
@@ -55,7 +54,7 @@ struct StepRecord {
 /// The outcome of a simulated execution. Rotations are counter-clockwise, in degrees,
 /// in the stage frame, from the plan's start rotation.
 struct ExecutionResult {
-  bool completed = false;   ///< every step ran; otherwise `reason` says why not
+  bool completed = false;  ///< every step ran; otherwise `reason` says why not
   std::string reason;
   double requested_deg = 0;        ///< what the plan was asked for
   double planned_reached_deg = 0;  ///< what the plan reaches (goal index times the step)

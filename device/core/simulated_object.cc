@@ -45,8 +45,7 @@ bool Solve3(const double a[3][3], const double b[3], double x[3]) {
 }
 
 // Finds the segment [i, i + 1] of the offset polyline that holds lambda (wrapped).
-std::size_t SegmentAt(const std::vector<double>& cumulative, double& lambda,
-                             double length) {
+std::size_t SegmentAt(const std::vector<double>& cumulative, double& lambda, double length) {
   lambda = std::fmod(lambda, length);
   if (lambda < 0) lambda += length;
   const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), lambda);
@@ -108,7 +107,8 @@ void SimulatedObject::Update(std::span<const Vec2> finger_world_um,
       continue;
     }
     if (!contacts_[f]) {
-      contacts_[f] = Contact{ClosestLambda(pose_.ApplyInverse(finger_world_um[f])), pose_.theta_rad};
+      contacts_[f] =
+          Contact{ClosestLambda(pose_.ApplyInverse(finger_world_um[f])), pose_.theta_rad};
     }
     ++count;
   }
@@ -123,7 +123,8 @@ void SimulatedObject::Fit(std::span<const Vec2> finger_world_um) {
     int count = 0;
     for (std::size_t f = 0; f < contacts_.size(); ++f) {
       if (!contacts_[f]) continue;
-      double lambda = contacts_[f]->lambda0_um - radius_um_ * (pose_.theta_rad - contacts_[f]->theta0_rad);
+      double lambda =
+          contacts_[f]->lambda0_um - radius_um_ * (pose_.theta_rad - contacts_[f]->theta0_rad);
       const Vec2 o = OffsetPoint(lambda);
       const std::size_t i = SegmentAt(cumulative_, lambda, offset_length_);
       const Vec2 chord = offset_[i + 1] - offset_[i];

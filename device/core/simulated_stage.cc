@@ -18,9 +18,9 @@ void Validate(const SimulatedStageConfig& config) {
   for (std::size_t f = 0; f < limits.travel.size(); ++f) {
     const FingerTravel& box = limits.travel[f];
     if (!(box.min_um.x <= box.max_um.x) || !(box.min_um.y <= box.max_um.y)) {
-      throw std::invalid_argument(FormatText(
-          "finger %zu: travel min (%g, %g) um exceeds max (%g, %g) um", f, box.min_um.x,
-          box.min_um.y, box.max_um.x, box.max_um.y));
+      throw std::invalid_argument(
+          FormatText("finger %zu: travel min (%g, %g) um exceeds max (%g, %g) um", f, box.min_um.x,
+                     box.min_um.y, box.max_um.x, box.max_um.y));
     }
   }
   if (!(limits.max_speed_um_per_s > 0) || !std::isfinite(limits.max_speed_um_per_s)) {
@@ -50,8 +50,8 @@ SimulatedStage::SimulatedStage(SimulatedStageConfig config)
   Validate(config_);
   const std::size_t n = config_.limits.travel.size();
   for (std::size_t f = 0; f < n; ++f) {
-    const Vec2 p = config_.initial_um.empty() ? BoxCentre(config_.limits.travel[f])
-                                              : config_.initial_um[f];
+    const Vec2 p =
+        config_.initial_um.empty() ? BoxCentre(config_.limits.travel[f]) : config_.initial_um[f];
     positions_.push_back(p);
     setpoints_.push_back(p);
     x_axes_.push_back({p.x, p.x});

@@ -12,13 +12,13 @@ namespace microdex::device {
 
 /// How a simulated stage behaves. Positions are stage-frame centres of the fingers.
 struct SimulatedStageConfig {
-  StageLimits limits;               ///< one travel box per finger
-  std::vector<Vec2> initial_um;     ///< start positions, one per finger (box centres if empty)
-  double repeatability_um = 0;      ///< sd of the Gaussian landing error of each move, per axis
-  double backlash_um = 0;           ///< dead band per axis on each reversal of direction
+  StageLimits limits;            ///< one travel box per finger
+  std::vector<Vec2> initial_um;  ///< start positions, one per finger (box centres if empty)
+  double repeatability_um = 0;   ///< sd of the Gaussian landing error of each move, per axis
+  double backlash_um = 0;        ///< dead band per axis on each reversal of direction
   double calibration_scale_error = 0.005;  ///< world = (1 + e) R(rot) stage
   double calibration_rotation_deg = 0.2;   ///< about the stage origin
-  std::uint64_t seed = 1;           ///< drives the repeatability noise
+  std::uint64_t seed = 1;                  ///< drives the repeatability noise
 };
 
 /// A simulated multi-finger stage: each finger's actuator moves toward its setpoint

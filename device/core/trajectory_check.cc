@@ -11,12 +11,12 @@ namespace {
 
 constexpr double kSpeedTolerance = 1e-6;  // relative
 
-
 std::optional<std::string> CheckAxis(std::size_t k, std::size_t f, char axis, double value,
                                      double lo, double hi) {
   if (value >= lo && value <= hi) return std::nullopt;
-  return FormatText("waypoint %zu: finger %zu at %c = %.3f um is outside its travel [%.3f, %.3f] um",
-                k, f, axis, value, lo, hi);
+  return FormatText(
+      "waypoint %zu: finger %zu at %c = %.3f um is outside its travel [%.3f, %.3f] um", k, f, axis,
+      value, lo, hi);
 }
 
 std::optional<std::string> CheckWaypoint(const Trajectory& trajectory, std::size_t k,
@@ -24,13 +24,13 @@ std::optional<std::string> CheckWaypoint(const Trajectory& trajectory, std::size
   const Waypoint& w = trajectory[k];
   if (w.fingers.size() != limits.travel.size()) {
     return FormatText("waypoint %zu: %zu fingers, the stage has %zu", k, w.fingers.size(),
-                  limits.travel.size());
+                      limits.travel.size());
   }
   if (!std::isfinite(w.t_s)) return FormatText("waypoint %zu: time %g s is not finite", k, w.t_s);
   if (k == 0 && w.t_s < 0) return FormatText("waypoint 0: time %g s is negative", w.t_s);
   if (k > 0 && !(w.t_s > trajectory[k - 1].t_s)) {
     return FormatText("waypoint %zu: time %.6f s does not follow %.6f s of waypoint %zu", k, w.t_s,
-                  trajectory[k - 1].t_s, k - 1);
+                      trajectory[k - 1].t_s, k - 1);
   }
   for (std::size_t f = 0; f < w.fingers.size(); ++f) {
     const Vec2 p = w.fingers[f].position_um;
@@ -45,7 +45,7 @@ std::optional<std::string> CheckWaypoint(const Trajectory& trajectory, std::size
     const double speed = distance / (w.t_s - trajectory[k - 1].t_s);
     if (speed > limits.max_speed_um_per_s * (1 + kSpeedTolerance)) {
       return FormatText("waypoint %zu: finger %zu moves at %.3f um/s, above the limit of %.3f um/s",
-                    k, f, speed, limits.max_speed_um_per_s);
+                        k, f, speed, limits.max_speed_um_per_s);
     }
   }
   return std::nullopt;

@@ -15,7 +15,6 @@ namespace microdex::device {
 /// faster than the speed limit (with a relative tolerance of 1e-6). The reason names
 /// the waypoint index, the finger, the bad value and the limit, for example
 /// "waypoint 4: finger 1 at x = 2350.000 um is outside its travel [-1200.000, 1200.000] um".
-std::optional<std::string> CheckTrajectory(const Trajectory& trajectory,
-                                           const StageLimits& limits);
+std::optional<std::string> CheckTrajectory(const Trajectory& trajectory, const StageLimits& limits);
 
 }  // namespace microdex::device

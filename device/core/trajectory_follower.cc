@@ -71,16 +71,16 @@ void TrajectoryFollower::Tick(double dt_s, StageDriver& stage) {
     settling_for_s_ += dt_s;
     if (settling_for_s_ > options_.stall_timeout_s) {
       Abort(stage, FormatText("did not settle: following error %.3f um above %.3f um %.3f s after "
-                          "the last waypoint",
-                          error, options_.settle_error_um, settling_for_s_));
+                              "the last waypoint",
+                              error, options_.settle_error_um, settling_for_s_));
       return;
     }
   }
   stalled_for_s_ = error > options_.stall_error_um ? stalled_for_s_ + dt_s : 0;
   if (stalled_for_s_ > options_.stall_timeout_s) {
     Abort(stage, FormatText("stalled: following error %.3f um above %.3f um for more than %.3f s "
-                        "at t = %.3f s",
-                        error, options_.stall_error_um, options_.stall_timeout_s, time_s_));
+                            "at t = %.3f s",
+                            error, options_.stall_error_um, options_.stall_timeout_s, time_s_));
   }
 }
 

@@ -37,8 +37,8 @@ double ClosestAbscissa(const Contour& contour, Vec2 q) {
 
 // The contour travel from `s_um` (signed as `direction`) whose rolling centre path is
 // `length_um` long, by bisection (the path grows with the travel).
-double TravelForPathLength(const Contour& contour, double radius_um, double s_um,
-                           double length_um, int direction) {
+double TravelForPathLength(const Contour& contour, double radius_um, double s_um, double length_um,
+                           int direction) {
   const auto length = [&](double travel) {
     return PathLength(RollingCentrePath(contour, radius_um, s_um, direction * travel));
   };
@@ -53,25 +53,23 @@ double TravelForPathLength(const Contour& contour, double radius_um, double s_um
 
 void AppendCorrectedRoll(std::vector<TrajectoryFrame>& frames, const Plan& plan, int k,
                          const SampledContour& sampled, const Pose2& measured, double speed) {
+  internal::RollDirection(plan, k);
   const PlanStep& before = plan.steps[k - 1];
   const PlanStep& after = plan.steps[k];
-  const int dt = after.rotation_index - before.rotation_index;
-  if (dt != 1 && dt != -1) {
-    ThrowForStep(k, "a roll changes the rotation index by one, got " + std::to_string(dt));
-  }
   const double r = sampled.radius_um();
   const double missing = RotationRad(sampled, after.rotation_index) - measured.theta_rad;
   std::vector<internal::RollingFinger> paths;
   for (const PlanContact& c : before.contacts) {
     const Vec2 centre = measured.ApplyInverse(frames.front().fingers_world_um[c.finger]);
     const double s_now = ClosestAbscissa(sampled.contour(), centre);
-    const double ds = missing == 0 ? 0.0
-                                   : TravelForPathLength(sampled.contour(), r, s_now,
-                                                         r * std::abs(missing), missing > 0 ? -1 : 1);
+    const double ds = missing == 0
+                          ? 0.0
+                          : TravelForPathLength(sampled.contour(), r, s_now, r * std::abs(missing),
+                                                missing > 0 ? -1 : 1);
     paths.push_back({c.finger, RollingCentrePath(sampled.contour(), r, s_now, ds)});
   }
-  internal::AppendRollFrames(frames, k, paths, measured.position_um, measured.theta_rad, missing,
-                             r, speed);
+  internal::AppendRollFrames(frames, k, paths, measured.position_um, measured.theta_rad, missing, r,
+                             speed);
 }
 
 void AppendCorrectedGaiting(std::vector<TrajectoryFrame>& frames, const PlanStep& step, int k,
@@ -133,8 +131,7 @@ std::vector<TrajectoryFrame> CorrectedStepFrames(const Plan& plan, const Sampled
   const PlanStep& current = filled.steps[step];
   switch (current.action) {
     case StepAction::kRoll:
-      AppendCorrectedRoll(frames, filled, step, sampled, measured_pose,
-                          options.max_speed_um_per_s);
+      AppendCorrectedRoll(frames, filled, step, sampled, measured_pose, options.max_speed_um_per_s);
       break;
     case StepAction::kAdd:
     case StepAction::kRemove:

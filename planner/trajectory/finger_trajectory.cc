@@ -37,10 +37,7 @@ void AppendRoll(std::vector<TrajectoryFrame>& frames, const Plan& plan, std::siz
                 const SampledContour& sampled, const HandModel& hand, double speed) {
   const PlanStep& before = plan.steps[k - 1];
   const PlanStep& after = plan.steps[k];
-  const int dt = after.rotation_index - before.rotation_index;
-  if (dt != 1 && dt != -1) {
-    ThrowForStep(k, "a roll changes the rotation index by one, got " + std::to_string(dt));
-  }
+  const int dt = internal::RollDirection(plan, k);
   const double ds = -dt * sampled.step_um();
   std::vector<internal::RollingFinger> paths;
   for (const PlanContact& c : before.contacts) {
@@ -62,6 +59,14 @@ void AppendRoll(std::vector<TrajectoryFrame>& frames, const Plan& plan, std::siz
 }  // namespace
 
 namespace internal {
+
+int RollDirection(const Plan& plan, std::size_t k) {
+  const int dt = plan.steps[k].rotation_index - plan.steps[k - 1].rotation_index;
+  if (dt != 1 && dt != -1) {
+    ThrowForStep(k, "a roll changes the rotation index by one, got " + std::to_string(dt));
+  }
+  return dt;
+}
 
 void AppendRollFrames(std::vector<TrajectoryFrame>& frames, int step,
                       std::span<const RollingFinger> fingers, Vec2 position_um, double theta0_rad,

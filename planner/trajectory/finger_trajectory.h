@@ -46,6 +46,10 @@ void WriteTrajectoryCsv(std::span<const TrajectoryFrame> frames, std::ostream& o
 
 namespace internal {
 
+/// The change of rotation index of roll step `k` (>= 1) of `plan`: +1 or -1.
+/// @throws std::invalid_argument naming the step when it is another change.
+int RollDirection(const Plan& plan, std::size_t k);
+
 /// One engaged finger's centre path during a roll, object frame (RollingCentrePath).
 struct RollingFinger {
   int finger = 0;

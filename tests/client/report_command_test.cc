@@ -1,12 +1,12 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "tests/client/run_cli.h"
 
@@ -14,9 +14,9 @@ namespace microdex {
 namespace {
 
 using testing::CliResult;
+using ::testing::HasSubstr;
 using testing::RunCli;
 using testing::TestDir;
-using ::testing::HasSubstr;
 
 // The paper's figures: 129.64 degrees reached for 132, 199.25 for 206.
 constexpr double kPaperArbitrary = 100.0 * (132.0 - 129.64) / 132.0;
@@ -87,8 +87,8 @@ TEST(ReportCommandTest, ClosedLoopIsWithinHalfAPercentAndBeatsOpenLoop) {
                   100 * std::abs(tracked - requested) / requested, 1e-9);
       EXPECT_EQ((*row)["steps"].back()["tracked_deg"].get<double>(), tracked);
     }
-    EXPECT_NEAR(open["paper_error_percent"].get<double>(),
-                s == 0 ? kPaperArbitrary : kPaperPolygon, 1e-12);
+    EXPECT_NEAR(open["paper_error_percent"].get<double>(), s == 0 ? kPaperArbitrary : kPaperPolygon,
+                1e-12);
   }
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "report.json"));
   EXPECT_THAT(testing::ReadText(dir / "out" / "report.txt"), HasSubstr("closed loop"));

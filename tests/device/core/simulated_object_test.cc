@@ -15,12 +15,15 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 Contour Square(double half_um) {
-  return Contour::Make({"square", ContourKind::kPolygon,
-                        {{-half_um, -half_um}, {half_um, -half_um}, {half_um, half_um},
-                         {-half_um, half_um}}});
+  return Contour::Make(
+      {"square",
+       ContourKind::kPolygon,
+       {{-half_um, -half_um}, {half_um, -half_um}, {half_um, half_um}, {-half_um, half_um}}});
 }
 
-Vec2 Polar(double radius, double angle) { return {radius * std::cos(angle), radius * std::sin(angle)}; }
+Vec2 Polar(double radius, double angle) {
+  return {radius * std::cos(angle), radius * std::sin(angle)};
+}
 
 TEST(SimulatedObject, OffsetCurveOfAConvexPolygonIsPerimeterPlusACircle) {
   const Contour square = Square(20);

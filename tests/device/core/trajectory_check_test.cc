@@ -11,9 +11,7 @@
 namespace microdex::device {
 namespace {
 
-StageLimits TwoFingers() {
-  return {{{{-100, -100}, {100, 100}}, {{-50, -50}, {50, 50}}}, 10.0};
-}
+StageLimits TwoFingers() { return {{{{-100, -100}, {100, 100}}, {{-50, -50}, {50, 50}}}, 10.0}; }
 
 // Two fingers moving 5 um in 1 s (5 um/s, half the limit).
 Trajectory Good() {
@@ -59,8 +57,9 @@ TEST(CheckTrajectory, RefusesAWaypointOutsideTravel) {
   Trajectory t = Good();
   t[0].fingers[1].position_um = {60, 0};
   t[1].fingers[1].position_um = {60, 5};
-  ExpectRefused(t, "waypoint 0: finger 1 at x = 60.000 um is outside its travel [-50.000, "
-                   "50.000] um");
+  ExpectRefused(t,
+                "waypoint 0: finger 1 at x = 60.000 um is outside its travel [-50.000, "
+                "50.000] um");
 }
 
 TEST(CheckTrajectory, RefusesASegmentAboveTheSpeedLimit) {

@@ -30,9 +30,8 @@ TEST(ToStageTrajectory, TimesStartAtZeroAndPositionsAreKept) {
 // Verifies that a frame that only changes contacts (no time passes) replaces the
 // waypoint at its time, so that times increase strictly.
 TEST(ToStageTrajectory, ZeroTimeFrameReplacesTheWaypointAtItsTime) {
-  const std::vector<TrajectoryFrame> frames = {Frame(0.0, {{0, 0}}, {true}),
-                                               Frame(0.0, {{0, 0}}, {false}),
-                                               Frame(1.0, {{5, 0}}, {false})};
+  const std::vector<TrajectoryFrame> frames = {
+      Frame(0.0, {{0, 0}}, {true}), Frame(0.0, {{0, 0}}, {false}), Frame(1.0, {{5, 0}}, {false})};
   const Trajectory t = ToStageTrajectory(frames);
   ASSERT_EQ(t.size(), 2u);
   EXPECT_FALSE(t[0].fingers[0].engaged);

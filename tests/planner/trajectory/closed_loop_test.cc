@@ -132,8 +132,8 @@ TEST(CorrectedStepFrames, GaitingPathFollowsTheMeasuredPoseAtTheContact) {
   const Plan plan = SquarePlan(sampled);
   const PlanStep& add = plan.steps[2];
   const Pose2 measured{{1.5, 0.5}, 0.2};  // the planned rotation, shifted
-  const std::vector<Vec2> fingers{measured.Apply(BottomCentre(99)),
-                                  measured.Apply(TopCentre(499)), hand.HomeWorld(2)};
+  const std::vector<Vec2> fingers{measured.Apply(BottomCentre(99)), measured.Apply(TopCentre(499)),
+                                  hand.HomeWorld(2)};
   const std::vector<TrajectoryFrame> frames =
       CorrectedStepFrames(plan, sampled, hand, 2, measured, fingers);
   ASSERT_EQ(frames.size(), add.path_world_um.size() + 1);
