@@ -58,13 +58,14 @@ class PolarCone {
   void BuildFromPending();
   void ClipRays(const Vec3& unit_g);
 
+  // What the tests read comes first, so that they touch few cache lines.
   State state_ = State::kPending;
-  // Unit generators received before three independent ones were found.
-  std::array<Vec3, kMaxCuts> pending_{};
-  int pending_count_ = 0;
+  int ray_count_ = 0;
   // The extreme rays of P (unit), in cyclic order, when state_ == kRays.
   std::array<Vec3, kMaxRays> rays_{};
-  int ray_count_ = 0;
+  int pending_count_ = 0;
+  // Unit generators received before three independent ones were found.
+  std::array<Vec3, kMaxCuts> pending_{};
 };
 
 /// The grasp margin of a set of unit generators: the radius of the largest

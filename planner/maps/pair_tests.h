@@ -1,10 +1,7 @@
 #pragma once
 
-#include <array>
 #include <memory>
 #include <optional>
-#include <span>
-#include <vector>
 
 #include "planner/contact/grasp_model.h"
 #include "planner/contact/polar_cone.h"
@@ -32,6 +29,7 @@ class StrictPairTest {
 /// PolarPolygon filter where it is certain, else by PolarCone::ConeContains.
 class EdgePairTest {
  public:
+  /// Prepares the pair of `model`, which must outlive the test.
   void Reset(const GraspModel& model, int lo, int hi);
   /// Whether q is in the cone.
   bool Contains(const Vec3& q) {
