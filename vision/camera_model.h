@@ -9,8 +9,8 @@ namespace microdex::vision {
 /// coordinates (um, y up) to image pixels (x right, y down; pixel centres at integer
 /// coordinates), and the image degradations a synthetic camera applies.
 struct CameraModel {
-  int width_px = 1024;
-  int height_px = 1024;
+  int width_px = 1024;   ///< image columns
+  int height_px = 1024;  ///< image rows
   /// Maps homogeneous stage points (x_um, y_um, 1) to homogeneous image points.
   cv::Matx33d stage_to_image = cv::Matx33d::eye();
   /// Standard deviation of the additive Gaussian noise, in gray levels (0..255).

@@ -21,16 +21,20 @@ struct ExtractionOptions {
   /// `polygon_tolerance_px` has at most `max_polygon_vertices` sides (its vertices are
   /// then the intersections of lines fitted to the sides, see internal::FitPolygon).
   double polygon_tolerance_px = 1.0;
+  /// Above this many sides the object is a curve.
   int max_polygon_vertices = 12;
 };
 
 /// The outer boundary of the largest object in a gray image (any depth; colour is
-/// converted to gray), in micrometres: an Otsu threshold, then the iso-contour at that
-/// level traced on an upsampled copy (subpixel), simplified within `tolerance_px`.
-/// Coordinates are not centred: x = column * um_per_px, y = -row * um_per_px (y up,
-/// as on the stage), rounded to 0.001 um, counter-clockwise.
+/// converted to gray), in micrometres: an Otsu split into object and background, then
+/// the iso-contour at the level halfway between their mean levels (where a blurred edge
+/// crosses its true position), traced on an upsampled copy (subpixel; the half-pixel
+/// inward bias of the traced pixel chain is corrected), simplified within
+/// `tolerance_px`. Coordinates are not centred: x = column * um_per_px, y = -row *
+/// um_per_px (y up, as on the stage), rounded to 0.001 um, counter-clockwise.
 /// @throws std::invalid_argument naming the problem: an empty image, a non-positive
-/// or non-finite `um_per_px`, a uniform image, or no object found.
+/// or non-finite `um_per_px`, a uniform image, no object found, an object touching
+/// the image border, or an option out of range.
 std::vector<Vec2> ExtractContour(const cv::Mat& image, double um_per_px,
                                  const ExtractionOptions& options = {});
 

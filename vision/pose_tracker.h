@@ -15,15 +15,19 @@ struct TrackerOptions {
   /// Radius (um) of the disk around the object origin that holds the object: the
   /// template covers it plus `margin_um` (use the contour's characteristic length).
   double object_radius_um = 100.0;
+  /// Background around the object included in the template (um): its edge is the
+  /// strongest signal.
   double margin_um = 8.0;
   /// Sampling of the rectified template, in um per template pixel.
   double resolution_um_per_px = 0.6;
   /// Coarse-to-fine levels; each coarser level halves the sampling.
   int pyramid_levels = 2;
-  /// ECC iterations per level and the convergence threshold on the warp update.
+  /// ECC iterations per level at most.
   int max_iterations = 40;
+  /// ECC stops when its correlation coefficient changes by less than this.
   double epsilon = 1e-4;
-  /// Below this ECC correlation the track is reported lost.
+  /// Below this ECC correlation the track is reported lost (ECC stopping at
+  /// max_iterations is not a failure by itself; a poor alignment shows here).
   double min_correlation = 0.85;
   /// Radius of the finger disks (um), for masking them out when their positions are
   /// given to Track; 0 disables masking.

@@ -38,8 +38,11 @@ class SyntheticCamera {
   /// Renders without the object (fingers only), as during calibration.
   cv::Mat RenderFingers(std::span<const Vec2> fingers_stage_um, std::uint64_t seed) const;
 
+  /// The camera that frames are rendered with.
   const CameraModel& camera() const { return camera_; }
+  /// The object, in its own frame (um).
   const Contour& object() const { return object_; }
+  /// The radius of the finger disks (um).
   double finger_radius_um() const { return finger_radius_um_; }
 
  private:

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "tests/vision/error_message.h"
 #include "vision/camera_model.h"
 
 namespace microdex::vision {
@@ -40,12 +41,7 @@ Correspondences NoisyGrid(const cv::Matx33d& stage_to_image, double sigma_px, in
 }
 
 std::string CalibrationError(std::span<const cv::Point2d> image, std::span<const Vec2> stage) {
-  try {
-    CalibrateHomography(image, stage);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::InvalidArgumentMessage([&] { CalibrateHomography(image, stage); });
 }
 
 // Verifies that RANSAC plus refinement recovers the default camera's homography

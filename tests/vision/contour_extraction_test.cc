@@ -11,6 +11,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "tests/vision/error_message.h"
 #include "tests/vision/scene.h"
 #include "vision/camera_model.h"
 #include "vision/synthetic_camera.h"
@@ -85,12 +86,7 @@ TEST(ExtractContourTest, FindsADarkObjectWhenAskedTo) {
 }
 
 std::string ExtractionError(const cv::Mat& image, double um_per_px) {
-  try {
-    ExtractContour(image, um_per_px);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::InvalidArgumentMessage([&] { ExtractContour(image, um_per_px); });
 }
 
 TEST(ExtractContourTest, RefusesAnEmptyImage) {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "tests/vision/error_message.h"
 #include "tests/vision/scene.h"
 #include "vision/calibration.h"
 #include "vision/camera_model.h"
@@ -84,12 +85,9 @@ TEST(DetectFingerCentresTest, DetectedFingersCalibrateTheCamera) {
 TEST(DetectFingerCentresTest, SaysHowManyDisksItFound) {
   const SyntheticCamera camera = FingerCamera();
   const std::vector<Vec2> fingers{{-100, 0}, {100, 0}};
-  try {
-    DetectFingerCentres(camera.RenderFingers(fingers, 1), 3, kFingerRadiusUm * kPxPerUm);
-    FAIL() << "expected invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(e.what(), HasSubstr("found 2 disks"));
-  }
+  EXPECT_THAT(testing::InvalidArgumentMessage(
+                  [&] { DetectFingerCentres(camera.RenderFingers(fingers, 1), 3, kFingerRadiusUm * kPxPerUm); }),
+              HasSubstr("found 2 disks"));
 }
 
 TEST(DetectFingerCentresTest, RefusesEmptyFrame) {

@@ -11,6 +11,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "tests/vision/error_message.h"
 #include "tests/vision/scene.h"
 #include "vision/camera_model.h"
 #include "vision/synthetic_camera.h"
@@ -123,24 +124,16 @@ TEST(PoseTrackerTest, RefusesAFrameOfAnotherSize) {
   const CameraModel model = DefaultCameraModel();
   const SyntheticCamera camera(model, object, kFingerRadiusUm);
   PoseTracker tracker(camera.Render({}, {}, 0), {}, model.stage_to_image.inv(), OptionsFor(object));
-  try {
-    tracker.Track(cv::Mat(100, 200, CV_8UC1, cv::Scalar(0)));
-    FAIL() << "expected invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(e.what(), HasSubstr("frame is 200 x 100"));
-  }
+  EXPECT_THAT(testing::InvalidArgumentMessage([&] { tracker.Track(cv::Mat(100, 200, CV_8UC1, cv::Scalar(0))); }),
+              HasSubstr("frame is 200 x 100"));
 }
 
 TEST(PoseTrackerTest, RefusesBadOptions) {
   const cv::Mat frame(64, 64, CV_8UC1, cv::Scalar(0));
   TrackerOptions options;
   options.resolution_um_per_px = 0.0;
-  try {
-    PoseTracker(frame, {}, cv::Matx33d::eye(), options);
-    FAIL() << "expected invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(e.what(), HasSubstr("resolution_um_per_px must be positive"));
-  }
+  EXPECT_THAT(testing::InvalidArgumentMessage([&] { PoseTracker(frame, {}, cv::Matx33d::eye(), options); }),
+              HasSubstr("resolution_um_per_px must be positive"));
 }
 
 }  // namespace
