@@ -112,15 +112,10 @@ void DiskStore::WriteAtomically(const fs::path& path, std::string_view bytes) co
 
 DiskStore::LoadResult DiskStore::Load(std::string_view key) const {
   const fs::path path = MapPath(key);
-  LoadResult result;
   const std::optional<std::string> bytes = ReadFile(path);
-  if (!bytes) return result;
-  try {
-    result.maps = DeserializeMaps(*bytes);
-    result.status = LoadStatus::kLoaded;
-  } catch (const std::exception& e) {
-    result.status = LoadStatus::kCorrupt;
-    result.error = e.what();
+  if (!bytes) return {};
+  LoadResult result = DecodeMapEntry(*bytes);
+  if (result.status == LoadStatus::kCorrupt) {
     std::error_code error;
     fs::remove(path, error);
   }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "planner/maps/full_maps.h"
+#include "server/map_store.h"
 
 namespace microdex::server {
 
@@ -17,7 +18,7 @@ namespace microdex::server {
 /// under `objects/<id>.json`. Writes go to `tmp/`, are fsynced and renamed into place
 /// (then the directory is fsynced), so a crash leaves either the whole entry or none;
 /// reads verify the checksum and discard an entry that fails. Thread-safe.
-class DiskStore {
+class DiskStore final : public MapStore {
  public:
   /// Creates the directories and deletes temporaries left by a crash.
   /// `write_pause` (fault-injection tests only) sleeps halfway through each write.
@@ -25,28 +26,11 @@ class DiskStore {
   explicit DiskStore(std::filesystem::path root,
                      std::chrono::milliseconds write_pause = std::chrono::milliseconds(0));
 
-  enum class LoadStatus { kMissing, kLoaded, kCorrupt };
-  struct LoadResult {
-    LoadStatus status = LoadStatus::kMissing;
-    FullMaps maps;      ///< when kLoaded
-    std::string error;  ///< when kCorrupt: why the entry was discarded
-  };
-
-  /// The maps stored under `key`; a corrupt or truncated entry is deleted and
-  /// reported as kCorrupt.
-  LoadResult Load(std::string_view key) const;
-  /// Stores `maps` under `key` atomically (replacing any entry).
-  /// @throws std::runtime_error on an I/O error (no partial entry remains).
-  void Store(std::string_view key, const FullMaps& maps) const;
-  /// Deletes the entry of `key`; false when there was none.
-  bool Remove(std::string_view key) const;
-
-  struct Entry {
-    std::string key;
-    std::uint64_t bytes = 0;
-  };
-  /// Every map entry, in key order.
-  std::vector<Entry> List() const;
+  LoadResult Load(std::string_view key) const override;
+  void Store(std::string_view key, const FullMaps& maps) const override;
+  bool Remove(std::string_view key) const override;
+  std::vector<Entry> List() const override;
+  std::string_view tier() const override { return "disk"; }
 
   /// Stores the object JSON of a registered object atomically.
   void StoreObject(std::string_view id, std::string_view json) const;

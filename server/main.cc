@@ -24,8 +24,11 @@
 #include "server/device_bridge_service.h"
 #include "server/disk_store.h"
 #include "server/map_cache.h"
+#include "planner/experiment/experiment_spec.h"
 #include "server/planner_service.h"
+#include "server/precompute.h"
 #include "server/problem.h"
+#include "server/redis_store.h"
 #include "server/server_config.h"
 #include "server/server_metrics.h"
 #include "server/token_auth.h"
@@ -73,17 +76,45 @@ void WriteReadyFile(const std::string& path, int grpc_port, int metrics_port) {
   std::filesystem::rename(temporary, path);
 }
 
+// The map store of `config`: the shared Redis with --redis, else `disk`.
+std::shared_ptr<const MapStore> MapStoreOf(const ServerConfig& config,
+                                           std::shared_ptr<const DiskStore> disk) {
+  if (config.redis.empty()) return disk;
+  std::string password;
+  if (!config.redis_password_file.empty()) {
+    std::istringstream text(ReadText(config.redis_password_file, "Redis password file"));
+    std::getline(text, password);
+  }
+  return std::make_shared<const RedisStore>(config.redis, password);
+}
+
+// Batch mode: the maps of the precompute list's shard into the store; the exit status.
+int RunPrecompute(const ServerConfig& config) {
+  const std::vector<PrecomputeJob> jobs = ReadPrecomputeList(config.precompute);
+  const Shard shard = ParseShard(config.shard);
+  auto disk = std::make_shared<const DiskStore>(
+      config.cache_dir.empty() ? DefaultCacheDir() : std::filesystem::path(config.cache_dir));
+  MapCache cache({config.cache_memory_bytes, config.limits.max_map_seconds}, MapStoreOf(config, disk));
+  ProblemBuilder problems(config.limits, disk);
+  const int failed =
+      Precompute(jobs, shard.index, shard.count, cache, problems, config.map_threads, std::cout);
+  std::cout << "microdex-server: shard " << config.shard << " of " << jobs.size() << " jobs done, "
+            << failed << " failed" << std::endl;
+  return failed == 0 ? 0 : 1;
+}
+
 int Serve(const ServerConfig& config) {
   const std::filesystem::path cache_dir =
       config.cache_dir.empty() ? DefaultCacheDir() : std::filesystem::path(config.cache_dir);
   TokenAuth auth = config.tokens_file.empty() ? TokenAuth() : TokenAuth::FromFile(config.tokens_file);
   auto disk = std::make_shared<const DiskStore>(
       cache_dir, std::chrono::milliseconds(config.test_write_pause_ms));
+  const std::shared_ptr<const MapStore> store = MapStoreOf(config, disk);
   const int workers = config.workers > 0
                           ? config.workers
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   auto pool = std::make_unique<WorkerPool>(workers, config.queue_capacity);
-  MapCache cache({config.cache_memory_bytes, config.limits.max_map_seconds}, disk);
+  MapCache cache({config.cache_memory_bytes, config.limits.max_map_seconds}, store);
   ProblemBuilder problems(config.limits, disk);
   ServerMetrics metrics(config.metrics, cache, *pool);
   const ServiceDeps deps{pool.get(), &cache, &problems,
@@ -124,7 +155,9 @@ int Serve(const ServerConfig& config) {
   std::cout << "microdex-server: serving on " << host << ":" << port << " (" << workers
             << " workers, cache " << cache_dir.string() << ", "
             << disk->List().size() << " entries on disk, " << disk->removed_temporaries()
-            << " stale temporaries removed)";
+            << " stale temporaries removed";
+  if (!config.redis.empty()) std::cout << ", shared map store in Redis at " << config.redis;
+  std::cout << ")";
   if (metrics.port() != 0) std::cout << ", metrics on port " << metrics.port();
   if (bridge != nullptr) std::cout << ", device on DDS domain " << bridge->domain_id();
   std::cout << std::endl;
@@ -167,7 +200,7 @@ int main(int argc, char** argv) {
   try {
     const ServerConfig config = ParseServerArgs(args);
     ValidateServerConfig(config);
-    const int rc = Serve(config);
+    const int rc = config.precompute.empty() ? Serve(config) : RunPrecompute(config);
     // Everything is durable and every thread of ours joined: skip the library
     // teardown at exit, which in gRPC 1.51 waits a second or more for its own threads.
     std::cout.flush();

@@ -22,6 +22,7 @@ std::string_view ToString(MapSource source) {
   switch (source) {
     case MapSource::kMemory: return "memory";
     case MapSource::kDisk: return "disk";
+    case MapSource::kShared: return "shared";
     case MapSource::kComputed: return "computed";
     case MapSource::kCoalesced: return "coalesced";
   }
@@ -49,8 +50,8 @@ struct MapCache::Flight {
   std::atomic<int> last_percent{-1};
 };
 
-MapCache::MapCache(Options options, std::shared_ptr<const DiskStore> disk)
-    : options_(options), disk_(std::move(disk)) {}
+MapCache::MapCache(Options options, std::shared_ptr<const MapStore> store)
+    : options_(options), store_(std::move(store)) {}
 
 MapCache::~MapCache() { Shutdown(); }
 
@@ -96,23 +97,25 @@ void MapCache::Get(const Ticket& ticket, const EntryInfo& info, const ComputeFn&
 
 void MapCache::RunFlight(const std::string& key, const EntryInfo& info, const ComputeFn& compute,
                          const std::shared_ptr<Flight>& flight) {
-  if (disk_ != nullptr) {
-    DiskStore::LoadResult loaded = disk_->Load(key);
-    if (loaded.status == DiskStore::LoadStatus::kLoaded && loaded.maps.samples == info.samples) {
+  if (store_ != nullptr) {
+    MapStore::LoadResult loaded = store_->Load(key);
+    const bool shared = store_->tier() == "shared";
+    if (loaded.status == MapStore::LoadStatus::kLoaded && loaded.maps.samples == info.samples) {
       {
         std::lock_guard lock(mutex_);
-        ++stats_.disk_hits;
+        ++(shared ? stats_.shared_hits : stats_.disk_hits);
       }
       Complete(key, info, flight,
-               Found(std::make_shared<const FullMaps>(std::move(loaded.maps)), MapSource::kDisk));
+               Found(std::make_shared<const FullMaps>(std::move(loaded.maps)),
+                     shared ? MapSource::kShared : MapSource::kDisk));
       return;
     }
-    if (loaded.status != DiskStore::LoadStatus::kMissing) {
+    if (loaded.status != MapStore::LoadStatus::kMissing) {
       std::cerr << "microdex-server: discarded cache entry " << key << ": "
                 << (loaded.error.empty() ? "wrong sample count" : loaded.error) << "\n";
       std::lock_guard lock(mutex_);
       ++stats_.corrupt_entries;
-      if (loaded.status == DiskStore::LoadStatus::kLoaded) disk_->Remove(key);
+      if (loaded.status == MapStore::LoadStatus::kLoaded) store_->Remove(key);
     }
   }
   {
@@ -143,14 +146,14 @@ void MapCache::RunFlight(const std::string& key, const EntryInfo& info, const Co
         std::chrono::duration<double>(StopCondition::Clock::now() - start).count();
     if (outcome.maps != nullptr) {
       Complete(key, info, flight, std::move(outcome));
-      if (disk_ != nullptr) {
+      if (store_ != nullptr) {
         try {
           std::shared_ptr<const FullMaps> stored;
           {
             std::lock_guard lock(mutex_);
             if (auto it = memory_.find(key); it != memory_.end()) stored = it->second.maps;
           }
-          if (stored != nullptr) disk_->Store(key, *stored);
+          if (stored != nullptr) store_->Store(key, *stored);
         } catch (const std::exception& e) {
           std::cerr << "microdex-server: cannot store cache entry " << key << ": " << e.what()
                     << "\n";
@@ -251,8 +254,8 @@ void MapCache::InsertLocked(const std::string& key, std::shared_ptr<const FullMa
 
 std::vector<MapCache::ListedEntry> MapCache::List() const {
   std::map<std::string, ListedEntry> entries;
-  if (disk_ != nullptr) {
-    for (const DiskStore::Entry& e : disk_->List()) {
+  if (store_ != nullptr) {
+    for (const MapStore::Entry& e : store_->List()) {
       ListedEntry& listed = entries[e.key];
       listed.key = e.key;
       listed.bytes = e.bytes;
@@ -289,12 +292,22 @@ int MapCache::Evict(std::string_view key, bool from_disk) {
     }
     stats_.memory_entries = memory_.size();
   }
-  if (from_disk && disk_ != nullptr) {
-    for (const DiskStore::Entry& e : disk_->List()) {
-      if ((key.empty() || e.key == key) && disk_->Remove(e.key)) evicted.insert(e.key);
+  if (from_disk && store_ != nullptr) {
+    for (const MapStore::Entry& e : store_->List()) {
+      if ((key.empty() || e.key == key) && store_->Remove(e.key)) evicted.insert(e.key);
     }
   }
   return static_cast<int>(evicted.size());
+}
+
+MapCache::StoreUsage MapCache::StoredUsage() const {
+  StoreUsage usage;
+  if (store_ == nullptr) return usage;
+  for (const MapStore::Entry& e : store_->List()) {
+    ++usage.entries;
+    usage.bytes += e.bytes;
+  }
+  return usage;
 }
 
 MapCacheStats MapCache::stats() const {

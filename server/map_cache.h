@@ -14,7 +14,7 @@
 
 #include "planner/maps/full_maps.h"
 #include "planner/stop_condition.h"
-#include "server/disk_store.h"
+#include "server/map_store.h"
 
 namespace microdex::server {
 
@@ -22,11 +22,12 @@ namespace microdex::server {
 enum class MapSource {
   kMemory,     ///< the in-memory LRU
   kDisk,       ///< the on-disk store (checksum verified)
+  kShared,     ///< the store shared by several replicas (checksum verified)
   kComputed,   ///< computed for this request
   kCoalesced,  ///< delivered by another request's identical load or computation
 };
 
-/// "memory", "disk", "computed" or "coalesced".
+/// "memory", "disk", "shared", "computed" or "coalesced".
 std::string_view ToString(MapSource source);
 
 /// What a request waiting for maps receives, exactly once.
@@ -45,18 +46,20 @@ struct MapOutcome {
 struct MapCacheStats {
   std::uint64_t memory_hits = 0;
   std::uint64_t disk_hits = 0;
+  std::uint64_t shared_hits = 0;  ///< hits in a store shared by replicas
   std::uint64_t misses = 0;     ///< neither in memory nor on disk
   std::uint64_t coalesced = 0;  ///< requests that joined an identical load or computation
-  std::uint64_t corrupt_entries = 0;  ///< disk entries discarded on read
+  std::uint64_t corrupt_entries = 0;  ///< store entries discarded on read
   std::uint64_t computations = 0;     ///< computations started
   std::uint64_t stopped_computations = 0;  ///< computations stopped before completion
-  std::uint64_t disk_write_errors = 0;
+  std::uint64_t disk_write_errors = 0;  ///< store entries that could not be written
   std::uint64_t memory_bytes = 0;    ///< gauge
   std::uint64_t memory_entries = 0;  ///< gauge
 };
 
 /// The map cache of the service (issue 5, part 3): an in-memory LRU with a byte
-/// budget over an optional on-disk content-addressed store, with identical
+/// budget over an optional persistent content-addressed store (on disk, or shared by
+/// replicas), with identical
 /// concurrent requests coalesced into one load or computation. Keys are `MapKey`s.
 ///
 /// A computation runs on the thread of the request that started it (a worker) and
@@ -82,8 +85,8 @@ class MapCache {
   class Waiter;
   using Ticket = std::shared_ptr<Waiter>;
 
-  /// `disk` may be null (memory only).
-  MapCache(Options options, std::shared_ptr<const DiskStore> disk);
+  /// `store` may be null (memory only).
+  MapCache(Options options, std::shared_ptr<const MapStore> store);
   ~MapCache();
 
   /// A request for the maps of `key`: `done` will receive them, `progress` (may be
@@ -109,13 +112,21 @@ class MapCache {
     bool in_memory = false;
     bool on_disk = false;
   };
-  /// The entries in memory and on disk, by key.
+  /// The entries in memory and in the store, by key (`on_disk`: in the store).
   std::vector<ListedEntry> List() const;
   /// Evicts `key` (every entry when empty) from memory and, with `from_disk`, from
-  /// disk; returns how many entries were removed.
+  /// the store; returns how many entries were removed.
   int Evict(std::string_view key, bool from_disk);
 
   MapCacheStats stats() const;
+  struct StoreUsage {
+    std::uint64_t entries = 0;
+    std::uint64_t bytes = 0;
+  };
+  /// The entries and bytes in the store (0 without one), counted now.
+  StoreUsage StoredUsage() const;
+  /// The store's tier ("disk", "shared"), or "" without a store.
+  std::string_view store_tier() const { return store_ != nullptr ? store_->tier() : ""; }
   std::uint64_t memory_budget_bytes() const { return options_.memory_budget_bytes; }
 
  private:
@@ -135,7 +146,7 @@ class MapCache {
   void Broadcast(const std::shared_ptr<Flight>& flight, double fraction);
 
   const Options options_;
-  const std::shared_ptr<const DiskStore> disk_;
+  const std::shared_ptr<const MapStore> store_;
   mutable std::mutex mutex_;
   bool shut_down_ = false;
   std::list<std::string> lru_;  // most recently used first

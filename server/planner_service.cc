@@ -134,12 +134,7 @@ void PlannerService::FetchMaps(const std::shared_ptr<const Problem>& problem,
   MapCache* cache = deps_.cache;
   control->OnCancelled([cache, ticket] { cache->Cancel(ticket); });
   const MapCache::EntryInfo info{problem->object_name(), problem->sampled().size()};
-  const int threads = config_.map_threads;
-  cache->Get(ticket, info,
-             [model = problem->model(), max_k = problem->max_k(), threads](
-                 const StopCondition& stop, const ProgressFn& report, FullMaps& out) {
-               return ComputeFullMaps(*model, max_k, threads, stop, report, out);
-             });
+  cache->Get(ticket, info, MapsComputation(*problem, config_.map_threads));
 }
 
 v1::PlanReply PlannerService::Search(const v1::PlanRequest& request, const Problem& problem,

@@ -57,6 +57,13 @@ std::shared_ptr<const LazyMaps> Problem::Lazy(std::shared_ptr<const FullMaps> fu
   return lazy_;
 }
 
+MapCache::ComputeFn MapsComputation(const Problem& problem, int threads) {
+  return [model = problem.model(), max_k = problem.max_k(), threads](
+             const StopCondition& stop, const ProgressFn& report, FullMaps& out) {
+    return ComputeFullMaps(*model, max_k, threads, stop, report, out);
+  };
+}
+
 ProblemBuilder::ProblemBuilder(ServerLimits limits, std::shared_ptr<const DiskStore> disk)
     : limits_(limits), disk_(std::move(disk)) {}
 

@@ -15,6 +15,7 @@
 #include "planner/maps/lazy_maps.h"
 #include "planner/search/hand_model.h"
 #include "server/disk_store.h"
+#include "server/map_cache.h"
 #include "server/server_config.h"
 
 namespace microdex::server {
@@ -65,6 +66,10 @@ class Problem {
   mutable std::shared_ptr<const FullMaps> lazy_full_;
   mutable std::shared_ptr<const LazyMaps> lazy_;
 };
+
+/// The computation of the full maps of `problem` (up to its max_k, on `threads`
+/// threads) that the map cache runs on a miss.
+MapCache::ComputeFn MapsComputation(const Problem& problem, int threads);
 
 /// Turns the object and parameters of a request into a `Problem`: resolves built-in,
 /// inline and registered objects, applies the parameters over the object's defaults

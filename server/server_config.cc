@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "planner/experiment/experiment_spec.h"
+
 namespace microdex::server {
 namespace {
 
@@ -53,6 +55,14 @@ const std::vector<Option>& Options() {
        [](ServerConfig& c, const std::string& v) { c.metrics = v == "off" ? "" : v; }},
       {"cache-dir", "DIR", "on-disk map cache (default $XDG_CACHE_HOME/microdex)",
        [](ServerConfig& c, const std::string& v) { c.cache_dir = v; }},
+      {"redis", "HOST:PORT", "share the map store of replicas in this Redis (default: the disk's)",
+       [](ServerConfig& c, const std::string& v) { c.redis = v; }},
+      {"redis-password-file", "FILE", "Redis AUTH password, first line (needed off loopback)",
+       [](ServerConfig& c, const std::string& v) { c.redis_password_file = v; }},
+      {"precompute", "FILE", "batch mode: compute the maps of this JSON list into the store, exit",
+       [](ServerConfig& c, const std::string& v) { c.precompute = v; }},
+      {"shard", "i/N", "with --precompute: only the jobs j with j mod N == i (default 0/1)",
+       [](ServerConfig& c, const std::string& v) { c.shard = v; }},
       {"cache-memory-mb", "N", "byte budget of the in-memory map cache, MiB (default 1024)",
        [](ServerConfig& c, const std::string& v) {
          c.cache_memory_bytes = static_cast<std::uint64_t>(ParseInteger("cache-memory-mb", v)) << 20;
@@ -225,6 +235,15 @@ void ValidateServerConfig(const ServerConfig& config) {
     throw std::invalid_argument("refusing to listen on non-loopback address '" + config.listen +
                                 "' without both token authentication (--tokens-file) and TLS "
                                 "(--tls-cert, --tls-key)");
+  }
+  ParseShard(config.shard);
+  if (config.shard != "0/1" && config.precompute.empty()) {
+    throw std::invalid_argument("--shard " + config.shard + " needs --precompute");
+  }
+  if (!config.redis.empty() && !IsLoopbackAddress(config.redis) &&
+      config.redis_password_file.empty()) {
+    throw std::invalid_argument("refusing a non-loopback Redis '" + config.redis +
+                                "' without a password (--redis-password-file)");
   }
   if (!config.metrics.empty() && !IsLoopbackAddress(config.metrics)) {
     throw std::invalid_argument("the metrics endpoint has no authentication and must be on "

@@ -27,6 +27,13 @@ struct ServerConfig {
   std::string listen = "127.0.0.1:50051";
   std::string metrics = "127.0.0.1:9464";  ///< "" or "off": no metrics endpoint
   std::string cache_dir;                   ///< "" : $XDG_CACHE_HOME/microdex or ~/.cache/microdex
+  /// "HOST:PORT" of a Redis that replicas share as their map store (instead of the
+  /// disk's); "" : the embedded disk store.
+  std::string redis;
+  std::string redis_password_file;  ///< first line: Redis AUTH password; required off loopback
+  /// A precompute list (JSON): compute its maps into the store, then exit (batch mode).
+  std::string precompute;
+  std::string shard = "0/1";  ///< with `precompute`: compute only part i of N ("i/N")
   std::uint64_t cache_memory_bytes = std::uint64_t{1} << 30;
   int workers = 0;         ///< 0: one per core
   int queue_capacity = 64;

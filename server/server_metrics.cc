@@ -57,15 +57,17 @@ class ServerMetrics::StatsCollector : public prometheus::Collectable {
                          MetricType::Counter));
     AddValue(out.back(), static_cast<double>(s.memory_hits), {{"tier", "memory"}});
     AddValue(out.back(), static_cast<double>(s.disk_hits), {{"tier", "disk"}});
-    counter("microdex_cache_misses_total", "Map requests found neither in memory nor on disk",
+    AddValue(out.back(), static_cast<double>(s.shared_hits), {{"tier", "shared"}});
+    counter("microdex_cache_misses_total", "Map requests found neither in memory nor in the store",
             static_cast<double>(s.misses));
     counter("microdex_cache_coalesced_total",
             "Map requests that joined an identical load or computation under way",
             static_cast<double>(s.coalesced));
     counter("microdex_cache_corrupt_entries_total",
-            "Disk entries that failed verification and were discarded",
+            "Store entries (disk or shared) that failed verification and were discarded",
             static_cast<double>(s.corrupt_entries));
-    counter("microdex_cache_disk_write_errors_total", "Disk entries that could not be written",
+    counter("microdex_cache_disk_write_errors_total",
+            "Store entries (disk or shared) that could not be written",
             static_cast<double>(s.disk_write_errors));
     counter("microdex_map_computations_total", "Map computations started",
             static_cast<double>(s.computations));
@@ -76,6 +78,18 @@ class ServerMetrics::StatsCollector : public prometheus::Collectable {
           static_cast<double>(s.memory_bytes));
     gauge("microdex_cache_memory_entries", "Map entries held in memory",
           static_cast<double>(s.memory_entries));
+    if (!cache_.store_tier().empty()) {
+      const MapCache::StoreUsage usage = cache_.StoredUsage();
+      const std::string tier(cache_.store_tier());
+      out.push_back(Family("microdex_cache_store_bytes",
+                           "Bytes of map entries in the persistent store, by tier (disk, shared)",
+                           MetricType::Gauge));
+      AddValue(out.back(), static_cast<double>(usage.bytes), {{"tier", tier}});
+      out.push_back(Family("microdex_cache_store_entries",
+                           "Map entries in the persistent store, by tier (disk, shared)",
+                           MetricType::Gauge));
+      AddValue(out.back(), static_cast<double>(usage.entries), {{"tier", tier}});
+    }
     gauge("microdex_queue_depth", "Tasks waiting for a worker", static_cast<double>(pool_.queued()));
     gauge("microdex_workers_busy", "Workers running a task", pool_.busy());
     return out;

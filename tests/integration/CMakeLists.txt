@@ -23,6 +23,15 @@ target_compile_definitions(cli_integration_tests PRIVATE MICRODEX_CLI_BIN="$<TAR
 add_dependencies(cli_integration_tests microdex microdex-server)
 gtest_discover_tests(cli_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# Shared deployments: replicas and batch shards sharing a real redis-server on loopback.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET hiredis)
+add_executable(shared_cache_tests shared_cache_test.cc redis_process.cc)
+target_link_libraries(shared_cache_tests PRIVATE microdex_server_process PkgConfig::HIREDIS
+                      GTest::gtest_main)
+add_dependencies(shared_cache_tests microdex-server)
+gtest_discover_tests(shared_cache_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
 # The load benchmark (run by hand, see tests/bench/README.md): its own server and
 # 16 concurrent callers planning from cached maps.
 add_executable(microdex_load_bench load_bench.cc)
@@ -35,3 +44,15 @@ add_test(NAME python_client
                  $<TARGET_FILE:microdex-server> ${PROJECT_BINARY_DIR}/client/python/gen
                  ${PROJECT_SOURCE_DIR}/client/python)
 set_tests_properties(python_client PROPERTIES TIMEOUT 300)
+
+# The device side over real Cyclone DDS on loopback: microdex-device, microdex-server
+# with --device-domain and the `microdex` client, each test in a DDS domain of its own.
+add_executable(device_integration_tests device_test.cc device_process.cc cli_process.cc)
+target_link_libraries(device_integration_tests PRIVATE microdex_server_process microdex::device_dds
+  GTest::gtest_main)
+target_compile_definitions(device_integration_tests PRIVATE
+  MICRODEX_DEVICE_BIN="$<TARGET_FILE:microdex-device>"
+  MICRODEX_CLI_BIN="$<TARGET_FILE:microdex>"
+  MICRODEX_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
+add_dependencies(device_integration_tests microdex-device microdex-server microdex)
+gtest_discover_tests(device_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 240)
