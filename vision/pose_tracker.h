@@ -53,7 +53,10 @@ struct TrackResult {
 /// coarse-to-fine. Rectifying through the homography makes the warp exactly rigid,
 /// even under perspective. Finger disks occlude the object: when their stage
 /// positions are given (and finger_radius_um > 0), pixels near them in either image
-/// are masked out; without positions the tracker relies on ECC's robustness.
+/// are masked out; without positions the tracker relies on ECC's robustness, which
+/// costs accuracy (measured on the tests' 100-degree sequence of `polygon`: worst
+/// angle error 0.76 degree unmasked, 0.08 masked). Converges from a jump of 15 degrees
+/// and 10 um between frames (2 levels, `arbitrary`; PoseTrackerTest).
 class PoseTracker {
  public:
   /// `first_frame` (CV_8UC1) shows the object at `initial_pose_stage`, with fingers at

@@ -93,6 +93,23 @@ TEST(PoseTrackerTest, TracksTheRotationOfADisk) {
   EXPECT_NEAR(result.pose_stage.theta_rad * kDegPerRad, 45.0, kAngleBoundDeg);
 }
 
+// Verifies the capture range stated in PoseTracker's comment: one jump of 15 degrees
+// and 10 um between two frames, fingers moving with the object.
+TEST(PoseTrackerTest, CatchesAJumpOf15DegreesAnd10Um) {
+  const Contour object = testing::BuiltinContour("arbitrary");
+  const CameraModel model = DefaultCameraModel();
+  const SyntheticCamera camera(model, object, kFingerRadiusUm);
+  const Pose2 start{{0, 0}, 0.0}, jumped{{10.0, 0.0}, 15.0 / kDegPerRad};
+  const std::vector<double> contacts{0.05, 0.38, 0.71};
+  const std::vector<Vec2> before = testing::TouchingFingers(object, start, kFingerRadiusUm, contacts);
+  const std::vector<Vec2> after = testing::TouchingFingers(object, jumped, kFingerRadiusUm, contacts);
+  PoseTracker tracker(camera.Render(start, before, 0), start, model.stage_to_image.inv(), OptionsFor(object), before);
+  const TrackResult result = tracker.Track(camera.Render(jumped, after, 1), after);
+  ASSERT_TRUE(result.ok);
+  EXPECT_LT(Norm(result.pose_stage.position_um - jumped.position_um), kPositionBoundUm);
+  EXPECT_NEAR(result.pose_stage.theta_rad * kDegPerRad, 15.0, kAngleBoundDeg);
+}
+
 // Verifies the failure indicator: a frame without the object, then a blank frame,
 // are reported lost with the last good pose kept.
 TEST(PoseTrackerTest, ReportsLossWhenTheObjectIsGone) {
