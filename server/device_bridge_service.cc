@@ -112,7 +112,7 @@ grpc::ServerUnaryReactor* DeviceService::EmergencyStop(grpc::CallbackServerConte
   if (const std::optional<Status> denied = planner_.Admit(*context)) {
     call->Finish(*denied);
   } else if (!deps_.pool->TrySubmit([this, call, request = *request] {
-               if (!bridge_.WaitForDevice(std::chrono::milliseconds(0))) {
+               if (!bridge_.WaitForDevice(std::chrono::seconds(2))) {
                  call->Finish(Status(StatusCode::UNAVAILABLE, "no microdex-device answers in DDS domain " +
                                                                   std::to_string(bridge_.domain_id())));
                  return;

@@ -55,6 +55,7 @@ RemoteClient::RemoteClient(const ConnectOptions& options) : token_(options.token
   }
   channel_ = grpc::CreateCustomChannel(options.address, ChannelCredentials(options), args);
   stub_ = v1::Planner::NewStub(channel_);
+  device_stub_ = v1::Device::NewStub(channel_);
 }
 
 void RemoteClient::Prepare(grpc::ClientContext& context,
@@ -84,8 +85,8 @@ bool RemoteClient::WaitUntilServing(std::chrono::milliseconds timeout) const {
   return false;
 }
 
-Plan RemoteClient::PlanRotation(const v1::ObjectRef& object, const ModelParams& params,
-                                const PlanRequest& request) const {
+v1::PlanRequest PlanRequestMessage(const v1::ObjectRef& object, const ModelParams& params,
+                                   const PlanRequest& request) {
   v1::PlanRequest message;
   *message.mutable_object() = object;
   *message.mutable_params() = ParamsToProto(params);
@@ -94,6 +95,12 @@ Plan RemoteClient::PlanRotation(const v1::ObjectRef& object, const ModelParams& 
   if (request.max_expansions > 0) message.set_max_expansions(request.max_expansions);
   message.set_check_gaiting(request.check_gaiting);
   message.set_gaiting_clearance_um(request.gaiting_clearance_um);
+  return message;
+}
+
+Plan RemoteClient::PlanRotation(const v1::ObjectRef& object, const ModelParams& params,
+                                const PlanRequest& request) const {
+  const v1::PlanRequest message = PlanRequestMessage(object, params, request);
   grpc::ClientContext context;
   Prepare(context);
   v1::PlanReply reply;
@@ -172,6 +179,53 @@ v1::ServerInfo RemoteClient::ServerInfo() const {
   v1::ServerInfo info;
   ThrowIfFailed(stub_->GetServerInfo(&context, v1::ServerInfoRequest(), &info));
   return info;
+}
+
+v1::ExecuteResult RemoteClient::Execute(
+    const v1::ExecuteRequest& request,
+    const std::function<void(const v1::ExecuteEvent&)>& on_event) const {
+  grpc::ClientContext context;
+  Prepare(context);
+  std::unique_ptr<grpc::ClientReader<v1::ExecuteEvent>> reader = device_stub_->Execute(&context, request);
+  v1::ExecuteResult result;
+  bool have_result = false;
+  v1::ExecuteEvent event;
+  while (reader->Read(&event)) {
+    if (on_event) on_event(event);
+    if (event.has_result()) {
+      result = event.result();
+      have_result = true;
+    }
+  }
+  ThrowIfFailed(reader->Finish());
+  if (!have_result) throw std::runtime_error("the server's Execute stream ended without a result");
+  return result;
+}
+
+void RemoteClient::Watch(const std::function<bool(const v1::WatchEvent&)>& on_event) const {
+  grpc::ClientContext context;
+  Prepare(context);
+  std::unique_ptr<grpc::ClientReader<v1::WatchEvent>> reader =
+      device_stub_->Watch(&context, v1::WatchRequest());
+  v1::WatchEvent event;
+  while (reader->Read(&event)) {
+    if (!on_event(event)) {
+      context.TryCancel();
+      reader->Finish();
+      return;
+    }
+  }
+  ThrowIfFailed(reader->Finish());
+}
+
+void RemoteClient::EmergencyStop(const std::string& reason, bool release) const {
+  v1::EmergencyStopRequest request;
+  request.set_reason(reason);
+  request.set_release(release);
+  grpc::ClientContext context;
+  Prepare(context, std::chrono::seconds(10));
+  v1::EmergencyStopReply reply;
+  ThrowIfFailed(device_stub_->EmergencyStop(&context, request, &reply));
 }
 
 ConnectOptions MakeConnectOptions(const std::string& address, const std::string& token_file,

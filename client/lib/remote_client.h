@@ -9,6 +9,7 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include "microdex/v1/device.grpc.pb.h"
 #include "microdex/v1/microdex.grpc.pb.h"
 #include "planner/experiment/experiment_spec.h"
 #include "planner/maps/full_maps.h"
@@ -72,6 +73,16 @@ class RemoteClient {
   std::string RegisterObject(const ObjectShape& shape) const;
   v1::ServerInfo ServerInfo() const;
 
+  /// Executes `request` on the device behind the server (microdex.v1.Device/Execute);
+  /// `on_event` (may be null) sees every event as it comes. Returns the result.
+  v1::ExecuteResult Execute(const v1::ExecuteRequest& request,
+                            const std::function<void(const v1::ExecuteEvent&)>& on_event) const;
+  /// Streams the device's tracked poses (the latest first) and goal updates to
+  /// `on_event` until it returns false.
+  void Watch(const std::function<bool(const v1::WatchEvent&)>& on_event) const;
+  /// Sends an emergency stop (or with `release`, clears one) to the device.
+  void EmergencyStop(const std::string& reason, bool release) const;
+
   /// The stub, for calls the helpers above do not cover; `Prepare` sets up a context.
   v1::Planner::Stub& stub() const { return *stub_; }
   /// Adds the token and, when `timeout` is given, the deadline.
@@ -81,8 +92,14 @@ class RemoteClient {
  private:
   std::shared_ptr<grpc::Channel> channel_;
   std::unique_ptr<v1::Planner::Stub> stub_;
+  std::unique_ptr<v1::Device::Stub> device_stub_;
   std::string token_;
 };
+
+/// The PlanRequest message of `request` for `object` under `params` (every field
+/// sent, so that the server uses exactly these parameters).
+v1::PlanRequest PlanRequestMessage(const v1::ObjectRef& object, const ModelParams& params,
+                                   const PlanRequest& request);
 
 /// A call that failed with a code other than INVALID_ARGUMENT.
 class RemoteError : public std::runtime_error {

@@ -57,7 +57,11 @@ DeviceNode::DeviceNode(const DaemonConfig& config, SimulatedLab lab)
 }
 
 DeviceNode::~DeviceNode() {
-  stopping_ = true;
+  {
+    std::lock_guard lock(stop_mutex_);
+    stopping_ = true;
+  }
+  stop_.notify_all();
   waitset_.Wake();
   receive_thread_.join();
   control_thread_.join();
@@ -116,8 +120,11 @@ void DeviceNode::ControlLoop() {
 void DeviceNode::CameraLoop() {
   const Clock::duration period = Period(config_.camera_hz);
   Clock::time_point next = Clock::now() + period;
-  while (!stopping_) {
-    std::this_thread::sleep_until(next);
+  while (true) {
+    {
+      std::unique_lock lock(stop_mutex_);
+      if (stop_.wait_until(lock, next, [this] { return stopping_.load(); })) return;
+    }
     next += period;
     if (next < Clock::now()) next = Clock::now();
     SceneSnapshot scene;

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <deque>
 #include <map>
 #include <mutex>
@@ -94,6 +95,8 @@ class DeviceNode {
   std::mutex scene_mutex_;
   SceneSnapshot scene_;
   std::atomic<bool> stopping_{false};
+  std::mutex stop_mutex_;
+  std::condition_variable stop_;  // wakes the camera thread's wait for its next frame
 
   // Owned by the control loop.
   std::optional<ActiveGoal> active_;

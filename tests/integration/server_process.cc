@@ -32,23 +32,29 @@ std::string ReadFile(const fs::path& path) {
 
 // Spawns the server binary with `args`, its output appended to `log`.
 pid_t Spawn(const std::vector<std::string>& args, const fs::path& log) {
+  return SpawnLogged(MICRODEX_SERVER_BIN, args, log);
+}
+
+}  // namespace
+
+pid_t SpawnLogged(const std::string& binary, const std::vector<std::string>& args,
+                  const fs::path& log) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  std::vector<std::string> argv_text = {MICRODEX_SERVER_BIN};
+  std::vector<std::string> argv_text = {binary};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& arg : argv_text) argv.push_back(arg.data());
   argv.push_back(nullptr);
   pid_t pid = -1;
-  const int rc = posix_spawn(&pid, MICRODEX_SERVER_BIN, &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot start " MICRODEX_SERVER_BIN);
+  if (rc != 0) throw std::runtime_error("cannot start " + binary);
   return pid;
 }
 
-// Waits for `pid` up to `timeout`; the wait status, or -1 if it is still running.
 int WaitFor(pid_t pid, std::chrono::milliseconds timeout) {
   const auto end = std::chrono::steady_clock::now() + timeout;
   while (true) {
@@ -58,8 +64,6 @@ int WaitFor(pid_t pid, std::chrono::milliseconds timeout) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
 }
-
-}  // namespace
 
 TempDir::TempDir() {
   std::random_device random;

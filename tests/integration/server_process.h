@@ -2,6 +2,7 @@
 
 #include <sys/types.h>
 
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -61,6 +62,14 @@ class ServerProcess {
   int grpc_port_ = 0;
   int metrics_port_ = 0;
 };
+
+/// Spawns `binary` with `args`, its stdout and stderr appended to `log`; its pid.
+/// @throws std::runtime_error when it cannot be started.
+pid_t SpawnLogged(const std::string& binary, const std::vector<std::string>& args,
+                  const std::filesystem::path& log);
+
+/// Waits for `pid` up to `timeout`; its wait status, or -1 if it is still running.
+int WaitFor(pid_t pid, std::chrono::milliseconds timeout);
 
 /// Runs the server binary with `args` to its end; returns the exit status and puts
 /// its output into `output`.

@@ -1,0 +1,131 @@
+// `microdex execute`: plans a rotation on microdex-server and executes it on the
+// device behind it (microdex-device over DDS), open or closed loop, printing the
+// goals' states as they come and the tracked final rotation with its errors.
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "client/cli_options.h"
+#include "client/commands.h"
+#include "client/lib/remote_client.h"
+#include "client/object_setup.h"
+#include "planner/io/builtin_objects.h"
+#include "planner/search/start_spec.h"
+
+namespace microdex::cli {
+namespace {
+
+struct ExecuteOptions {
+  std::string object = "builtin:arbitrary";
+  std::optional<std::string> config;
+  std::optional<double> step_um;
+  std::optional<double> rotation_deg;
+  std::string start = "best";
+  std::string mode = "open";
+  std::optional<double> speed_um_per_s;
+  std::optional<double> link_timeout_ms;
+  bool json = false;
+  std::optional<std::string> server, token_file, ca_file;
+  bool help = false;
+};
+
+FlagParser MakeParser(ExecuteOptions& o) {
+  FlagParser p;
+  p.AddString("server", &o.server, "ADDR", "microdex-server started with --device-domain (required)");
+  p.AddString("object", &o.object, "SPEC", "builtin:NAME or an object file [builtin:arbitrary]");
+  p.AddString("config", &o.config, "FILE", "configuration JSON over the object's defaults");
+  p.AddDouble("step-um", &o.step_um, "X", "sampling step in um (overrides the config)");
+  p.AddDouble("rotation", &o.rotation_deg, "DEG", "rotation, CCW positive [the built-in's, else 90]");
+  p.AddString("start", &o.start, "SPEC", "best | random | random:SEED | finger:sample,... [best]");
+  p.AddString("mode", &o.mode, "open|closed", "open loop (as planned) or closed loop [open]");
+  p.AddDouble("speed-um-s", &o.speed_um_per_s, "X", "largest finger speed [100]");
+  p.AddDouble("link-timeout-ms", &o.link_timeout_ms, "X", "halt when the server is silent this long [device's]");
+  p.AddBool("json", &o.json, "print the result as JSON");
+  p.AddString("token-file", &o.token_file, "FILE", "bearer token for --server [$MICRODEX_TOKEN]");
+  p.AddString("ca-file", &o.ca_file, "FILE", "CA certificate of a TLS --server");
+  p.AddBool("help", &o.help, "print this help");
+  return p;
+}
+
+v1::ExecuteRequest MakeRequest(const ExecuteOptions& o) {
+  const ObjectSetup setup = LoadObjectSetup(o.object, o.config, o.step_um);
+  PlanRequest plan;
+  plan.rotate_deg = o.rotation_deg.value_or(
+      o.object.starts_with(kBuiltinPrefix) ? BuiltinDefaultRotationDeg(o.object.substr(kBuiltinPrefix.size()))
+                                           : 90.0);
+  plan.start = ParseStartSpec(o.start);
+  v1::ExecuteRequest request;
+  *request.mutable_plan() = client::PlanRequestMessage(client::ObjectRefFor(o.object), setup.params, plan);
+  if (o.mode != "open" && o.mode != "closed") {
+    throw UsageError("--mode must be 'open' or 'closed', got '" + o.mode + "'");
+  }
+  request.set_mode(o.mode == "open" ? v1::EXECUTION_MODE_OPEN_LOOP : v1::EXECUTION_MODE_CLOSED_LOOP);
+  if (o.speed_um_per_s) request.set_finger_speed_um_per_s(*o.speed_um_per_s);
+  if (o.link_timeout_ms) request.set_link_timeout_ms(*o.link_timeout_ms);
+  return request;
+}
+
+nlohmann::json ResultJson(const v1::ExecuteResult& r, const std::string& mode) {
+  return {{"completed", r.completed()},
+          {"reason", r.reason()},
+          {"mode", mode},
+          {"requested_deg", r.requested_deg()},
+          {"planned_reached_deg", r.planned_reached_deg()},
+          {"tracked_final_deg", r.tracked_final_deg()},
+          {"error_vs_planned_percent", r.error_vs_planned_percent()},
+          {"error_vs_requested_percent", r.error_vs_requested_percent()},
+          {"goals", r.goals()},
+          {"seconds", r.seconds()}};
+}
+
+void PrintResult(const v1::ExecuteResult& r, const std::string& mode, std::ostream& out) {
+  out << "rotation  requested " << Format("%.2f", r.requested_deg()) << " deg, planned reached "
+      << Format("%.2f", r.planned_reached_deg()) << " deg\n"
+      << "executed  " << mode << " loop, " << r.goals() << " goal(s), "
+      << Format("%.2f", r.seconds()) << " s: "
+      << (r.completed() ? std::string("completed") : "not completed: " + r.reason()) << "\n"
+      << "tracked   final rotation " << Format("%.2f", r.tracked_final_deg()) << " deg\n"
+      << "error     " << Format("%.2f", r.error_vs_planned_percent())
+      << " % vs the planned reached rotation, " << Format("%.2f", r.error_vs_requested_percent())
+      << " % vs the requested one\n";
+}
+
+}  // namespace
+
+int RunExecuteCommand(std::span<const std::string> args) {
+  ExecuteOptions o;
+  const FlagParser parser = MakeParser(o);
+  const std::vector<std::string> positional = parser.Parse(args);
+  if (o.help) {
+    std::cout << "usage: microdex execute --server ADDR [flags]\n\nPlans on the server and executes "
+                 "the plan on its device (microdex-device), printing the tracked result.\n\nflags:\n"
+              << parser.Help();
+    return kExitOk;
+  }
+  if (!positional.empty()) throw UsageError("unexpected argument '" + positional[0] + "'");
+  if (!o.server) throw UsageError("--server ADDR is required");
+  const v1::ExecuteRequest request = MakeRequest(o);
+  const client::RemoteClient remote(
+      client::MakeConnectOptions(*o.server, o.token_file.value_or(""), o.ca_file.value_or("")));
+  if (!remote.WaitUntilServing(std::chrono::seconds(10))) {
+    throw std::runtime_error("microdex-server at " + *o.server + " is not serving: " + remote.HealthStatus());
+  }
+  const bool json = o.json;
+  const v1::ExecuteResult result = remote.Execute(request, [json](const v1::ExecuteEvent& event) {
+    if (json || !event.has_goal()) return;
+    const v1::GoalUpdate& goal = event.goal();
+    std::cout << "goal      " << goal.goal_id() << ": "
+              << v1::GoalState_Name(goal.state()).substr(std::string("GOAL_STATE_").size())
+              << (goal.reason().empty() ? "" : " (" + goal.reason() + ")") << std::endl;
+  });
+  if (json) {
+    std::cout << ResultJson(result, o.mode).dump(2) << "\n";
+  } else {
+    PrintResult(result, o.mode, std::cout);
+  }
+  return result.completed() ? kExitOk : kExitFailure;
+}
+
+}  // namespace microdex::cli

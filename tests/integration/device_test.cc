@@ -1,0 +1,354 @@
+// Cross-process tests of the device side (issue 6, done-when): real microdex-device,
+// microdex-server (--device-domain) and microdex processes over real Cyclone DDS on
+// loopback (deploy/dds/cyclonedds-loopback.xml), each test in a DDS domain of its
+// own. The test itself joins the domain through the project's DDS wrapper to send raw
+// goals and to watch goal status and stage state as any DDS participant would.
+#include <signal.h>
+
+#include <atomic>
+#include <chrono>
+#include <future>
+#include <numbers>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "client/lib/remote_client.h"
+#include "device/dds/participant.h"
+#include "planner/io/builtin_objects.h"
+#include "planner/io/config_file.h"
+#include "tests/integration/cli_process.h"
+#include "tests/integration/device_process.h"
+#include "tests/integration/server_process.h"
+
+namespace microdex {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::DeviceProcess;
+using testing::ServerProcess;
+using testing::TempDir;
+
+// The test's own participant: a raw executor and observer of the device.
+class Probe {
+ public:
+  explicit Probe(int domain_id)
+      : participant_(domain_id),
+        goals_(participant_.MakeWriter(dds::kGoalTopic)),
+        beats_(participant_.MakeWriter(dds::kHeartbeatTopic)),
+        status_(participant_.MakeReader(dds::kGoalStatusTopic)),
+        stage_(participant_.MakeReader(dds::kStageStateTopic)) {}
+  ~Probe() { StopBeating(); }
+
+  // Waits until the daemon's goal reader and status writer are matched.
+  void WaitForDevice() {
+    ASSERT_TRUE(goals_.WaitForReaders(1, 10s));
+    ASSERT_TRUE(status_.WaitForWriters(1, 10s));
+  }
+
+  void Send(const std::string& goal_id, device::Trajectory trajectory) {
+    goals_.Write({goal_id, "probe", 0.0, std::move(trajectory)});
+  }
+
+  // The first status of `goal_id` in `state` (or a terminal one), within `timeout`.
+  std::optional<dds::GoalStatus> WaitStatus(const std::string& goal_id, dds::GoalState state,
+                                            std::chrono::milliseconds timeout) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < end) {
+      for (const dds::GoalStatus& s : status_.WaitAndTake(50ms)) {
+        if (s.goal_id == goal_id && (s.state == state || dds::IsTerminal(s.state))) return s;
+      }
+    }
+    return std::nullopt;
+  }
+  // Every status received so far.
+  std::vector<dds::GoalStatus> TakeStatuses() { return status_.Take(); }
+
+  // Measured finger centres from a stage state published after this call.
+  std::vector<Vec2> FreshPositions() {
+    stage_.Take();
+    const auto end = std::chrono::steady_clock::now() + 5s;
+    while (std::chrono::steady_clock::now() < end) {
+      std::vector<dds::StageState> states = stage_.WaitAndTake(50ms);
+      if (states.empty()) continue;
+      std::vector<Vec2> positions;
+      for (const device::FingerTarget& f : states.back().fingers) positions.push_back(f.position_um);
+      last_halt_reason_ = states.back().halt_reason;
+      return positions;
+    }
+    ADD_FAILURE() << "no stage state within 5 s";
+    return {};
+  }
+  const std::string& last_halt_reason() const { return last_halt_reason_; }
+
+  // Beats the heartbeat of executor "probe" every 50 ms until StopBeating.
+  void StartBeating() {
+    beating_ = true;
+    beater_ = std::thread([this] {
+      while (beating_) {
+        beats_.Write({"probe", dds::NowNs()});
+        std::this_thread::sleep_for(50ms);
+      }
+    });
+  }
+  void StopBeating() {
+    beating_ = false;
+    if (beater_.joinable()) beater_.join();
+  }
+
+ private:
+  dds::Participant participant_;
+  dds::Writer<dds::TrajectoryGoal> goals_;
+  dds::Writer<dds::ExecutorHeartbeat> beats_;
+  dds::Reader<dds::GoalStatus> status_;
+  dds::Reader<dds::StageState> stage_;
+  std::string last_halt_reason_;
+  std::atomic<bool> beating_{false};
+  std::thread beater_;
+};
+
+double MaxDistance(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  double d = 0;
+  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) d = std::max(d, Norm(a[i] - b[i]));
+  return d;
+}
+
+// A trajectory that holds the fingers at `from`, then moves finger 0 by `offset` over
+// `seconds` (all fingers free).
+device::Trajectory Move(const std::vector<Vec2>& from, Vec2 offset, double seconds) {
+  device::Waypoint start{0.0, {}}, end{seconds, {}};
+  for (size_t f = 0; f < from.size(); ++f) {
+    start.fingers.push_back({from[f], false});
+    end.fingers.push_back({f == 0 ? from[f] + offset : from[f], false});
+  }
+  return {start, end};
+}
+
+class DeviceTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    testing::UseLoopbackDds();
+    domain_ = testing::FreshDomainId();
+  }
+  std::vector<std::string> ServerArgs() const { return {"--device-domain", std::to_string(domain_)}; }
+  static v1::ExecuteRequest Request(v1::ExecutionMode mode, double speed_um_per_s) {
+    v1::ExecuteRequest request;
+    v1::PlanRequest& plan = *request.mutable_plan();
+    plan.mutable_object()->set_builtin("arbitrary");
+    plan.set_rotation_deg(BuiltinDefaultRotationDeg("arbitrary"));
+    request.set_mode(mode);
+    request.set_finger_speed_um_per_s(speed_um_per_s);
+    return request;
+  }
+
+  TempDir dir_;
+  int domain_ = 0;
+};
+
+// Verifies the whole chain with no error source: the client plans on the server, the
+// server executes the plan on the device over DDS, and the rotation the camera
+// tracks at the end is the planned one (the synthetic scene's ground truth), within
+// the tracker's accuracy (ECC on 1024 x 1024 frames, well under a degree).
+TEST_F(DeviceTest, ExecutesPlanAndReportsTheTrackedRotationWithoutErrorSources) {
+  DeviceProcess device(dir_.path(), domain_, {"--no-errors"});
+  ServerProcess server(dir_.path() / "cache", ServerArgs());
+  const testing::CliRun run = testing::RunCli(
+      dir_.path(), {"execute", "--server", server.address(), "--speed-um-s", "500", "--json"});
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err << server.Log() << device.Log();
+  const std::string& output = run.out;
+  const nlohmann::json result = nlohmann::json::parse(output);
+  EXPECT_TRUE(result["completed"].get<bool>()) << output;
+  const double planned = result["planned_reached_deg"].get<double>();
+  EXPECT_NEAR(planned, 132.0, 12.0);  // within half a rotation step of the request
+  EXPECT_NEAR(result["tracked_final_deg"].get<double>(), planned, 1.0) << output << device.Log();
+}
+
+// Verifies open loop with the default error sources (true radius 2 % off, calibration
+// scale 0.5 % and 0.2 degrees, repeatability 0.3 % of r): the execution completes
+// and drifts from the plan by a few percent at most (the paper's 1.79 % for the same
+// kind of errors; 5 % bounds the sum of the radius and scale errors with margin),
+// then closed loop corrects between steps to within 1 %.
+TEST_F(DeviceTest, DefaultErrorSourcesDriftOpenLoopAndClosedLoopCorrects) {
+  DeviceProcess open_device(dir_.path(), domain_);
+  ServerProcess server(dir_.path() / "cache", ServerArgs());
+  const client::RemoteClient remote(server.connect());
+  int poses = 0;
+  v1::GoalState last_state = v1::GOAL_STATE_UNSPECIFIED;
+  const v1::ExecuteResult open = remote.Execute(Request(v1::EXECUTION_MODE_OPEN_LOOP, 500),
+                                                [&](const v1::ExecuteEvent& e) {
+                                                  poses += e.has_pose();
+                                                  if (e.has_goal()) last_state = e.goal().state();
+                                                });
+  ASSERT_TRUE(open.completed()) << open.reason() << open_device.Log();
+  EXPECT_EQ(open.goals(), 1);
+  EXPECT_EQ(last_state, v1::GOAL_STATE_SUCCEEDED);
+  EXPECT_GT(poses, 0);
+  EXPECT_LT(open.error_vs_planned_percent(), 5.0) << open.tracked_final_deg();
+  open_device.Stop(SIGTERM);
+
+  DeviceProcess closed_device(dir_.path(), domain_);  // a fresh stage, object at its start
+  const v1::ExecuteResult closed = remote.Execute(Request(v1::EXECUTION_MODE_CLOSED_LOOP, 500), nullptr);
+  ASSERT_TRUE(closed.completed()) << closed.reason() << closed_device.Log();
+  EXPECT_GT(closed.goals(), 2);
+  EXPECT_LT(closed.error_vs_planned_percent(), 1.0) << closed.tracked_final_deg();
+}
+
+// Verifies that a trajectory outside the travel and one above the speed limit are
+// refused before any motion, with the reason, and that the fingers stay put.
+TEST_F(DeviceTest, RefusesBadTrajectoriesWithTheReasonAndNothingMoves) {
+  DeviceProcess device(dir_.path(), domain_, {"--max-speed-um-s", "200"});
+  Probe probe(domain_);
+  probe.WaitForDevice();
+  const std::vector<Vec2> before = probe.FreshPositions();
+  ASSERT_FALSE(before.empty());
+
+  probe.Send("outside", Move(before, {5000.0, 0.0}, 100.0));
+  const std::optional<dds::GoalStatus> outside = probe.WaitStatus("outside", dds::GoalState::kRejected, 5s);
+  ASSERT_TRUE(outside.has_value());
+  EXPECT_EQ(outside->state, dds::GoalState::kRejected);
+  EXPECT_NE(outside->reason.find("is outside its travel"), std::string::npos) << outside->reason;
+
+  probe.Send("fast", Move(before, {10.0, 0.0}, 0.01));  // 1000 um/s against 200
+  const std::optional<dds::GoalStatus> fast = probe.WaitStatus("fast", dds::GoalState::kRejected, 5s);
+  ASSERT_TRUE(fast.has_value());
+  EXPECT_EQ(fast->state, dds::GoalState::kRejected);
+  EXPECT_NE(fast->reason.find("above the limit of 200.000 um/s"), std::string::npos) << fast->reason;
+
+  std::this_thread::sleep_for(300ms);
+  EXPECT_EQ(MaxDistance(probe.FreshPositions(), before), 0.0);
+}
+
+// Verifies that an emergency stop through the service halts a moving finger at once,
+// aborts its goal with the reason, latches (a new goal is refused) until released.
+TEST_F(DeviceTest, EmergencyStopHaltsAbortsAndLatchesUntilReleased) {
+  DeviceProcess device(dir_.path(), domain_);
+  ServerProcess server(dir_.path() / "cache", ServerArgs());
+  Probe probe(domain_);
+  probe.WaitForDevice();
+  probe.StartBeating();
+  const std::vector<Vec2> start = probe.FreshPositions();
+  probe.Send("long", Move(start, {0.0, 20.0}, 4.0));  // 5 um/s
+  ASSERT_TRUE(probe.WaitStatus("long", dds::GoalState::kExecuting, 5s).has_value());
+  std::this_thread::sleep_for(500ms);
+  ASSERT_GT(MaxDistance(probe.FreshPositions(), start), 0.5);  // it moves
+
+  const client::RemoteClient remote(server.connect());
+  remote.EmergencyStop("test stop", false);
+  const std::optional<dds::GoalStatus> aborted = probe.WaitStatus("long", dds::GoalState::kAborted, 2s);
+  ASSERT_TRUE(aborted.has_value());
+  EXPECT_EQ(aborted->state, dds::GoalState::kAborted);
+  EXPECT_NE(aborted->reason.find("emergency stop from 'microdex-server': test stop"), std::string::npos)
+      << aborted->reason;
+  const std::vector<Vec2> halted = probe.FreshPositions();
+  std::this_thread::sleep_for(500ms);
+  EXPECT_EQ(MaxDistance(probe.FreshPositions(), halted), 0.0);
+  EXPECT_NE(probe.last_halt_reason().find("test stop"), std::string::npos);
+
+  probe.Send("while-latched", Move(halted, {0.0, 1.0}, 1.0));
+  const std::optional<dds::GoalStatus> refused =
+      probe.WaitStatus("while-latched", dds::GoalState::kRejected, 2s);
+  ASSERT_TRUE(refused.has_value());
+  EXPECT_NE(refused->reason.find("emergency stop latched"), std::string::npos) << refused->reason;
+
+  remote.EmergencyStop("", true);
+  std::this_thread::sleep_for(200ms);
+  probe.Send("after-release", Move(halted, {0.0, 1.0}, 0.5));
+  const std::optional<dds::GoalStatus> done =
+      probe.WaitStatus("after-release", dds::GoalState::kSucceeded, 5s);
+  ASSERT_TRUE(done.has_value());
+  EXPECT_EQ(done->state, dds::GoalState::kSucceeded) << done->reason;
+}
+
+// Verifies that a SIGKILLed server (the executor) stops the stage: the heartbeat is
+// lost, the goal aborts with the reason within the link timeout, the fingers halt.
+TEST_F(DeviceTest, KilledServerStopsTheStage) {
+  DeviceProcess device(dir_.path(), domain_, {"--link-timeout-ms", "300"});
+  auto server = std::make_unique<ServerProcess>(dir_.path() / "cache", ServerArgs());
+  Probe probe(domain_);
+  probe.WaitForDevice();
+  const client::RemoteClient remote(server->connect());
+  auto execution = std::async(std::launch::async, [&remote] {
+    try {
+      remote.Execute(Request(v1::EXECUTION_MODE_OPEN_LOOP, 20), nullptr);  // slow: many seconds
+    } catch (const std::exception&) {
+      // The server dies under the call.
+    }
+  });
+  std::optional<std::string> goal_id;
+  const auto end = std::chrono::steady_clock::now() + 120s;
+  while (!goal_id && std::chrono::steady_clock::now() < end) {
+    for (const dds::GoalStatus& s : probe.TakeStatuses()) {
+      if (s.state == dds::GoalState::kExecuting) goal_id = s.goal_id;
+    }
+    std::this_thread::sleep_for(20ms);
+  }
+  ASSERT_TRUE(goal_id.has_value()) << server->Log() << device.Log();
+  std::this_thread::sleep_for(500ms);
+  server->Stop(SIGKILL);
+  const std::optional<dds::GoalStatus> aborted = probe.WaitStatus(*goal_id, dds::GoalState::kAborted, 3s);
+  ASSERT_TRUE(aborted.has_value()) << device.Log();
+  EXPECT_EQ(aborted->state, dds::GoalState::kAborted);
+  EXPECT_NE(aborted->reason.find("lost the executor link"), std::string::npos) << aborted->reason;
+  const std::vector<Vec2> halted = probe.FreshPositions();
+  std::this_thread::sleep_for(500ms);
+  EXPECT_EQ(MaxDistance(probe.FreshPositions(), halted), 0.0);
+  execution.wait();
+}
+
+// Verifies that a restarted daemon replays no command: a goal executing when the
+// daemon was killed is not executed by its successor, whose stage stays at home.
+TEST_F(DeviceTest, RestartedDaemonDoesNotReplayOldGoals) {
+  auto device = std::make_unique<DeviceProcess>(dir_.path(), domain_);
+  Probe probe(domain_);
+  probe.WaitForDevice();
+  probe.StartBeating();
+  const std::vector<Vec2> home = probe.FreshPositions();
+  probe.Send("before-restart", Move(home, {0.0, 20.0}, 4.0));
+  ASSERT_TRUE(probe.WaitStatus("before-restart", dds::GoalState::kExecuting, 5s).has_value());
+  std::this_thread::sleep_for(300ms);
+  device->Stop(SIGKILL);
+  probe.TakeStatuses();
+
+  device = std::make_unique<DeviceProcess>(dir_.path(), domain_);
+  probe.WaitForDevice();
+  std::this_thread::sleep_for(1500ms);
+  EXPECT_TRUE(probe.TakeStatuses().empty());  // no goal was accepted, executed or refused
+  EXPECT_EQ(MaxDistance(probe.FreshPositions(), home), 0.0);  // the same seed: exactly home
+}
+
+// Verifies that a late joiner gets the latest pose at once, both through the Watch
+// RPC and as a raw DDS reader of the latest-pose topic: with the camera at one frame
+// per 20 s, a pose that arrives within 2 s can only be the latest one kept.
+TEST_F(DeviceTest, LateWatcherGetsTheLatestPose) {
+  DeviceProcess device(dir_.path(), domain_, {"--camera-hz", "0.05"});
+  ServerProcess server(dir_.path() / "cache", ServerArgs());
+  std::this_thread::sleep_for(1s);
+
+  const client::RemoteClient remote(server.connect());
+  std::optional<v1::WatchEvent> first;
+  auto watch = std::async(std::launch::async, [&] {
+    remote.Watch([&](const v1::WatchEvent& event) {
+      first = event;
+      return false;
+    });
+  });
+  ASSERT_EQ(watch.wait_for(2s), std::future_status::ready);
+  watch.get();
+  ASSERT_TRUE(first.has_value() && first->has_pose());
+  EXPECT_TRUE(first->pose().tracking_ok());
+  EXPECT_EQ(first->pose().frame(), 0);
+  EXPECT_NEAR(first->pose().theta_deg(), 0.0, 0.5);  // the object at its planned placement
+
+  dds::Participant late(domain_);
+  const dds::Reader<dds::ObjectPose> latest = late.MakeReader(dds::kLatestPoseTopic);
+  const dds::Reader<dds::ObjectPose> stream = late.MakeReader(dds::kObjectPoseTopic);
+  const std::vector<dds::ObjectPose> got = latest.WaitAndTake(2s);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].frame, 0);
+  EXPECT_TRUE(stream.Take().empty());  // the stream keeps nothing for late joiners
+}
+
+}  // namespace
+}  // namespace microdex
