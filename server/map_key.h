@@ -4,14 +4,10 @@
 #include <string_view>
 
 #include "planner/geometry/contour.h"
+#include "planner/model_version.h"
 #include "planner/params.h"
 
 namespace microdex::server {
-
-/// The version of the planning model (MODEL.md) whose maps the cache holds. It is
-/// part of every map key: bump it whenever a change of the model or of the kernels
-/// changes what a map contains, so that stale disk entries are never served.
-inline constexpr std::string_view kModelVersion = "microdex-model-1";
 
 /// The canonical encoding of an object's geometry: its kind and its canonical points
 /// (Contour::canonical_points, MODEL.md section 1) as integers of 0.001 um. The name is

@@ -1,11 +1,14 @@
 #include "server/map_cache.h"
 
+#include <filesystem>
 #include <fstream>
 #include <future>
 #include <random>
 #include <thread>
 
 #include <gtest/gtest.h>
+
+#include "server/disk_store.h"
 
 namespace microdex::server {
 namespace {
