@@ -18,6 +18,9 @@
 #include "planner/io/builtin_objects.h"
 #include "planner/maps/lazy_maps.h"
 #include "planner/search/planner.h"
+#include "vision/camera_model.h"
+#include "vision/pose_tracker.h"
+#include "vision/synthetic_camera.h"
 
 namespace microdex::cli {
 namespace {
@@ -34,26 +37,68 @@ struct PaperScenario {
 constexpr PaperScenario kScenarios[] = {{"arbitrary", 100.0 * (132.0 - 129.64) / 132.0},
                                         {"polygon", 100.0 * (206.0 - 199.25) / 206.0}};
 
-// Stand-in tracking noise of the pose source (sd per axis and of the rotation).
+// The tracking noise of the "noisy" pose source (sd per axis and of the rotation).
 constexpr double kTrackingSdUm = 0.1;
 constexpr double kTrackingSdDeg = 0.02;
+// The vision pose source's frame rate (virtual time).
+constexpr double kVisionFramePeriodS = 0.01;
 
 struct ReportOptions {
   bool json = false;
   std::optional<std::string> out;
   std::optional<int> seed;
+  std::string pose = "vision";
   bool help = false;
 };
+
+// How the report measures the pose, and how often the measurement failed.
+struct PoseMeasurement {
+  device::PoseSource source;
+  std::shared_ptr<int> failures = std::make_shared<int>(0);
+};
+
+// The vision pipeline as the pose source: each call renders a frame of the simulated
+// scene with vision::SyntheticCamera (the default 1-megapixel camera; the object at its
+// true stage-frame pose, the fingers where the stage reads them, of the true radius)
+// and tracks it with vision::PoseTracker, started from the true pose on the first
+// frame with the camera's known homography. A lost track keeps the last pose and
+// counts as a failure.
+PoseMeasurement VisionPoseSource(const Contour& object, double finger_radius_um,
+                                 std::uint64_t seed) {
+  PoseMeasurement measurement;
+  auto camera = std::make_shared<vision::SyntheticCamera>(vision::DefaultCameraModel(), object,
+                                                          finger_radius_um);
+  auto tracker = std::make_shared<std::optional<vision::PoseTracker>>();
+  auto frame_seed = std::make_shared<std::uint64_t>(seed);
+  vision::TrackerOptions options;
+  options.object_radius_um = object.characteristic_length_um();
+  options.finger_radius_um = finger_radius_um;
+  std::shared_ptr<int> failures = measurement.failures;
+  measurement.source = [=](const device::SimulatedWorld& world) {
+    const Pose2 truth = world.ObjectPoseInStage();
+    const std::vector<Vec2> fingers = world.Read();
+    const cv::Mat frame = camera->Render(truth, fingers, (*frame_seed)++);
+    if (!*tracker) {
+      tracker->emplace(frame, truth, camera->camera().stage_to_image.inv(), options, fingers);
+      return truth;
+    }
+    const vision::TrackResult result = (*tracker)->Track(frame, fingers);
+    if (!result.ok) ++*failures;
+    return result.pose_stage;
+  };
+  return measurement;
+}
 
 struct Row {
   std::string scenario;
   ExecutionMode mode;
   double paper_error_percent;
   ExecutionResult result;
+  int tracking_failures = 0;
 };
 
 Row RunScenario(const PaperScenario& scenario, ExecutionMode mode,
-                const device::SimulationErrors& errors) {
+                const device::SimulationErrors& errors, const std::string& pose) {
   const ObjectSetup setup =
       LoadObjectSetup(std::string(kBuiltinPrefix) + scenario.object, std::nullopt, std::nullopt);
   auto sampled = std::make_shared<const SampledContour>(Contour::Make(setup.shape), setup.params);
@@ -70,10 +115,19 @@ Row RunScenario(const PaperScenario& scenario, ExecutionMode mode,
   device::ExecutionOptions options;
   options.mode = mode;
   options.errors = errors;
-  const device::PoseSource measure =
-      device::NoisyTruthPoseSource(kTrackingSdUm, kTrackingSdDeg, errors.seed + 1);
-  return {scenario.object, mode, scenario.paper_error_percent,
-          device::ExecuteInSimulation(plan, *sampled, hand, options, measure)};
+  PoseMeasurement measurement;
+  if (pose == "vision") {
+    options.tracking_period_s = kVisionFramePeriodS;
+    measurement = VisionPoseSource(
+        sampled->contour(), errors.finger_radius_scale * setup.params.radius_um, errors.seed + 1);
+  } else {
+    measurement.source =
+        device::NoisyTruthPoseSource(kTrackingSdUm, kTrackingSdDeg, errors.seed + 1);
+  }
+  ExecutionResult result =
+      device::ExecuteInSimulation(plan, *sampled, hand, options, measurement.source);
+  return {scenario.object, mode, scenario.paper_error_percent, std::move(result),
+          *measurement.failures};
 }
 
 std::string ErrorSources(const device::SimulationErrors& e) {
@@ -84,16 +138,20 @@ std::string ErrorSources(const device::SimulationErrors& e) {
          std::to_string(e.seed);
 }
 
-std::string PoseSourceText() {
+std::string PoseSourceText(const std::string& pose) {
+  if (pose == "vision") {
+    return "vision: synthetic 1024 x 1024 frames tracked by ECC, " +
+           Format("%.0f", 1.0 / kVisionFramePeriodS) + " frames/s of stage time";
+  }
   return "truth + Gaussian tracking noise (" + Format("%.2f", kTrackingSdUm) + " um, " +
          Format("%.3f", kTrackingSdDeg) + " deg sd)";
 }
 
 void PrintTable(const std::vector<Row>& rows, const device::SimulationErrors& errors,
-                std::ostream& out) {
+                const std::string& pose, std::ostream& out) {
   out << "execution on the simulated stage\n"
       << "error sources  " << ErrorSources(errors) << "\n"
-      << "pose source    " << PoseSourceText() << "\n\n"
+      << "pose source    " << PoseSourceText(pose) << "\n\n"
       << Format("%-10s %-12s %9s %9s %9s %9s %10s %10s %7s\n", "scenario", "mode", "requested",
                 "planned", "tracked", "true", "err/plan", "err/req", "paper");
   for (const Row& row : rows) {
@@ -101,9 +159,11 @@ void PrintTable(const std::vector<Row>& rows, const device::SimulationErrors& er
     out << Format("%-10s %-12s %9.2f %9.2f %9.2f %9.2f %8.3f %% %8.3f %% %5.2f %%\n",
                   row.scenario.c_str(), device::ToString(row.mode).c_str(), r.requested_deg,
                   r.planned_reached_deg, r.tracked_final_deg, r.true_final_deg,
-                  r.ErrorVsPlannedPercent(), r.ErrorVsRequestedPercent(),
-                  row.paper_error_percent);
+                  r.ErrorVsPlannedPercent(), r.ErrorVsRequestedPercent(), row.paper_error_percent);
     if (!r.completed) out << "  not completed: " << r.reason << "\n";
+    if (row.tracking_failures > 0) {
+      out << "  tracking lost in " << row.tracking_failures << " frames\n";
+    }
   }
   out << "\nrotations in degrees; errors of the tracked final rotation against the planned "
          "reached one and the requested one; paper: its reported error against the "
@@ -132,10 +192,12 @@ nlohmann::json RowJson(const Row& row) {
           {"error_vs_requested_percent", r.ErrorVsRequestedPercent()},
           {"paper_error_percent", row.paper_error_percent},
           {"duration_s", r.duration_s},
+          {"tracking_failures", row.tracking_failures},
           {"steps", steps}};
 }
 
-nlohmann::json ReportJson(const std::vector<Row>& rows, const device::SimulationErrors& errors) {
+nlohmann::json ReportJson(const std::vector<Row>& rows, const device::SimulationErrors& errors,
+                          const std::string& pose) {
   nlohmann::json results = nlohmann::json::array();
   for (const Row& row : rows) results.push_back(RowJson(row));
   return {{"error_sources",
@@ -144,7 +206,7 @@ nlohmann::json ReportJson(const std::vector<Row>& rows, const device::Simulation
             {"calibration_rotation_deg", errors.calibration_rotation_deg},
             {"repeatability_fraction_of_radius", errors.repeatability_fraction_of_radius},
             {"seed", errors.seed}}},
-          {"pose_source", PoseSourceText()},
+          {"pose_source", PoseSourceText(pose)},
           {"results", results}};
 }
 
@@ -156,6 +218,8 @@ int RunReportCommand(std::span<const std::string> args) {
   parser.AddBool("json", &o.json, "print the report as JSON instead of the table");
   parser.AddString("out", &o.out, "DIR", "also write report.txt and report.json here");
   parser.AddInt("seed", &o.seed, "N", "seed of the simulated noise [1]");
+  parser.AddString("pose", &o.pose, "SOURCE",
+                   "vision (rendered frames, ECC tracking) or noisy (truth + noise) [vision]");
   parser.AddBool("help", &o.help, "print this help");
   const std::vector<std::string> positional = parser.Parse(args);
   if (o.help) {
@@ -170,25 +234,28 @@ int RunReportCommand(std::span<const std::string> args) {
   if (o.seed && *o.seed < 0) {
     throw UsageError("--seed must not be negative, got " + std::to_string(*o.seed));
   }
+  if (o.pose != "vision" && o.pose != "noisy") {
+    throw UsageError("--pose must be vision or noisy, got '" + o.pose + "'");
+  }
   device::SimulationErrors errors;
   if (o.seed) errors.seed = static_cast<std::uint64_t>(*o.seed);
   std::vector<Row> rows;
   for (const PaperScenario& scenario : kScenarios) {
     for (ExecutionMode mode : {ExecutionMode::kOpenLoop, ExecutionMode::kClosedLoop}) {
-      rows.push_back(RunScenario(scenario, mode, errors));
+      rows.push_back(RunScenario(scenario, mode, errors, o.pose));
     }
   }
-  const nlohmann::json json = ReportJson(rows, errors);
+  const nlohmann::json json = ReportJson(rows, errors, o.pose);
   if (o.json) {
     std::cout << json.dump(2) << "\n";
   } else {
-    PrintTable(rows, errors, std::cout);
+    PrintTable(rows, errors, o.pose, std::cout);
   }
   if (o.out) {
     std::filesystem::create_directories(*o.out);
     std::ofstream(std::filesystem::path(*o.out) / "report.json") << json.dump(2) << "\n";
     std::ofstream text(std::filesystem::path(*o.out) / "report.txt");
-    PrintTable(rows, errors, text);
+    PrintTable(rows, errors, o.pose, text);
   }
   return kExitOk;
 }

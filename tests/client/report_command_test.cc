@@ -1,12 +1,12 @@
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "tests/client/run_cli.h"
 
@@ -23,7 +23,7 @@ constexpr double kPaperArbitrary = 100.0 * (132.0 - 129.64) / 132.0;
 constexpr double kPaperPolygon = 100.0 * (206.0 - 199.25) / 206.0;
 
 TEST(ReportCommandTest, TablePrintsBothScenariosInBothModesWithThePapersFigures) {
-  const CliResult result = RunCli(TestDir(), "report");
+  const CliResult result = RunCli(TestDir(), "report --pose noisy");
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_THAT(result.out, HasSubstr("error sources  finger radius x1.020, calibration scale "
                                     "+0.50 % and rotation 0.20 deg, repeatability 0.30 % of r"));
@@ -59,13 +59,15 @@ TEST(ReportCommandTest, TablePrintsBothScenariosInBothModesWithThePapersFigures)
   }
 }
 
-// Verifies the target: closed loop within 0.5 % of the planned rotation and
-// better than open loop, and the JSON's numbers agree with each other.
+// Verifies the target with the vision pipeline as the pose source: closed loop
+// within 0.5 % of the planned rotation and better than open loop, and the JSON's
+// numbers agree with each other.
 TEST(ReportCommandTest, ClosedLoopIsWithinHalfAPercentAndBeatsOpenLoop) {
   const auto dir = TestDir();
   const CliResult result = RunCli(dir, "report --json --out out");
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const nlohmann::json report = nlohmann::json::parse(result.out);
+  EXPECT_THAT(report["pose_source"].get<std::string>(), HasSubstr("vision"));
   ASSERT_EQ(report["results"].size(), 4u);
   for (int s = 0; s < 2; ++s) {
     const nlohmann::json& open = report["results"][2 * s];
@@ -92,6 +94,12 @@ TEST(ReportCommandTest, ClosedLoopIsWithinHalfAPercentAndBeatsOpenLoop) {
   }
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "report.json"));
   EXPECT_THAT(testing::ReadText(dir / "out" / "report.txt"), HasSubstr("closed loop"));
+}
+
+TEST(ReportCommandTest, RejectsAnUnknownPoseSource) {
+  const CliResult result = RunCli(TestDir(), "report --pose camera");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_THAT(result.err, HasSubstr("--pose must be vision or noisy, got 'camera'"));
 }
 
 TEST(ReportCommandTest, RejectsAStrayArgument) {

@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "planner/io/builtin_objects.h"
-#include "planner/search/gaiting_path.h"
 #include "planner/trajectory/plan_geometry.h"
 
 namespace microdex {
