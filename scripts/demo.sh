@@ -2,23 +2,32 @@
 # The main job: install what is missing, build, start microdex-server on loopback with
 # its embedded disk cache, plan the default rotation of the default built-in object
 # (the paper's Fig. 7 scenario: 132 degrees, sticky fingers) through the client, print
-# the plan and write its storyboard and animation, stop the server; then compute and
-# draw the object's maps. Everything goes into out/.
+# the plan and write its storyboard and animation; execute it on the simulated stage
+# (microdex-device over Cyclone DDS, loopback only, a DDS domain of the demo's own)
+# and print the tracked error; stop the server and the device; then compute and draw
+# the object's maps. Everything goes into out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
 
 mkdir -p out
-rm -f out/server.ready
+rm -f out/server.ready out/device.ready
+export CYCLONEDDS_URI="file://$PWD/deploy/dds/cyclonedds-loopback.xml"
+domain=42  # the demo's own DDS domain
+build/device/daemon/microdex-device --domain "$domain" --stage sim \
+  --ready-file out/device.ready > out/device.log 2>&1 &
+device=$!
 build/server/microdex-server --listen 127.0.0.1:0 --metrics off --cache-dir out/cache \
-  --ready-file out/server.ready &
+  --ready-file out/server.ready --device-domain "$domain" &
 server=$!
-trap 'kill -TERM "$server" 2>/dev/null || true' EXIT
-for _ in $(seq 200); do [[ -s out/server.ready ]] && break; sleep 0.05; done
+trap 'kill -TERM "$server" "$device" 2>/dev/null || true' EXIT
+for _ in $(seq 400); do [[ -s out/server.ready && -s out/device.ready ]] && break; sleep 0.05; done
 port=$(sed -n 's/.*grpc=\([0-9]*\).*/\1/p' out/server.ready)
 build/client/microdex plan --server "127.0.0.1:$port" --out out
-kill -TERM "$server" && wait "$server" || true
+echo "executing the plan on the simulated stage (microdex-device, DDS domain $domain):"
+build/client/microdex execute --server "127.0.0.1:$port"
+kill -TERM "$server" "$device" && wait "$server" "$device" || true
 trap - EXIT
 
 build/client/microdex maps --out out
