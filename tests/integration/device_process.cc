@@ -54,12 +54,7 @@ DeviceProcess::~DeviceProcess() {
 
 int DeviceProcess::Stop(int signal) {
   if (pid_ <= 0) return -1;
-  ::kill(pid_, signal);
-  int status = WaitFor(pid_, std::chrono::seconds(20));
-  if (status == -1) {
-    ::kill(pid_, SIGKILL);
-    status = WaitFor(pid_, std::chrono::seconds(20));
-  }
+  const int status = SignalAndReap(pid_, signal);
   pid_ = -1;
   return status;
 }

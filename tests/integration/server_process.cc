@@ -65,6 +65,16 @@ int WaitFor(pid_t pid, std::chrono::milliseconds timeout) {
   }
 }
 
+int SignalAndReap(pid_t pid, int signal) {
+  ::kill(pid, signal);
+  int status = WaitFor(pid, std::chrono::seconds(20));
+  if (status == -1) {
+    ::kill(pid, SIGKILL);
+    status = WaitFor(pid, std::chrono::seconds(20));
+  }
+  return status;
+}
+
 TempDir::TempDir() {
   std::random_device random;
   path_ = fs::temp_directory_path() /
@@ -127,12 +137,7 @@ client::ConnectOptions ServerProcess::connect() const {
 
 int ServerProcess::Stop(int signal) {
   if (pid_ <= 0) return -1;
-  ::kill(pid_, signal);
-  int status = WaitFor(pid_, std::chrono::seconds(20));
-  if (status == -1) {
-    ::kill(pid_, SIGKILL);
-    status = WaitFor(pid_, std::chrono::seconds(20));
-  }
+  const int status = SignalAndReap(pid_, signal);
   pid_ = -1;
   return status;
 }

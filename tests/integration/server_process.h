@@ -71,6 +71,9 @@ pid_t SpawnLogged(const std::string& binary, const std::vector<std::string>& arg
 /// Waits for `pid` up to `timeout`; its wait status, or -1 if it is still running.
 int WaitFor(pid_t pid, std::chrono::milliseconds timeout);
 
+/// Sends `signal` to `pid` and reaps it (SIGKILL after 20 s); its wait status.
+int SignalAndReap(pid_t pid, int signal);
+
 /// Runs the server binary with `args` to its end; returns the exit status and puts
 /// its output into `output`.
 int RunServerToExit(const std::vector<std::string>& args, std::string& output);
