@@ -15,6 +15,7 @@
 #include "planner/io/config_file.h"
 #include "proto/convert.h"
 #include "tests/integration/server_process.h"
+#include "tests/integration/wait_until.h"
 
 namespace microdex {
 namespace {
@@ -22,6 +23,7 @@ namespace {
 using client::RemoteClient;
 using testing::ServerProcess;
 using testing::TempDir;
+using testing::WaitUntil;
 
 // A small study of one built-in object: 2 amplitudes x 3 trials x 2 conditions.
 ExperimentSpec SmallStudy(const std::string& name) {
@@ -61,15 +63,6 @@ StudyAnswer RunStudy(const RemoteClient& client, const v1::ExperimentRequest& re
   }
   answer.status = reader->Finish();
   return answer;
-}
-
-bool WaitUntil(const std::function<bool()>& condition, std::chrono::seconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    if (condition()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return condition();
 }
 
 TEST(ExperimentRpcTest, ResultsEqualAnInProcessRunOfTheSameStudy) {

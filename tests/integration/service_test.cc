@@ -24,6 +24,7 @@
 #include "planner/maps/map_sizes.h"
 #include "planner/search/planner.h"
 #include "tests/integration/server_process.h"
+#include "tests/integration/wait_until.h"
 
 namespace microdex {
 namespace {
@@ -33,6 +34,7 @@ using client::RemoteClient;
 using client::RemoteError;
 using testing::ServerProcess;
 using testing::TempDir;
+using testing::WaitUntil;
 
 v1::ObjectRef Builtin(const std::string& name) {
   v1::ObjectRef object;
@@ -102,15 +104,6 @@ std::vector<fs::path> Files(const fs::path& directory, const std::string& extens
 
 std::map<int, std::uint64_t> AsMap(const google::protobuf::Map<int32_t, std::uint64_t>& sizes) {
   return {sizes.begin(), sizes.end()};
-}
-
-bool WaitUntil(const std::function<bool()>& condition, std::chrono::seconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    if (condition()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return condition();
 }
 
 TEST(ServiceTest, RemotePlanEqualsOfflinePlan) {

@@ -21,6 +21,7 @@
 #include "planner/maps/map_sizes.h"
 #include "tests/integration/redis_process.h"
 #include "tests/integration/server_process.h"
+#include "tests/integration/wait_until.h"
 
 namespace microdex {
 namespace {
@@ -64,12 +65,8 @@ std::vector<std::string> Lines(const std::string& text) {
 
 // Waits until `redis` holds the maps of `key` (a replica answers before it stores).
 bool WaitForEntry(const RedisProcess& redis, const std::string& key) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (redis.Command({"EXISTS", kMapsPrefix + key}) != "1") {
-    if (std::chrono::steady_clock::now() > end) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return true;
+  return testing::WaitUntil([&] { return redis.Command({"EXISTS", kMapsPrefix + key}) == "1"; },
+                            std::chrono::seconds(30));
 }
 
 std::vector<std::string> Replica(const RedisProcess& redis) { return {"--redis", redis.address()}; }
