@@ -77,6 +77,7 @@ nlohmann::json ResultJson(const v1::ExecuteResult& r, const std::string& mode) {
           {"error_vs_planned_percent", r.error_vs_planned_percent()},
           {"error_vs_requested_percent", r.error_vs_requested_percent()},
           {"goals", r.goals()},
+          {"tracking_lost", r.tracking_lost()},
           {"seconds", r.seconds()}};
 }
 
@@ -86,7 +87,9 @@ void PrintResult(const v1::ExecuteResult& r, const std::string& mode, std::ostre
       << "executed  " << mode << " loop, " << r.goals() << " goal(s), "
       << Format("%.2f", r.seconds()) << " s: "
       << (r.completed() ? std::string("completed") : "not completed: " + r.reason()) << "\n"
-      << "tracked   final rotation " << Format("%.2f", r.tracked_final_deg()) << " deg\n"
+      << "tracked   final rotation " << Format("%.2f", r.tracked_final_deg()) << " deg"
+      << (r.tracking_lost() ? " (the tracker lost the object in some frames: try a lower --speed-um-s)" : "")
+      << "\n"
       << "error     " << Format("%.2f", r.error_vs_planned_percent())
       << " % vs the planned reached rotation, " << Format("%.2f", r.error_vs_requested_percent())
       << " % vs the requested one\n";

@@ -67,8 +67,13 @@ class RotationTracker {
       : start_rad_(start.pose_stage.theta_rad), last_raw_rad_(start_rad_), unwrapped_rad_(start_rad_),
         last_(start) {}
 
+  // Frames where the tracker lost the object carry a stale pose: noted, not used.
   void Add(const dds::ObjectPose& pose) {
     if (pose.stamp_ns <= last_.stamp_ns) return;
+    if (!pose.tracking_ok) {
+      lost_ = true;
+      return;
+    }
     const double step = std::remainder(pose.pose_stage.theta_rad - last_raw_rad_, 2 * std::numbers::pi);
     last_raw_rad_ = pose.pose_stage.theta_rad;
     unwrapped_rad_ += step;
@@ -79,12 +84,14 @@ class RotationTracker {
   /// The latest pose with its unwrapped rotation.
   Pose2 Pose() const { return {last_.pose_stage.position_um, unwrapped_rad_}; }
   std::int64_t stamp_ns() const { return last_.stamp_ns; }
+  bool lost() const { return lost_; }
 
  private:
   double start_rad_;
   double last_raw_rad_;
   double unwrapped_rad_;
   dds::ObjectPose last_;
+  bool lost_ = false;
 };
 
 v1::GoalState ToProto(dds::GoalState state) {
@@ -322,6 +329,7 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
                                       std::abs(plan.rotation_deg_reached));
   result.set_error_vs_requested_percent(100.0 * std::abs(tracked - plan.rotation_deg_requested) /
                                         std::abs(plan.rotation_deg_requested));
+  result.set_tracking_lost(rotation.lost());
   result.set_goals(execution.goals());
   result.set_seconds(std::chrono::duration<double>(Clock::now() - started).count());
   return result;

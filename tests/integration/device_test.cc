@@ -155,11 +155,12 @@ TEST_F(DeviceTest, ExecutesPlanAndReportsTheTrackedRotationWithoutErrorSources) 
   DeviceProcess device(dir_.path(), domain_, {"--no-errors"});
   ServerProcess server(dir_.path() / "cache", ServerArgs());
   const testing::CliRun run = testing::RunCli(
-      dir_.path(), {"execute", "--server", server.address(), "--speed-um-s", "500", "--json"});
+      dir_.path(), {"execute", "--server", server.address(), "--speed-um-s", "150", "--json"});
   ASSERT_EQ(run.exit_code, 0) << run.out << run.err << server.Log() << device.Log();
   const std::string& output = run.out;
   const nlohmann::json result = nlohmann::json::parse(output);
   EXPECT_TRUE(result["completed"].get<bool>()) << output;
+  EXPECT_FALSE(result["tracking_lost"].get<bool>()) << output;
   const double planned = result["planned_reached_deg"].get<double>();
   EXPECT_NEAR(planned, 132.0, 12.0);  // within half a rotation step of the request
   EXPECT_NEAR(result["tracked_final_deg"].get<double>(), planned, 1.0) << output << device.Log();
@@ -176,7 +177,7 @@ TEST_F(DeviceTest, DefaultErrorSourcesDriftOpenLoopAndClosedLoopCorrects) {
   const client::RemoteClient remote(server.connect());
   int poses = 0;
   v1::GoalState last_state = v1::GOAL_STATE_UNSPECIFIED;
-  const v1::ExecuteResult open = remote.Execute(Request(v1::EXECUTION_MODE_OPEN_LOOP, 500),
+  const v1::ExecuteResult open = remote.Execute(Request(v1::EXECUTION_MODE_OPEN_LOOP, 150),
                                                 [&](const v1::ExecuteEvent& e) {
                                                   poses += e.has_pose();
                                                   if (e.has_goal()) last_state = e.goal().state();
@@ -185,11 +186,12 @@ TEST_F(DeviceTest, DefaultErrorSourcesDriftOpenLoopAndClosedLoopCorrects) {
   EXPECT_EQ(open.goals(), 1);
   EXPECT_EQ(last_state, v1::GOAL_STATE_SUCCEEDED);
   EXPECT_GT(poses, 0);
+  EXPECT_FALSE(open.tracking_lost());
   EXPECT_LT(open.error_vs_planned_percent(), 5.0) << open.tracked_final_deg();
   open_device.Stop(SIGTERM);
 
   DeviceProcess closed_device(dir_.path(), domain_);  // a fresh stage, object at its start
-  const v1::ExecuteResult closed = remote.Execute(Request(v1::EXECUTION_MODE_CLOSED_LOOP, 500), nullptr);
+  const v1::ExecuteResult closed = remote.Execute(Request(v1::EXECUTION_MODE_CLOSED_LOOP, 150), nullptr);
   ASSERT_TRUE(closed.completed()) << closed.reason() << closed_device.Log();
   EXPECT_GT(closed.goals(), 2);
   EXPECT_LT(closed.error_vs_planned_percent(), 1.0) << closed.tracked_final_deg();
