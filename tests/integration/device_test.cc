@@ -299,6 +299,29 @@ TEST_F(DeviceTest, KilledServerStopsTheStage) {
   execution.wait();
 }
 
+// Verifies that a client that cancels its Execute call cancels the goal on the device.
+TEST_F(DeviceTest, CancellingTheCallCancelsTheGoal) {
+  DeviceProcess device(dir_.path(), domain_);
+  ServerProcess server(dir_.path() / "cache", ServerArgs());
+  Probe probe(domain_);
+  probe.WaitForDevice();
+  const client::RemoteClient remote(server.connect());
+  grpc::ClientContext context;
+  remote.Prepare(context);
+  auto reader = remote.device_stub().Execute(&context, Request(v1::EXECUTION_MODE_OPEN_LOOP, 20));
+  std::string goal_id;
+  v1::ExecuteEvent event;
+  while (goal_id.empty() && reader->Read(&event)) {
+    if (event.has_goal() && event.goal().state() == v1::GOAL_STATE_EXECUTING) goal_id = event.goal().goal_id();
+  }
+  ASSERT_FALSE(goal_id.empty()) << server.Log();
+  context.TryCancel();
+  const std::optional<dds::GoalStatus> canceled = probe.WaitStatus(goal_id, dds::GoalState::kCanceled, 3s);
+  ASSERT_TRUE(canceled.has_value()) << device.Log();
+  EXPECT_EQ(canceled->state, dds::GoalState::kCanceled) << canceled->reason;
+  reader->Finish();
+}
+
 // Verifies that a restarted daemon replays no command: a goal executing when the
 // daemon was killed is not executed by its successor, whose stage stays at home.
 TEST_F(DeviceTest, RestartedDaemonDoesNotReplayOldGoals) {
