@@ -85,6 +85,7 @@ class RemoteClient {
 
   /// The stub, for calls the helpers above do not cover; `Prepare` sets up a context.
   v1::Planner::Stub& stub() const { return *stub_; }
+  /// The Device service's stub, likewise.
   v1::Device::Stub& device_stub() const { return *device_stub_; }
   /// Adds the token and, when `timeout` is given, the deadline.
   void Prepare(grpc::ClientContext& context,
