@@ -51,13 +51,31 @@ double TravelForPathLength(const Contour& contour, double radius_um, double s_um
   return direction * 0.5 * (lo + hi);
 }
 
+// Whether `x` lies between `a` and `b` (inclusive, in either order).
+bool Between(double x, double a, double b) { return std::min(a, b) <= x && x <= std::max(a, b); }
+
+void ThrowForRange(const Plan& plan, int step) {
+  if (step < 1 || step >= static_cast<int>(plan.steps.size())) {
+    throw std::invalid_argument("plan step " + std::to_string(step) + " is out of range [1, " +
+                                std::to_string(plan.steps.size()) + ")");
+  }
+}
+
 void AppendCorrectedRoll(std::vector<TrajectoryFrame>& frames, const Plan& plan, int k,
-                         const SampledContour& sampled, const Pose2& measured, double speed) {
+                         const SampledContour& sampled, const Pose2& measured,
+                         std::optional<double> target_rad, double speed) {
   internal::RollDirection(plan, k);
   const PlanStep& before = plan.steps[k - 1];
   const PlanStep& after = plan.steps[k];
+  const double planned = RotationRad(sampled, after.rotation_index);
+  const double target = target_rad.value_or(planned);
+  if (!Between(target, RotationRad(sampled, before.rotation_index), planned)) {
+    ThrowForStep(k, "target rotation " + std::to_string(target) +
+                        " rad is outside the roll's planned span (ends at " +
+                        std::to_string(planned) + " rad)");
+  }
   const double r = sampled.radius_um();
-  const double missing = RotationRad(sampled, after.rotation_index) - measured.theta_rad;
+  const double missing = target - measured.theta_rad;
   std::vector<internal::RollingFinger> paths;
   for (const PlanContact& c : before.contacts) {
     const Vec2 centre = measured.ApplyInverse(frames.front().fingers_world_um[c.finger]);
@@ -94,6 +112,20 @@ void AppendCorrectedGaiting(std::vector<TrajectoryFrame>& frames, const PlanStep
 
 }  // namespace
 
+std::optional<double> ClosedLoopRollEndRad(const Plan& plan, const SampledContour& sampled,
+                                           int step) {
+  ThrowForRange(plan, step);
+  if (plan.steps[step].action != StepAction::kRoll) return std::nullopt;
+  const double planned = RotationRad(sampled, plan.steps[step].rotation_index);
+  for (std::size_t k = step + 1; k < plan.steps.size(); ++k) {
+    if (plan.steps[k].action == StepAction::kRoll) return planned;  // not the last roll
+  }
+  const double requested = RotationRad(sampled, plan.steps.front().rotation_index) +
+                           plan.rotation_deg_requested * std::numbers::pi / 180.0;
+  const double before = RotationRad(sampled, plan.steps[step - 1].rotation_index);
+  return Between(requested, before, planned) ? requested : planned;
+}
+
 std::vector<TrajectoryFrame> StepFrames(std::span<const TrajectoryFrame> frames, int step) {
   std::vector<TrajectoryFrame> out;
   for (const TrajectoryFrame& frame : frames) {
@@ -106,11 +138,9 @@ std::vector<TrajectoryFrame> CorrectedStepFrames(const Plan& plan, const Sampled
                                                  const HandModel& hand, int step,
                                                  const Pose2& measured_pose,
                                                  std::span<const Vec2> start_fingers_world_um,
-                                                 const TrajectoryOptions& options) {
-  if (step < 1 || step >= static_cast<int>(plan.steps.size())) {
-    throw std::invalid_argument("plan step " + std::to_string(step) + " is out of range [1, " +
-                                std::to_string(plan.steps.size()) + ")");
-  }
+                                                 const TrajectoryOptions& options,
+                                                 std::optional<double> target_rotation_rad) {
+  ThrowForRange(plan, step);
   if (static_cast<int>(start_fingers_world_um.size()) != hand.fingers()) {
     ThrowForStep(step, std::to_string(start_fingers_world_um.size()) +
                            " start finger positions for a hand of " +
@@ -131,10 +161,12 @@ std::vector<TrajectoryFrame> CorrectedStepFrames(const Plan& plan, const Sampled
   const PlanStep& current = filled.steps[step];
   switch (current.action) {
     case StepAction::kRoll:
-      AppendCorrectedRoll(frames, filled, step, sampled, measured_pose, options.max_speed_um_per_s);
+      AppendCorrectedRoll(frames, filled, step, sampled, measured_pose, target_rotation_rad,
+                          options.max_speed_um_per_s);
       break;
     case StepAction::kAdd:
     case StepAction::kRemove:
+      if (target_rotation_rad) ThrowForStep(step, "a target rotation is for a roll only");
       AppendCorrectedGaiting(frames, current, step, hand, measured_pose,
                              options.max_speed_um_per_s);
       break;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -140,6 +142,83 @@ TEST(CorrectedStepFrames, GaitingPathFollowsTheMeasuredPoseAtTheContact) {
   ExpectNear(frames.back().fingers_world_um[2], add.path_world_um.back() + Vec2{1.5, 0.5}, 1e-9);
   EXPECT_TRUE(frames.back().engaged[2]);
   EXPECT_FALSE(frames[frames.size() - 2].engaged[2]);
+}
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+// Verifies that the plan's last roll (0 -> 0.2 rad) ends at a requested 0.15 rad
+// it overshoots, that the add after it has no roll end, and that a request beyond
+// the planned end (or behind the roll's start) keeps the planned end: never extended.
+TEST(ClosedLoopRollEndRad, ShortensTheLastRollToTheRequestedRotationOnly) {
+  const SampledContour sampled = Square();
+  Plan plan = SquarePlan(sampled);
+  plan.rotation_deg_requested = 0.15 * kDegPerRad;
+  EXPECT_NEAR(*ClosedLoopRollEndRad(plan, sampled, 1), 0.15, 1e-12);
+  EXPECT_EQ(ClosedLoopRollEndRad(plan, sampled, 2), std::nullopt);
+  plan.rotation_deg_requested = 0.2 * kDegPerRad;
+  EXPECT_NEAR(*ClosedLoopRollEndRad(plan, sampled, 1), 0.2, 1e-12);
+  for (double beyond : {0.25, -0.05}) {
+    plan.rotation_deg_requested = beyond * kDegPerRad;
+    EXPECT_NEAR(*ClosedLoopRollEndRad(plan, sampled, 1), 0.2, 1e-12) << beyond;
+  }
+}
+
+// Verifies that only the LAST roll is shortened: with a second roll (0.2 -> 0.4 rad)
+// after the first, a request of 0.15 rad leaves both at their planned ends (the
+// request is not between 0.2 and 0.4), and 0.3 rad shortens the second only.
+TEST(ClosedLoopRollEndRad, OnlyTheLastRollIsShortened) {
+  const SampledContour sampled = Square();
+  Plan plan = SquarePlan(sampled);
+  plan.steps.insert(plan.steps.begin() + 2,
+                    Step(sampled, StepAction::kRoll, -1, 2, {{0, 98}, {1, 498}}));
+  plan.steps.back().rotation_index = 2;
+  plan.rotation_deg_requested = 0.15 * kDegPerRad;
+  EXPECT_NEAR(*ClosedLoopRollEndRad(plan, sampled, 1), 0.2, 1e-12);
+  EXPECT_NEAR(*ClosedLoopRollEndRad(plan, sampled, 2), 0.4, 1e-12);
+  plan.rotation_deg_requested = 0.3 * kDegPerRad;
+  EXPECT_NEAR(*ClosedLoopRollEndRad(plan, sampled, 1), 0.2, 1e-12);
+  EXPECT_NEAR(*ClosedLoopRollEndRad(plan, sampled, 2), 0.3, 1e-12);
+}
+
+// The roll from the planned start pose, told to end at 0.15 rad of its planned 0.2:
+// the object turns to 0.15 rad and each contact travels r * 0.15 = 0.75 um along its
+// edge (from samples 100 and 500 towards 99 and 499), stopping short of the planned
+// samples.
+TEST(CorrectedStepFrames, ShortenedRollEndsAtTheTargetRotation) {
+  const SampledContour sampled = Square();
+  const HandModel hand = Hand(sampled);
+  const Plan plan = SquarePlan(sampled);
+  const std::vector<Vec2> fingers{BottomCentre(100), TopCentre(500), hand.HomeWorld(2)};
+  const std::vector<TrajectoryFrame> frames =
+      CorrectedStepFrames(plan, sampled, hand, 1, {{0, 0}, 0.0}, fingers, {}, 0.15);
+  EXPECT_NEAR(frames.back().theta_rad, 0.15, 1e-12);
+  const Pose2 end{{0, 0}, 0.15};
+  ExpectNear(frames.back().fingers_world_um[0], end.Apply(BottomCentre(100 - kRadius * 0.15)),
+             1e-6);
+  ExpectNear(frames.back().fingers_world_um[1], end.Apply(TopCentre(500 - kRadius * 0.15)), 1e-6);
+}
+
+// Verifies that a target past the roll's planned end (an uncertified grasp) or for a
+// gaiting step is refused, naming it.
+TEST(CorrectedStepFrames, RefusesATargetOutsideTheRoll) {
+  const SampledContour sampled = Square();
+  const HandModel hand = Hand(sampled);
+  const Plan plan = SquarePlan(sampled);
+  const std::vector<Vec2> fingers{BottomCentre(100), TopCentre(500), hand.HomeWorld(2)};
+  try {
+    CorrectedStepFrames(plan, sampled, hand, 1, {{0, 0}, 0.0}, fingers, {}, 0.25);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "plan step 1: target rotation 0.250000 rad is outside the roll's planned span "
+                 "(ends at 0.200000 rad)");
+  }
+  try {
+    CorrectedStepFrames(plan, sampled, hand, 2, {{0, 0}, 0.2}, fingers, {}, 0.2);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "plan step 2: a target rotation is for a roll only");
+  }
 }
 
 TEST(CorrectedStepFrames, RejectsBadInputNamingIt) {
