@@ -48,7 +48,8 @@ DeviceNode::DeviceNode(const DaemonConfig& config, SimulatedLab lab)
   waitset_.Attach(estops_);
   waitset_.Attach(heartbeats_);
   scene_ = Snapshot(lab_);
-  PublishPose(camera_.Capture(scene_));
+  scene_stamp_ns_ = dds::NowNs();
+  PublishPose(camera_.Capture(scene_), scene_stamp_ns_);
   next_publish_ = Clock::now();
   PublishPeriodic();
   receive_thread_ = std::thread([this] { ReceiveLoop(); });
@@ -108,6 +109,7 @@ void DeviceNode::ControlLoop() {
     {
       std::lock_guard lock(scene_mutex_);
       scene_ = Snapshot(lab_);
+      scene_stamp_ns_ = dds::NowNs();
     }
     PublishPeriodic();
     next += period;
@@ -128,11 +130,13 @@ void DeviceNode::CameraLoop() {
     next += period;
     if (next < Clock::now()) next = Clock::now();
     SceneSnapshot scene;
+    std::int64_t captured_ns = 0;
     {
       std::lock_guard lock(scene_mutex_);
       scene = scene_;
+      captured_ns = scene_stamp_ns_;
     }
-    PublishPose(camera_.Capture(scene));
+    PublishPose(camera_.Capture(scene), captured_ns);
   }
 }
 
@@ -252,8 +256,10 @@ void DeviceNode::PublishPeriodic() {
   }
 }
 
-void DeviceNode::PublishPose(const vision::TrackResult& result) {
-  const dds::ObjectPose pose{result.pose_stage, result.ok, result.score, frame_++, dds::NowNs()};
+void DeviceNode::PublishPose(const vision::TrackResult& result, std::int64_t captured_ns) {
+  // Stamped at capture, not at publication: a pose "after" a goal's end must show
+  // the scene after it, however long rendering and tracking took.
+  const dds::ObjectPose pose{result.pose_stage, result.ok, result.score, frame_++, captured_ns};
   pose_.Write(pose);
   latest_pose_.Write(pose);
 }

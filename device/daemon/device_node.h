@@ -68,7 +68,8 @@ class DeviceNode {
   void PublishStatus(const std::string& goal_id, dds::GoalState state, const std::string& reason,
                      double progress);
   void PublishPeriodic();
-  void PublishPose(const vision::TrackResult& result);
+  /// Publishes a tracked pose stamped with the time its scene was captured.
+  void PublishPose(const vision::TrackResult& result, std::int64_t captured_ns);
 
   const DaemonConfig config_;
   SimulatedLab lab_;
@@ -94,6 +95,7 @@ class DeviceNode {
   std::map<std::string, Clock::time_point> last_beat_;
   std::mutex scene_mutex_;
   SceneSnapshot scene_;
+  std::int64_t scene_stamp_ns_ = 0;  // when scene_ was taken (guarded by scene_mutex_)
   std::atomic<bool> stopping_{false};
   std::mutex stop_mutex_;
   std::condition_variable stop_;  // wakes the camera thread's wait for its next frame
