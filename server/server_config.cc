@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/experiment/experiment_spec.h"
+#include "planner/io/flag_value.h"
 
 namespace microdex::server {
 namespace {
@@ -24,28 +25,6 @@ struct Option {
   std::string help;
   std::function<void(ServerConfig&, const std::string&)> set;
 };
-
-double ParseNumber(const std::string& name, const std::string& text) {
-  size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || !std::isfinite(value)) {
-    throw std::invalid_argument("--" + name + " expects a number, got '" + text + "'");
-  }
-  return value;
-}
-
-long long ParseInteger(const std::string& name, const std::string& text) {
-  const double value = ParseNumber(name, text);
-  if (value != std::floor(value) || std::abs(value) > 9e15) {
-    throw std::invalid_argument("--" + name + " expects an integer, got '" + text + "'");
-  }
-  return static_cast<long long>(value);
-}
 
 const std::vector<Option>& Options() {
   static const std::vector<Option> options = {
@@ -65,14 +44,14 @@ const std::vector<Option>& Options() {
        [](ServerConfig& c, const std::string& v) { c.shard = v; }},
       {"cache-memory-mb", "N", "byte budget of the in-memory map cache, MiB (default 1024)",
        [](ServerConfig& c, const std::string& v) {
-         c.cache_memory_bytes = static_cast<std::uint64_t>(ParseInteger("cache-memory-mb", v)) << 20;
+         c.cache_memory_bytes = static_cast<std::uint64_t>(ParseIntegerFlag("cache-memory-mb", v)) << 20;
        }},
       {"workers", "N", "worker threads (default: one per core)",
-       [](ServerConfig& c, const std::string& v) { c.workers = ParseInteger("workers", v); }},
+       [](ServerConfig& c, const std::string& v) { c.workers = ParseIntegerFlag("workers", v); }},
       {"queue-capacity", "N", "requests waiting for a worker before RESOURCE_EXHAUSTED (default 64)",
-       [](ServerConfig& c, const std::string& v) { c.queue_capacity = ParseInteger("queue-capacity", v); }},
+       [](ServerConfig& c, const std::string& v) { c.queue_capacity = ParseIntegerFlag("queue-capacity", v); }},
       {"map-threads", "N", "threads of one map computation (default 1)",
-       [](ServerConfig& c, const std::string& v) { c.map_threads = ParseInteger("map-threads", v); }},
+       [](ServerConfig& c, const std::string& v) { c.map_threads = ParseIntegerFlag("map-threads", v); }},
       {"tokens-file", "FILE", "accepted bearer tokens, one a line (default: no authentication)",
        [](ServerConfig& c, const std::string& v) { c.tokens_file = v; }},
       {"tls-cert", "FILE", "PEM certificate chain (with --tls-key: serve TLS)",
@@ -82,33 +61,33 @@ const std::vector<Option>& Options() {
       {"ready-file", "FILE", "written once serving: 'grpc=PORT metrics=PORT'",
        [](ServerConfig& c, const std::string& v) { c.ready_file = v; }},
       {"max-points", "N", "largest contour, points",
-       [](ServerConfig& c, const std::string& v) { c.limits.max_points = ParseInteger("max-points", v); }},
+       [](ServerConfig& c, const std::string& v) { c.limits.max_points = ParseIntegerFlag("max-points", v); }},
       {"max-perimeter-um", "X", "longest contour perimeter",
-       [](ServerConfig& c, const std::string& v) { c.limits.max_perimeter_um = ParseNumber("max-perimeter-um", v); }},
+       [](ServerConfig& c, const std::string& v) { c.limits.max_perimeter_um = ParseNumberFlag("max-perimeter-um", v); }},
       {"max-samples", "N", "most samples a step may give",
-       [](ServerConfig& c, const std::string& v) { c.limits.max_samples = ParseInteger("max-samples", v); }},
+       [](ServerConfig& c, const std::string& v) { c.limits.max_samples = ParseIntegerFlag("max-samples", v); }},
       {"max-expansions", "N", "most A* expansions of one plan",
-       [](ServerConfig& c, const std::string& v) { c.limits.max_expansions = ParseInteger("max-expansions", v); }},
+       [](ServerConfig& c, const std::string& v) { c.limits.max_expansions = ParseIntegerFlag("max-expansions", v); }},
       {"max-plan-seconds", "X", "longest search of one plan",
-       [](ServerConfig& c, const std::string& v) { c.limits.max_plan_seconds = ParseNumber("max-plan-seconds", v); }},
+       [](ServerConfig& c, const std::string& v) { c.limits.max_plan_seconds = ParseNumberFlag("max-plan-seconds", v); }},
       {"max-map-seconds", "X", "longest map computation",
-       [](ServerConfig& c, const std::string& v) { c.limits.max_map_seconds = ParseNumber("max-map-seconds", v); }},
+       [](ServerConfig& c, const std::string& v) { c.limits.max_map_seconds = ParseNumberFlag("max-map-seconds", v); }},
       {"max-map-mb", "N", "largest full maps of one problem, MiB",
        [](ServerConfig& c, const std::string& v) {
-         c.limits.max_map_bytes = static_cast<std::uint64_t>(ParseInteger("max-map-mb", v)) << 20;
+         c.limits.max_map_bytes = static_cast<std::uint64_t>(ParseIntegerFlag("max-map-mb", v)) << 20;
        }},
       {"max-experiment-plans", "N", "most plans of one experiment",
        [](ServerConfig& c, const std::string& v) {
-         c.limits.max_experiment_plans = ParseInteger("max-experiment-plans", v);
+         c.limits.max_experiment_plans = ParseIntegerFlag("max-experiment-plans", v);
        }},
       {"max-experiment-seconds", "X", "longest experiment",
        [](ServerConfig& c, const std::string& v) {
-         c.limits.max_experiment_seconds = ParseNumber("max-experiment-seconds", v);
+         c.limits.max_experiment_seconds = ParseNumberFlag("max-experiment-seconds", v);
        }},
       {"device-domain", "N", "join this DDS domain and serve the Device service (CYCLONEDDS_URI: config)",
-       [](ServerConfig& c, const std::string& v) { c.device_domain = ParseInteger("device-domain", v); }},
+       [](ServerConfig& c, const std::string& v) { c.device_domain = ParseIntegerFlag("device-domain", v); }},
       {"test-write-pause-ms", "N", "fault-injection tests only: pause inside each cache write",
-       [](ServerConfig& c, const std::string& v) { c.test_write_pause_ms = ParseInteger("test-write-pause-ms", v); }},
+       [](ServerConfig& c, const std::string& v) { c.test_write_pause_ms = ParseIntegerFlag("test-write-pause-ms", v); }},
   };
   return options;
 }

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "planner/io/flag_value.h"
+
 namespace microdex::device {
 namespace {
 
@@ -15,44 +17,22 @@ struct Flag {
   std::function<void(DaemonConfig&, const std::string&)> set;
 };
 
-double Number(const std::string& flag, const std::string& text) {
-  size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (text.empty() || used != text.size() || !std::isfinite(value)) {
-    throw std::invalid_argument("--" + flag + " expects a number, got '" + text + "'");
-  }
-  return value;
-}
-
 double Positive(const std::string& flag, const std::string& text) {
-  const double value = Number(flag, text);
+  const double value = ParseNumberFlag(flag, text);
   if (!(value > 0)) throw std::invalid_argument("--" + flag + " must be positive, got " + text);
   return value;
 }
 
 double NonNegative(const std::string& flag, const std::string& text) {
-  const double value = Number(flag, text);
+  const double value = ParseNumberFlag(flag, text);
   if (value < 0) throw std::invalid_argument("--" + flag + " must not be negative, got " + text);
   return value;
-}
-
-long long Integer(const std::string& flag, const std::string& text) {
-  const double value = Number(flag, text);
-  if (value != std::floor(value) || std::abs(value) > 9e15) {
-    throw std::invalid_argument("--" + flag + " expects an integer, got '" + text + "'");
-  }
-  return static_cast<long long>(value);
 }
 
 const std::vector<Flag>& Flags() {
   static const std::vector<Flag> flags = {
       {"domain", "N", "DDS domain id, 0..230 (required)",
-       [](DaemonConfig& c, const std::string& v) { c.domain_id = static_cast<int>(Integer("domain", v)); }},
+       [](DaemonConfig& c, const std::string& v) { c.domain_id = static_cast<int>(ParseIntegerFlag("domain", v)); }},
       {"stage", "KIND", "stage driver: sim (the simulated stage) [sim]",
        [](DaemonConfig& c, const std::string& v) {
          if (v != "sim") throw std::invalid_argument("--stage must be 'sim', got '" + v + "'");
@@ -77,9 +57,9 @@ const std::vector<Flag>& Flags() {
       {"radius-scale", "X", "true finger radius over the planned one [1.02]",
        [](DaemonConfig& c, const std::string& v) { c.errors.finger_radius_scale = Positive("radius-scale", v); }},
       {"calibration-scale-error", "X", "stage-to-world scale error [0.005]",
-       [](DaemonConfig& c, const std::string& v) { c.errors.calibration_scale_error = Number("calibration-scale-error", v); }},
+       [](DaemonConfig& c, const std::string& v) { c.errors.calibration_scale_error = ParseNumberFlag("calibration-scale-error", v); }},
       {"calibration-rotation-deg", "X", "stage-to-world rotation error [0.2]",
-       [](DaemonConfig& c, const std::string& v) { c.errors.calibration_rotation_deg = Number("calibration-rotation-deg", v); }},
+       [](DaemonConfig& c, const std::string& v) { c.errors.calibration_rotation_deg = ParseNumberFlag("calibration-rotation-deg", v); }},
       {"repeatability", "X", "actuator repeatability, fraction of the radius [0.003]",
        [](DaemonConfig& c, const std::string& v) {
          c.errors.repeatability_fraction_of_radius = NonNegative("repeatability", v);
@@ -87,7 +67,7 @@ const std::vector<Flag>& Flags() {
       {"no-errors", "", "simulate without any error source",
        [](DaemonConfig& c, const std::string&) { c.errors = SimulationErrors::None(); }},
       {"seed", "N", "seed of the simulation's noise [1]",
-       [](DaemonConfig& c, const std::string& v) { c.errors.seed = static_cast<std::uint64_t>(Integer("seed", v)); }},
+       [](DaemonConfig& c, const std::string& v) { c.errors.seed = static_cast<std::uint64_t>(ParseIntegerFlag("seed", v)); }},
       {"ready-file", "FILE", "written once serving: 'domain=N'",
        [](DaemonConfig& c, const std::string& v) { c.ready_file = v; }},
   };
