@@ -313,7 +313,8 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
       execution.WaitFreshPose(outcome.stamp_ns, rotation);
       const std::vector<Vec2> fingers = execution.FreshFingers(outcome.stamp_ns);
       const std::vector<TrajectoryFrame> step_frames = CorrectedStepFrames(
-          plan, problem.sampled(), problem.hand(), k, rotation.Pose(), fingers, options);
+          plan, problem.sampled(), problem.hand(), k, rotation.Pose(), fingers, options,
+          ClosedLoopRollEndRad(plan, problem.sampled(), k));
       outcome = execution.Run(device::ToStageTrajectory(step_frames), k, rotation);
     }
   }

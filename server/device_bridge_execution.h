@@ -29,7 +29,8 @@ struct ExecutionSink {
 /// loop: one goal, an approach from the fingers' current positions to the start
 /// grasp followed by the planned trajectory (BuildTrajectory at the request's finger
 /// speed). Closed loop: the approach and start grasp, then one goal per plan step
-/// built by CorrectedStepFrames from the tracked pose after the previous step.
+/// built by CorrectedStepFrames from the tracked pose after the previous step, the last
+/// roll ending at the requested rotation when that shortens it (ClosedLoopRollEndRad).
 /// Heartbeats go out while it runs; the client's cancellation (`control`) cancels the
 /// goal. The tracked rotation is unwrapped over the pose stream, from the pose at
 /// the start.

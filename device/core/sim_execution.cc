@@ -110,8 +110,8 @@ ExecutionResult ExecuteInSimulation(const Plan& plan, const SampledContour& samp
       if (k > 0) frames.insert(frames.begin(), last_planned);
       last_planned = frames.back();
     } else {
-      frames =
-          CorrectedStepFrames(filled, sampled, hand, k, measured, world.Read(), options.trajectory);
+      frames = CorrectedStepFrames(filled, sampled, hand, k, measured, world.Read(),
+                                   options.trajectory, ClosedLoopRollEndRad(filled, sampled, k));
     }
     if (auto failure = RunStep(ToStageTrajectory(frames), world, options, measure, clock_s,
                                next_track_s, measured)) {

@@ -76,7 +76,8 @@ struct ExecutionResult {
 /// start grasp at the planned start pose. Each plan step is one trajectory, checked
 /// with CheckTrajectory and followed by a TrajectoryFollower at the control period;
 /// open loop runs the planned frames (BuildTrajectory), closed loop re-plans every
-/// step from the pose that `measure` gives at the end of the previous one. A refused
+/// step from the pose that `measure` gives at the end of the previous one, ending the
+/// last roll at the requested rotation when that shortens it (ClosedLoopRollEndRad). A refused
 /// trajectory or an aborted follower ends the execution with the reason.
 /// @throws std::invalid_argument for a plan that is not found or has no steps, or
 /// non-positive periods.

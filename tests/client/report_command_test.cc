@@ -60,8 +60,9 @@ TEST(ReportCommandTest, TablePrintsBothScenariosInBothModesWithThePapersFigures)
 }
 
 // Verifies the target with the vision pipeline as the pose source: closed loop
-// within 0.5 % of the planned rotation and better than open loop, and the JSON's
-// numbers agree with each other.
+// within 0.5 % of the requested rotation (it shortens the plan's last roll when that
+// overshoots the request, as arbitrary's 137.40 deg for 132 does) and better than
+// open loop against it, and the JSON's numbers agree with each other.
 TEST(ReportCommandTest, ClosedLoopIsWithinHalfAPercentAndBeatsOpenLoop) {
   const auto dir = TestDir();
   const CliResult result = RunCli(dir, "report --json --out out");
@@ -77,9 +78,9 @@ TEST(ReportCommandTest, ClosedLoopIsWithinHalfAPercentAndBeatsOpenLoop) {
     EXPECT_EQ(open["scenario"], closed["scenario"]);
     EXPECT_TRUE(open["completed"]);
     EXPECT_TRUE(closed["completed"]);
-    EXPECT_LE(closed["error_vs_planned_percent"].get<double>(), 0.5);
-    EXPECT_LT(closed["error_vs_planned_percent"].get<double>(),
-              open["error_vs_planned_percent"].get<double>());
+    EXPECT_LE(closed["error_vs_requested_percent"].get<double>(), 0.5);
+    EXPECT_LT(closed["error_vs_requested_percent"].get<double>(),
+              open["error_vs_requested_percent"].get<double>());
     for (const nlohmann::json* row : {&open, &closed}) {
       const double tracked = (*row)["tracked_final_deg"], planned = (*row)["planned_reached_deg"];
       const double requested = (*row)["requested_deg"];

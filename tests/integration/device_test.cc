@@ -170,7 +170,8 @@ TEST_F(DeviceTest, ExecutesPlanAndReportsTheTrackedRotationWithoutErrorSources) 
 // scale 0.5 % and 0.2 degrees, repeatability 0.3 % of r): the execution completes
 // and drifts from the plan by a few percent at most (the paper's 1.79 % for the same
 // kind of errors; 5 % bounds the sum of the radius and scale errors with margin),
-// then closed loop corrects between steps to within 1 %.
+// then closed loop corrects between steps to within 1 % of the requested rotation (it
+// shortens the plan's last roll, which overshoots 132 to 137.4 degrees).
 TEST_F(DeviceTest, DefaultErrorSourcesDriftOpenLoopAndClosedLoopCorrects) {
   DeviceProcess open_device(dir_.path(), domain_);
   ServerProcess server(dir_.path() / "cache", ServerArgs());
@@ -194,7 +195,7 @@ TEST_F(DeviceTest, DefaultErrorSourcesDriftOpenLoopAndClosedLoopCorrects) {
   const v1::ExecuteResult closed = remote.Execute(Request(v1::EXECUTION_MODE_CLOSED_LOOP, 150), nullptr);
   ASSERT_TRUE(closed.completed()) << closed.reason() << closed_device.Log();
   EXPECT_GT(closed.goals(), 2);
-  EXPECT_LT(closed.error_vs_planned_percent(), 1.0) << closed.tracked_final_deg();
+  EXPECT_LT(closed.error_vs_requested_percent(), 1.0) << closed.tracked_final_deg();
 }
 
 // Verifies that a trajectory outside the travel and one above the speed limit are

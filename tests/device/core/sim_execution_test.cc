@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -22,6 +23,17 @@ ExecutionResult Execute(const Scenario& s, ExecutionMode mode, const SimulationE
   return ExecuteInSimulation(s.plan, *s.sampled, s.hand, options, NoisyTruthPoseSource(0, 0, 1));
 }
 
+// Where closed loop should end (issue 6): at the requested rotation when the plan's
+// last roll, one rotation step, overshoots it (the roll is shortened); otherwise at
+// the plan's reached rotation (a roll is never extended).
+double ClosedLoopEndDeg(const Plan& plan) {
+  const double reached = plan.rotation_deg_reached, requested = plan.rotation_deg_requested;
+  const double before = reached - std::copysign(plan.rotation_step_deg, reached);
+  return std::min(before, reached) <= requested && requested <= std::max(before, reached)
+             ? requested
+             : reached;
+}
+
 const Scenario& Polygon() {
   static const Scenario scenario = PlanScenario("polygon");
   return scenario;
@@ -33,15 +45,34 @@ const Scenario& Arbitrary() {
 }
 
 // Verifies that without error sources a polygon (contacts on edges, where the plan's
-// rolling, ds = -r dtheta, is exact no-slip rolling) turns exactly as planned.
+// rolling, ds = -r dtheta, is exact no-slip rolling) turns exactly as planned open
+// loop, and closed loop to where it should end (ClosedLoopEndDeg).
 TEST(ExecuteInSimulation, PolygonWithoutErrorsTurnsAsPlanned) {
   for (ExecutionMode mode : {ExecutionMode::kOpenLoop, ExecutionMode::kClosedLoop}) {
     const ExecutionResult r = Execute(Polygon(), mode, SimulationErrors::None());
     ASSERT_TRUE(r.completed) << r.reason;
     EXPECT_EQ(r.steps.size(), Polygon().plan.steps.size());
-    EXPECT_NEAR(r.true_final_deg, Polygon().plan.rotation_deg_reached, 1e-3) << ToString(mode);
+    EXPECT_NEAR(r.true_final_deg,
+                mode == ExecutionMode::kOpenLoop ? Polygon().plan.rotation_deg_reached
+                                                 : ClosedLoopEndDeg(Polygon().plan),
+                1e-3)
+        << ToString(mode);
     EXPECT_EQ(r.tracked_final_deg, r.true_final_deg);
   }
+}
+
+// Verifies issue 6's request without error sources: the arbitrary object's plan
+// reaches 137.4 deg for the 132 requested (rotation step d / r = 11.46 deg); closed
+// loop shortens the last roll and ends at 132 deg.
+TEST(ExecuteInSimulation, ArbitraryWithoutErrorsClosedLoopEndsAtTheRequestedRotation) {
+  const Plan& plan = Arbitrary().plan;
+  ASSERT_EQ(plan.rotation_deg_requested, 132.0);
+  ASSERT_GT(plan.rotation_deg_reached - plan.rotation_deg_requested, 1.0);
+  const ExecutionResult r =
+      Execute(Arbitrary(), ExecutionMode::kClosedLoop, SimulationErrors::None());
+  ASSERT_TRUE(r.completed) << r.reason;
+  EXPECT_NEAR(r.true_final_deg, 132.0, 0.01);
+  EXPECT_LE(r.ErrorVsRequestedPercent(), 0.01);
 }
 
 // A disk of radius R rolled by the plan: the plan moves each contact by r dtheta along
@@ -61,7 +92,7 @@ TEST(ExecuteInSimulation, DiskWithoutErrorsUnderRotatesOpenLoopByRadiusRatioSqua
   const ExecutionResult closed =
       Execute(disk, ExecutionMode::kClosedLoop, SimulationErrors::None());
   ASSERT_TRUE(closed.completed) << closed.reason;
-  EXPECT_NEAR(closed.true_final_deg, planned, 0.01);
+  EXPECT_NEAR(closed.true_final_deg, ClosedLoopEndDeg(disk.plan), 0.01);
 }
 
 // The polygon with only the true radius 2 % larger. For two fingers squeezing an
@@ -87,19 +118,23 @@ TEST(ExecuteInSimulation, LargerTrueRadiusOverRotatesThePolygonOpenLoop) {
   EXPECT_GT(relative, 0.5 * predicted);
   EXPECT_LT(relative, 2.0 * predicted);
   const ExecutionResult closed = Execute(Polygon(), ExecutionMode::kClosedLoop, errors);
-  EXPECT_LT(std::abs(closed.true_final_deg / closed.planned_reached_deg - 1), 0.2 * relative);
+  EXPECT_LT(std::abs(closed.true_final_deg / ClosedLoopEndDeg(Polygon().plan) - 1),
+            0.2 * relative);
 }
 
 // Verifies the issue's target with the default error sources: closed loop within
-// 0.5 % of the planned rotation, and better than open loop, for both scenarios.
+// 0.5 % of where it should end and of the requested rotation, and better than open
+// loop against the requested one, for both scenarios.
 TEST(ExecuteInSimulation, DefaultErrorsClosedLoopIsWithinHalfAPercentAndBeatsOpenLoop) {
   for (const Scenario* s : {&Polygon(), &Arbitrary()}) {
     const ExecutionResult open = Execute(*s, ExecutionMode::kOpenLoop, SimulationErrors{});
     const ExecutionResult closed = Execute(*s, ExecutionMode::kClosedLoop, SimulationErrors{});
     ASSERT_TRUE(open.completed) << open.reason;
     ASSERT_TRUE(closed.completed) << closed.reason;
-    EXPECT_LE(closed.ErrorVsPlannedPercent(), 0.5);
-    EXPECT_LT(closed.ErrorVsPlannedPercent(), open.ErrorVsPlannedPercent());
+    const double end = ClosedLoopEndDeg(s->plan);
+    EXPECT_LE(100 * std::abs(closed.tracked_final_deg - end) / end, 0.5);
+    EXPECT_LE(closed.ErrorVsRequestedPercent(), 0.5);
+    EXPECT_LT(closed.ErrorVsRequestedPercent(), open.ErrorVsRequestedPercent());
     EXPECT_NEAR(closed.ErrorVsRequestedPercent(),
                 100 * std::abs(closed.tracked_final_deg - s->plan.rotation_deg_requested) /
                     s->plan.rotation_deg_requested,
