@@ -14,12 +14,15 @@
 #include "client/commands.h"
 #include "client/object_setup.h"
 #include "device/core/sim_execution.h"
+#include "device/core/stage_settle.h"
 #include "planner/contact/grasp_model.h"
 #include "planner/io/builtin_objects.h"
 #include "planner/maps/lazy_maps.h"
 #include "planner/search/planner.h"
+#include "planner/trajectory/plan_geometry.h"
 #include "vision/camera_model.h"
 #include "vision/pose_tracker.h"
+#include "vision/stage_calibration.h"
 #include "vision/synthetic_camera.h"
 
 namespace microdex::cli {
@@ -42,6 +45,8 @@ constexpr double kTrackingSdUm = 0.1;
 constexpr double kTrackingSdDeg = 0.02;
 // The vision pose source's frame rate (virtual time).
 constexpr double kVisionFramePeriodS = 0.01;
+// The vision pose source's field of view (um): vision::DefaultCameraModel's.
+constexpr double kVisionFieldOfViewUm = 400.0;
 
 struct ReportOptions {
   bool json = false;
@@ -57,16 +62,43 @@ struct PoseMeasurement {
   std::shared_ptr<int> failures = std::make_shared<int>(0);
 };
 
-// The vision pipeline as the pose source: each call renders a frame of the simulated
-// scene with vision::SyntheticCamera (the default 1-megapixel camera; the object at its
-// true stage-frame pose, the fingers where the stage reads them, of the true radius)
-// and tracks it with vision::PoseTracker, started from the true pose on the first
-// frame with the camera's known homography. A lost track keeps the last pose and
-// counts as a failure.
-PoseMeasurement VisionPoseSource(const Contour& object, double finger_radius_um,
+// The camera's calibration against the stage as the report runs it: a copy of the
+// execution's simulated stage (same calibration error, repeatability and backlash, so
+// the execution itself is untouched) goes through vision::CalibrationTargets around the
+// hand's homes; each frame shows the fingers at their true world centres, the stage
+// points are the copy's own readings.
+vision::HomographyEstimate CalibrateOnStageCopy(const device::SimulatedStage& stage,
+                                                const vision::SyntheticCamera& camera,
+                                                const HandModel& hand, std::uint64_t& seed) {
+  device::SimulatedStage probe = stage;
+  std::vector<Vec2> homes;
+  for (int f = 0; f < hand.fingers(); ++f) homes.push_back(hand.HomeWorld(f));
+  const auto move_and_capture = [&](std::span<const Vec2> targets) {
+    device::MoveAndSettle(probe, targets);
+    return vision::CalibrationView{camera.RenderFingers(probe.TrueFingerCentres(), seed++),
+                                   probe.Read()};
+  };
+  const double px_per_um = camera.camera().width_px / kVisionFieldOfViewUm;
+  return vision::CalibrateCameraFromFingers(
+      move_and_capture, vision::CalibrationTargets(homes, hand.radius_um()),
+      camera.camera().stage_to_image, camera.finger_radius_um() * px_per_um);
+}
+
+// The vision pipeline as the pose source: the camera (vision::SyntheticCamera, the
+// default 1-megapixel camera, fingers of the true radius) looks at the simulated
+// world: each frame shows the object at its true world pose and the fingers at their
+// true world centres. On the first call the camera is calibrated against the stage
+// (CalibrateOnStageCopy), so its homography maps into the stage frame with the
+// simulated calibration error absorbed as the daemon's is, and vision::PoseTracker
+// starts on the first frame from `start_stage`, the pose the plan placed the object
+// at (the tracker measures motion relative to its first frame; its absolute pose
+// comes from the placement, as in the daemon). The fingers are masked out where the
+// stage reads them. A lost track keeps the last pose and counts as a failure.
+PoseMeasurement VisionPoseSource(const Contour& object, const HandModel& hand,
+                                 double finger_radius_um, const Pose2& start_stage,
                                  std::uint64_t seed) {
   PoseMeasurement measurement;
-  auto camera = std::make_shared<vision::SyntheticCamera>(vision::DefaultCameraModel(), object,
+  auto camera = std::make_shared<vision::SyntheticCamera>(vision::DefaultCameraModel(kVisionFieldOfViewUm), object,
                                                           finger_radius_um);
   auto tracker = std::make_shared<std::optional<vision::PoseTracker>>();
   auto frame_seed = std::make_shared<std::uint64_t>(seed);
@@ -75,13 +107,17 @@ PoseMeasurement VisionPoseSource(const Contour& object, double finger_radius_um,
   options.finger_radius_um = finger_radius_um;
   std::shared_ptr<int> failures = measurement.failures;
   measurement.source = [=](const device::SimulatedWorld& world) {
-    const Pose2 truth = world.ObjectPoseInStage();
     const std::vector<Vec2> fingers = world.Read();
-    const cv::Mat frame = camera->Render(truth, fingers, (*frame_seed)++);
     if (!*tracker) {
-      tracker->emplace(frame, truth, camera->camera().stage_to_image.inv(), options, fingers);
-      return truth;
+      const vision::HomographyEstimate calibration =
+          CalibrateOnStageCopy(world.stage(), *camera, hand, *frame_seed);
+      const cv::Mat first = camera->Render(world.ObjectPose(), world.stage().TrueFingerCentres(),
+                                           (*frame_seed)++);
+      tracker->emplace(first, start_stage, calibration.image_to_stage, options, fingers);
+      return start_stage;
     }
+    const cv::Mat frame =
+        camera->Render(world.ObjectPose(), world.stage().TrueFingerCentres(), (*frame_seed)++);
     const vision::TrackResult result = (*tracker)->Track(frame, fingers);
     if (!result.ok) ++*failures;
     return result.pose_stage;
@@ -118,8 +154,10 @@ Row RunScenario(const PaperScenario& scenario, ExecutionMode mode,
   PoseMeasurement measurement;
   if (pose == "vision") {
     options.tracking_period_s = kVisionFramePeriodS;
-    measurement = VisionPoseSource(
-        sampled->contour(), errors.finger_radius_scale * setup.params.radius_um, errors.seed + 1);
+    const Pose2 start{hand.object_position_um(), RotationRad(*sampled, plan.steps.front().rotation_index)};
+    measurement = VisionPoseSource(sampled->contour(), hand,
+                                   errors.finger_radius_scale * setup.params.radius_um, start,
+                                   errors.seed + 1);
   } else {
     measurement.source =
         device::NoisyTruthPoseSource(kTrackingSdUm, kTrackingSdDeg, errors.seed + 1);
