@@ -154,7 +154,8 @@ Row RunScenario(const PaperScenario& scenario, ExecutionMode mode,
   PoseMeasurement measurement;
   if (pose == "vision") {
     options.tracking_period_s = kVisionFramePeriodS;
-    const Pose2 start{hand.object_position_um(), RotationRad(*sampled, plan.steps.front().rotation_index)};
+    const Pose2 start{hand.object_position_um(),
+                      RotationRad(*sampled, plan.steps.front().rotation_index)};
     measurement = VisionPoseSource(sampled->contour(), hand,
                                    errors.finger_radius_scale * setup.params.radius_um, start,
                                    errors.seed + 1);

@@ -41,13 +41,16 @@ HomographyEstimate CalibrateCameraFromFingers(const MoveAndCapture& move_and_cap
                                               std::span<const std::vector<Vec2>> targets,
                                               const cv::Matx33d& nominal_stage_to_image,
                                               double finger_radius_px) {
-  if (targets.empty()) throw std::invalid_argument("calibration needs at least one position, got 0");
+  if (targets.empty()) {
+    throw std::invalid_argument("calibration needs at least one position, got 0");
+  }
   std::vector<cv::Point2d> image_px;
   std::vector<Vec2> stage_um;
   for (const std::vector<Vec2>& position : targets) {
     const CalibrationView view = move_and_capture(position);
     const int fingers = static_cast<int>(view.fingers_stage_um.size());
-    const std::vector<cv::Point2d> found = DetectFingerCentres(view.frame, fingers, finger_radius_px);
+    const std::vector<cv::Point2d> found =
+        DetectFingerCentres(view.frame, fingers, finger_radius_px);
     for (const Vec2& reading : view.fingers_stage_um) {
       image_px.push_back(Nearest(found, ToImage(nominal_stage_to_image, reading)));
       stage_um.push_back(reading);

@@ -50,14 +50,16 @@ SceneCamera::SceneCamera(const SimulatedLab& lab, StageDriver& driver, std::uint
   for (int f = 0; f < lab.hand.fingers(); ++f) homes.push_back(lab.hand.HomeWorld(f));
   const auto move_and_capture = [&](std::span<const Vec2> targets) {
     std::vector<Vec2> reachable;
-    for (size_t f = 0; f < targets.size(); ++f) reachable.push_back(Clamp(targets[f], limits.travel[f]));
+    for (size_t f = 0; f < targets.size(); ++f) {
+      reachable.push_back(Clamp(targets[f], limits.travel[f]));
+    }
     MoveAndSettle(driver, reachable);
-    return vision::CalibrationView{camera_->RenderFingers(lab.world->stage().TrueFingerCentres(), seed++),
-                                   driver.Read()};
+    const std::vector<Vec2> seen = lab.world->stage().TrueFingerCentres();
+    return vision::CalibrationView{camera_->RenderFingers(seen, seed++), driver.Read()};
   };
   const vision::HomographyEstimate estimate = vision::CalibrateCameraFromFingers(
-      move_and_capture, vision::CalibrationTargets(homes, lab.params.radius_um), model.stage_to_image,
-      lab.true_radius_um * px_per_um_);
+      move_and_capture, vision::CalibrationTargets(homes, lab.params.radius_um),
+      model.stage_to_image, lab.true_radius_um * px_per_um_);
   MoveAndSettle(driver, start);
   image_to_stage_ = estimate.image_to_stage;
   reprojection_px_ = estimate.rms_reprojection_px;
