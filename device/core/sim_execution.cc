@@ -95,7 +95,10 @@ ExecutionResult ExecuteInSimulation(const Plan& plan, const SampledContour& samp
   const std::vector<TrajectoryFrame> planned =
       BuildTrajectory(filled, sampled, hand, options.trajectory);
   SimulatedWorld world = MakeWorld(filled, sampled, hand, planned.front(), options.errors);
-  const double theta_start = world.ObjectPose().theta_rad;  // the planned start
+  // The planned start. The truth is counted in the world frame, where the object
+  // starts at it; the stage frame is turned from the world by the calibration error,
+  // which a rotation counted there would carry as an offset.
+  const double theta_start = world.ObjectPose().theta_rad;
 
   ExecutionResult result;
   result.requested_deg = plan.rotation_deg_requested;
@@ -119,12 +122,12 @@ ExecutionResult ExecuteInSimulation(const Plan& plan, const SampledContour& samp
       break;
     }
     result.steps.push_back({k, filled.steps[k].action, filled.steps[k].rotation_deg,
-                            (world.ObjectPoseInStage().theta_rad - theta_start) * kDegPerRad,
+                            (world.ObjectPose().theta_rad - theta_start) * kDegPerRad,
                             (measured.theta_rad - theta_start) * kDegPerRad});
   }
   result.completed = result.reason.empty();
   result.tracked_final_deg = (measured.theta_rad - theta_start) * kDegPerRad;
-  result.true_final_deg = (world.ObjectPoseInStage().theta_rad - theta_start) * kDegPerRad;
+  result.true_final_deg = (world.ObjectPose().theta_rad - theta_start) * kDegPerRad;
   result.duration_s = clock_s;
   return result;
 }

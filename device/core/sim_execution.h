@@ -59,7 +59,7 @@ struct ExecutionResult {
   double requested_deg = 0;        ///< what the plan was asked for
   double planned_reached_deg = 0;  ///< what the plan reaches (goal index times the step)
   double tracked_final_deg = 0;    ///< the pose source's final rotation
-  double true_final_deg = 0;       ///< the simulated object's final rotation (truth)
+  double true_final_deg = 0;       ///< the simulated object's final rotation (truth, world frame)
   double duration_s = 0;           ///< virtual time of the execution
   std::vector<StepRecord> steps;
 
