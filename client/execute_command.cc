@@ -37,7 +37,7 @@ FlagParser MakeParser(ExecuteOptions& o) {
   p.AddString("object", &o.object, "SPEC", "builtin:NAME or an object file [builtin:arbitrary]");
   p.AddString("config", &o.config, "FILE", "configuration JSON over the object's defaults");
   p.AddDouble("step-um", &o.step_um, "X", "sampling step in um (overrides the config)");
-  p.AddDouble("rotation", &o.rotation_deg, "DEG", "rotation, CCW positive [the built-in's, else 90]");
+  p.AddDouble("rotate", &o.rotation_deg, "DEG", "rotation, CCW positive (as plan) [the built-in's, else 90]");
   p.AddString("start", &o.start, "SPEC", "best | random | random:SEED | finger:sample,... [best]");
   p.AddString("mode", &o.mode, "open|closed", "open loop (as planned) or closed loop [open]");
   p.AddDouble("speed-um-s", &o.speed_um_per_s, "X", "largest finger speed [100]");
