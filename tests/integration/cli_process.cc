@@ -11,21 +11,13 @@
 #include <stdexcept>
 #include <thread>
 
+#include "tests/integration/server_process.h"
+
 extern char** environ;
 
 namespace microdex::testing {
-namespace {
 
 namespace fs = std::filesystem;
-
-std::string ReadBytes(const fs::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << file.rdbuf();
-  return bytes.str();
-}
-
-}  // namespace
 
 CliRun RunCli(const fs::path& cwd, const std::vector<std::string>& args) {
   const fs::path out = cwd / ".cli-stdout", err = cwd / ".cli-stderr";
@@ -55,8 +47,8 @@ CliRun RunCli(const fs::path& cwd, const std::vector<std::string>& args) {
   }
   CliRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = ReadBytes(out);
-  run.err = ReadBytes(err);
+  run.out = ReadFile(out);
+  run.err = ReadFile(err);
   fs::remove(out);
   fs::remove(err);
   return run;
@@ -66,7 +58,7 @@ std::map<std::string, std::string> ReadTree(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const fs::directory_entry& entry : fs::recursive_directory_iterator(dir)) {
     if (entry.is_regular_file()) {
-      files[fs::relative(entry.path(), dir).string()] = ReadBytes(entry.path());
+      files[fs::relative(entry.path(), dir).string()] = ReadFile(entry.path());
     }
   }
   return files;

@@ -23,19 +23,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
 // Spawns the server binary with `args`, its output appended to `log`.
 pid_t Spawn(const std::vector<std::string>& args, const fs::path& log) {
   return SpawnLogged(MICRODEX_SERVER_BIN, args, log);
 }
 
 }  // namespace
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
 
 pid_t SpawnLogged(const std::string& binary, const std::vector<std::string>& args,
                   const fs::path& log) {

@@ -83,6 +83,9 @@ int RunServerToExit(const std::vector<std::string>& args, std::string& output);
 double ParseMetric(const std::string& text, const std::string& name,
                    const std::map<std::string, std::string>& labels);
 
+/// The whole content of the file at `path` (empty when it cannot be read).
+std::string ReadFile(const std::filesystem::path& path);
+
 /// HTTP GET of `path` from 127.0.0.1:`port` (HTTP/1.0); the body.
 /// @throws std::runtime_error when the connection fails.
 std::string HttpGet(int port, const std::string& path);
