@@ -7,14 +7,12 @@
 #include <stdexcept>
 #include <vector>
 
+#include "planner/io/figure_colours.h"
 #include "planner/io/plot_axes.h"
 
 namespace microdex {
 namespace {
 
-// The colours of the M_2 overlay (planner/io/map_figures.cc), so that Fig. 11 and 13 agree.
-constexpr Rgb kStickyColour{45, 105, 215};
-constexpr Rgb kNonStickyColour{245, 200, 25};
 constexpr Rgb kInk{0, 0, 0};
 constexpr Rgb kGrid{225, 225, 225};
 

@@ -8,14 +8,13 @@
 #include <stdexcept>
 #include <utility>
 
+#include "planner/io/figure_colours.h"
 #include "planner/io/plot_axes.h"
 #include "planner/maps/combinatorics.h"
 
 namespace microdex {
 namespace {
 
-constexpr Rgb kSticky{45, 105, 215};
-constexpr Rgb kNonSticky{245, 200, 25};
 constexpr Rgb kBothColour{55, 160, 75};
 constexpr Rgb kMarker{110, 110, 110};
 constexpr Rgb kAdmissible{30, 150, 60};
@@ -82,7 +81,7 @@ Figure GridFigure(CategoryGrid grid, double step_um, std::string title,
 }
 
 std::vector<LegendEntry> OverlayLegend() {
-  return {{kSticky, "sticky only"}, {kNonSticky, "non-sticky only"}, {kBothColour, "both"}};
+  return {{kStickyColour, "sticky only"}, {kNonStickyColour, "non-sticky only"}, {kBothColour, "both"}};
 }
 
 }  // namespace
@@ -186,7 +185,7 @@ int DefaultD3RemovedSample(const D3ShareTable& table, const SampledContour& samp
 }
 
 Figure M2Figure(const FullMaps& maps, const std::string& title) {
-  return GridFigure(M2Grid(maps, nullptr), maps.step_um, title, {{kSticky, "in M_2"}}, std::nullopt);
+  return GridFigure(M2Grid(maps, nullptr), maps.step_um, title, {{kStickyColour, "in M_2"}}, std::nullopt);
 }
 
 Figure M2OverlayFigure(const FullMaps& sticky, const FullMaps& non_sticky,
@@ -199,7 +198,7 @@ Figure D3SliceFigure(const FullMaps& maps, const FullMaps* non_sticky, int remov
                      const std::string& title) {
   std::vector<LegendEntry> legend =
       non_sticky != nullptr ? OverlayLegend()
-                            : std::vector<LegendEntry>{{kSticky, "removable (in D_3)"}};
+                            : std::vector<LegendEntry>{{kStickyColour, "removable (in D_3)"}};
   legend.push_back({kMarker, "removed contact"});
   return GridFigure(D3SliceGrid(maps, non_sticky, removed), maps.step_um, title,
                     std::move(legend), removed * maps.step_um);
