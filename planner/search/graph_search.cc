@@ -6,11 +6,13 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include "planner/search/bucket_pairs.h"
+#include "planner/search/coverage_bound.h"
 #include "planner/search/state_table.h"
 
 // MODEL.md section 6: A* over (t, finger samples, last_removed) with costs d, C_a,
@@ -92,6 +94,7 @@ RotationGrid MakeRotationGrid(double step_um, double radius_um, double rotate_de
 namespace {
 
 using internal::StateKey;
+using Gaiting = internal::CoverageBound::Gaiting;
 using internal::StateTable;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -123,13 +126,13 @@ constexpr int kPathValidationRounds = 3;
 struct Entry {
   double f = 0;              // lower bound of the cost of a path through it
   double g = 0;              // cost so far (ties: deeper first)
-  std::int32_t gait = 0;     // gaiting steps so far (ties: fewer first)
+  std::int32_t gait = 0;     // gaiting steps so far plus a lower bound of those to come
   std::int32_t parent = -1;  // node index; -1 for a start
   // Child: roll direction, added sample, or start (entries a, b; -1 - i for starts[i]).
   // Add iterator: position * kF + finger.
   std::int32_t a = 0;
   std::int32_t b = 0;
-  std::int8_t finger = -1;  // child: added or removed finger; add iterator: -1 or the one finger
+  std::int8_t finger = -1;  // child: added or removed finger; add iterator: the finger
   StepAction action = StepAction::kStart;
   Kind kind = Kind::kChild;
   std::uint8_t flags = 0;
@@ -201,6 +204,9 @@ class Search {
   // asking about every popped gaiting edge (a grid search each), but when many edges
   // fail (or no path exists) rounds multiply, so after `kPathValidationRounds` the
   // search asks about each gaiting edge when it is popped (plain lazy A*).
+  // The heuristic of the node `s` (see the top of this file).
+  double Heuristic(const GraphState& s) { return d_ * Delta(s.t) + GaitTerm(s).cost_um; }
+
   SearchResult Run() {
     const auto started = std::chrono::steady_clock::now();
     SearchResult result;
@@ -216,6 +222,8 @@ class Search {
       result.steps.clear();
     }
     result.expansions = expansions_;
+    WithinMemoryBound();
+    result.peak_bytes = peak_bytes_;
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return result;
@@ -357,25 +365,7 @@ class Search {
         if (model_.sampled().sample(j).admissible) order.push_back(j);
       }
       std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return run[a] > run[b]; });
-      order_run_[di].clear();
-      for (int j : order) order_run_[di].push_back(run[j]);
     }
-  }
-
-  // How many entries of order_[di] have a run of at least `need`.
-  int PhaseOneCount(int di, int need) const {
-    const std::vector<int>& runs = order_run_[di];
-    return static_cast<int>(
-        std::partition_point(runs.begin(), runs.end(), [need](int r) { return r >= need; }) -
-        runs.begin());
-  }
-
-  int MinEngagedRun(const GraphState& s, int di) const {
-    int best = s_;
-    for (int f = 0; f < n_; ++f) {
-      if (s.sample[f] >= 0) best = std::min(best, run_[di][s.sample[f]]);
-    }
-    return best;
   }
 
   // Memo values: (steps << 1) | 1 for "at least steps", (steps << 1) for exact.
@@ -419,12 +409,51 @@ class Search {
     return reach;
   }
 
-  // The blocked term of the heuristic; infinity for a dead end.
-  double BlockedTerm(const GraphState& s) {
-    const int need = Delta(s.t);
-    if (need == 0 || Reach(s, TowardGoal(s.t), need) >= need) return 0;
-    return Cheapest(s.Engaged(n_), s.last_removed >= 0);
+  // The coverage bound, built on first use (plans that roll straight to the goal
+  // never need it).
+  internal::CoverageBound& Coverage() {
+    if (!coverage_) {
+      std::vector<std::uint8_t> admissible(s_);
+      for (int j = 0; j < s_; ++j) admissible[j] = model_.sampled().sample(j).admissible;
+      coverage_.emplace(admissible, n_, problem_.grid.t_min, problem_.grid.t_max, goal_,
+                        internal::CoverageBound::StepCosts{ca_, car_, cr_}, problem_.hooks.reaches);
+    }
+    return *coverage_;
   }
+
+  // The rotations at which the engaged fingers of `s` end their runs toward T, plus
+  // `added_end` when a finger is about to be added with that end.
+  int RunEnds(const GraphState& s, std::array<int, kF>& ends, std::optional<int> added_end = {}) {
+    const int dir = TowardGoal(s.t);
+    const int di = DirIndex(dir);
+    int k = 0;
+    for (int f = 0; f < n_; ++f) {
+      if (s.sample[f] >= 0) ends[k++] = s.t + dir * Coverage().Steps(f, di, s.sample[f], s.t);
+    }
+    if (added_end) ends[k++] = *added_end;
+    return k;
+  }
+
+  // The coverage bound's least gaiting from `s` (with `added_end` as in RunEnds).
+  Gaiting CoverageCost(const GraphState& s, bool has_last_removed,
+                       std::optional<int> added_end = {}) {
+    std::array<int, kF> ends{};
+    const int k = RunEnds(s, ends, added_end);
+    return Coverage().GaitingCost(s.t, std::span<const int>(ends.data(), k), has_last_removed);
+  }
+
+  // The gaiting part of the heuristic of the valid node `s`; infinite cost for a dead
+  // end. None when the engaged set rolls straight to T; else at least one step of the
+  // cheapest kind, and at least the coverage bound (both compared as (cost, steps)).
+  Gaiting GaitTerm(const GraphState& s) {
+    const int need = Delta(s.t);
+    if (need == 0 || Reach(s, TowardGoal(s.t), need) >= need) return {};
+    const bool has_last_removed = s.last_removed >= 0;
+    return Later(Gaiting{Cheapest(s.Engaged(n_), has_last_removed), 1},
+                 CoverageCost(s, has_last_removed));
+  }
+
+  static Gaiting Later(const Gaiting& a, const Gaiting& b) { return a.Before(b) ? b : a; }
 
   // --- the heap ------------------------------------------------------------------
 
@@ -549,9 +578,9 @@ class Search {
 
   // --- adds --------------------------------------------------------------------------
 
-  // Iterators over the adds of node `parent`: canonical mode adds one finger (the last
-  // removed one when that is cheaper); otherwise one iterator re-adds the last
-  // removed finger and one adds each of the other free fingers.
+  // Iterators over the adds of node `parent`, one per finger: canonical mode adds one
+  // finger (the last removed one when that is cheaper); otherwise the last removed
+  // finger and each other free finger.
   void PushAdds(int parent) {
     const GraphState s = nodes_[parent].state;
     const int lr = s.last_removed;
@@ -567,81 +596,87 @@ class Search {
       PushAddIterator(parent, readd ? lr : other);
       return;
     }
-    if (lr >= 0) PushAddIterator(parent, lr);
-    if (other >= 0) PushAddIterator(parent, -1);
+    for (int f = 0; f < n_; ++f) {
+      if (s.sample[f] < 0) PushAddIterator(parent, f);
+    }
   }
 
-  // `finger` >= 0: that finger only; -1: every free finger but the last removed.
+  // Pushed at the parent's key: the candidates are ordered (and the key raised to the
+  // next candidate's bound) when the iterator is first popped.
   void PushAddIterator(int parent, int finger) {
     const Node& node = nodes_[parent];
-    const GraphState& s = node.state;
-    const bool readd = finger >= 0 && finger == s.last_removed;
     StepCounts counts = node.counts;
-    ++(readd ? counts.readd : counts.add);
-    Entry it = ChildOf(parent, counts, s.t, StepAction::kAdd);
+    ++(finger == node.state.last_removed ? counts.readd : counts.add);
+    Entry it = ChildOf(parent, counts, node.state.t, StepAction::kAdd);
     it.kind = Kind::kAdds;
     it.finger = static_cast<std::int8_t>(finger);
-    it.a = 0;
-    const int need = Delta(s.t);
-    const int di = DirIndex(TowardGoal(s.t));
-    if (MinEngagedRun(s, di) >= need && PhaseOneCount(di, need) > 0) {
-      it.flags = kPhaseOne;
-      Push(it);
-      return;
-    }
-    PushAddsPhaseTwo(it, s.Engaged(n_) + 1);
-  }
-
-  void PushAddsPhaseTwo(Entry it, int child_engaged) {
-    const double extra = Cheapest(child_engaged, false);
-    if (extra == kInfinity) return;
-    it.f += extra;
-    it.flags = 0;
     it.a = 0;
     Push(it);
   }
 
+  // Yields the adds of one finger in the coverage bound's order (those that roll
+  // furthest toward T first), so that the bound of the next candidate, which only
+  // grows along the order, keys the iterator: a child is checked only once the
+  // search reaches its bound.
   void YieldAdd(Entry it) {
     const GraphState& s = nodes_[it.parent].state;
-    const bool phase_one = (it.flags & kPhaseOne) != 0;
-    const int di = DirIndex(TowardGoal(s.t));
-    const int limit =
-        phase_one ? PhaseOneCount(di, Delta(s.t)) : static_cast<int>(order_[di].size());
+    const int f = it.finger;
+    const int dir = TowardGoal(s.t);
+    const int di = DirIndex(dir);
+    const std::span<const int> order = Coverage().AddOrder(f, di, s.t);
+    const double base = it.g + d_ * Delta(s.t);
+    const int gait_so_far = nodes_[it.parent].counts.gaiting() + 1;
     int budget = kYieldBatch;
-    for (int pos = it.a / kF, f0 = it.a % kF; pos < limit; ++pos, f0 = 0) {
-      if (--budget < 0) {
-        it.a = pos * kF + f0;
+    for (int pos = it.a; pos < static_cast<int>(order.size()); ++pos) {
+      const int x = order[pos];
+      const Gaiting rest = CoverageCost(s, false, s.t + dir * Coverage().Steps(f, di, x, s.t));
+      if (rest.cost_um == kInfinity) return;  // so is every later candidate's
+      const double bound = base + rest.cost_um;
+      const int bound_gait = gait_so_far + rest.steps;
+      const bool later = CostLess(it.f, bound) || (!CostLess(bound, it.f) && it.gait < bound_gait);
+      if (later || --budget < 0) {
+        if (later) {
+          it.f = std::max(it.f, bound);
+          it.gait = bound_gait;
+        }
+        it.a = pos;
         Push(it);
         return;
       }
-      const int x = order_[di][pos];
-      if (!DiscsClearOfEngaged(s, x)) continue;
-      for (int f = f0; f < n_; ++f) {
-        const bool wanted =
-            it.finger >= 0 ? f == it.finger : (s.sample[f] < 0 && f != s.last_removed);
-        if (!wanted || !Reaches(f, x, s.t)) continue;
-        Entry child = it;
-        child.kind = Kind::kChild;
-        child.finger = static_cast<std::int8_t>(f);
-        child.a = x;
-        if (Offer(child, phase_one)) {
-          it.a = pos * kF + f + 1;
-          Push(it);
-          return;
-        }
+      if (!DiscsClearOfEngaged(s, x) || !Reaches(f, x, s.t)) continue;
+      Entry child = it;
+      child.kind = Kind::kChild;
+      child.a = x;
+      if (Offer(child, false)) {
+        it.a = pos + 1;
+        Push(it);
+        return;
       }
     }
-    if (phase_one) PushAddsPhaseTwo(it, s.Engaged(n_) + 1);
   }
 
   // --- closed set and gaiting edges ---------------------------------------------------
 
-  // Whether an expanded node dominates (or is) `s`: same key, at most as far from T.
-  bool Closed(const StateKey& key, int delta) const {
+  // Whether an expanded node dominates (or is) the node `s` reached with counts `c`:
+  // the same key and, in canonical mode, at most as far from T and reached for no more
+  // than the cost of `s` plus the rolls between them (then no more gaiting steps).
+  // That suffices: a path from `s` shifted onto the expanded node reaches T at least
+  // that many rolls sooner (see the top of this file); with a consistent heuristic the
+  // first expansion of an exact key is optimal.
+  bool Closed(const StateKey& key, const GraphState& s, const StepCounts& c) const {
     const std::int32_t* closed = closed_.Find(key);
-    return closed != nullptr && *closed <= delta;
+    if (closed == nullptr) return false;
+    if (!canonical_) return true;
+    const Node& other = nodes_[*closed];
+    const int delta = Delta(s.t);
+    const int other_delta = Delta(other.state.t);
+    if (other_delta > delta) return false;
+    const double base = Cost(c) + d_ * delta;
+    const double other_base = Cost(other.counts) + d_ * other_delta;
+    if (CostLess(base, other_base)) return false;
+    return CostLess(other_base, base) || other.counts.gaiting() <= c.gaiting();
   }
-  bool Closed(const GraphState& s) const { return Closed(KeyOf(s), Delta(s.t)); }
+  bool Closed(const GraphState& s, const StepCounts& c) const { return Closed(KeyOf(s), s, c); }
 
   // A gaiting edge as the gaiting answer depends on it: the engaged samples before
   // the step (sorted in canonical mode, per finger with t otherwise), the step and the
@@ -725,12 +760,13 @@ class Search {
     StepCounts c;
     Materialize(child, s, c);
     const int delta = Delta(s.t);
-    if (Closed(s)) return false;
+    if (Closed(s, c)) return false;
     if (!Valid(child, s)) return false;
-    const double extra = BlockedTerm(s);
-    if (extra == kInfinity || (phase_one && extra > 0)) return false;
-    child.f = Cost(c) + d_ * delta + extra;
-    child.flags = kValidated | kExactKey | (extra > 0 ? kBlocked : 0);
+    const Gaiting gait = GaitTerm(s);
+    if (gait.cost_um == kInfinity || (phase_one && gait.steps > 0)) return false;
+    child.f = Cost(c) + d_ * delta + gait.cost_um;
+    child.gait = c.gaiting() + gait.steps;
+    child.flags = kValidated | kExactKey | (gait.steps > 0 ? kBlocked : 0);
     Push(child);
     return true;
   }
@@ -809,18 +845,20 @@ class Search {
     Materialize(e, s, c);
     const int delta = Delta(s.t);
     const StateKey key = KeyOf(s);
-    if (Closed(key, delta)) return -1;
+    if (Closed(key, s, c)) return -1;
     if ((e.flags & kValidated) == 0) {
       if (!Valid(e, s)) return -1;
       e.flags |= kValidated;
     }
     if ((e.flags & kExactKey) == 0) {
-      const double extra = BlockedTerm(s);
-      if (extra == kInfinity) return -1;
-      const double exact = Cost(c) + d_ * delta + extra;
-      e.flags |= kExactKey | (extra > 0 ? kBlocked : 0);
-      if (CostLess(e.f, exact)) {
-        e.f = exact;
+      const Gaiting gait = GaitTerm(s);
+      if (gait.cost_um == kInfinity) return -1;
+      const double exact = Cost(c) + d_ * delta + gait.cost_um;
+      const int exact_gait = c.gaiting() + gait.steps;
+      e.flags |= kExactKey | (gait.steps > 0 ? kBlocked : 0);
+      if (CostLess(e.f, exact) || (!CostLess(exact, e.f) && e.gait < exact_gait)) {
+        e.f = std::max(e.f, exact);
+        e.gait = exact_gait;
         Push(e);
         return -1;
       }
@@ -829,10 +867,11 @@ class Search {
         problem_.hooks.gaiting && !GaitingAllowed(e.finger, nodes_[e.parent].state, s)) {
       return -1;
     }
-    std::int32_t& slot = closed_.FindOrInsert(key, delta);
-    slot = std::min(slot, delta);
     nodes_.push_back({s, c, e.parent, e.action, e.finger, (e.flags & kBlocked) != 0});
     const int index = static_cast<int>(nodes_.size()) - 1;
+    // Keep the expanded node nearest T for the key (the one that dominates most).
+    std::int32_t& slot = closed_.FindOrInsert(key, index);
+    if (Delta(nodes_[slot].state.t) > delta) slot = index;
     if (s.t == goal_ && s.Engaged(n_) >= 2) return index;
     if (problem_.max_expansions > 0 && expansions_ >= problem_.max_expansions) {
       out_of_expansions_ = true;
@@ -850,18 +889,19 @@ class Search {
     for (int dir : {1, -1}) {
       const int t = s.t + dir;
       if (t < problem_.grid.t_min || t > problem_.grid.t_max) continue;
-      if (Closed(Rolled(s, dir))) continue;
       StepCounts counts = node.counts;
       ++counts.roll;
+      if (Closed(Rolled(s, dir), counts)) continue;
       Entry e = ChildOf(index, counts, t, StepAction::kRoll);
       e.a = dir;
       // A roll stays on the node's rolling run, so the child is blocked exactly when
       // the node is (and its last_removed is reset).
       e.flags = kExactKey;
       if (node.blocked) {
-        const double extra = Cheapest(k, false);
-        if (extra == kInfinity) continue;
-        e.f += extra;
+        const Gaiting extra = Later(Gaiting{Cheapest(k, false), 1}, CoverageCost(s, false));
+        if (extra.cost_um == kInfinity) continue;
+        e.f += extra.cost_um;
+        e.gait += extra.steps;
         e.flags |= kBlocked;
       }
       Push(e);
@@ -874,7 +914,7 @@ class Search {
         GraphState removed = s;
         removed.sample[f] = -1;
         removed.last_removed = f;
-        if (Closed(removed)) continue;
+        if (Closed(removed, counts)) continue;
         Entry e = ChildOf(index, counts, s.t, StepAction::kRemove);
         e.finger = static_cast<std::int8_t>(f);
         Push(e);
@@ -886,6 +926,7 @@ class Search {
   // --- the loop ------------------------------------------------------------------------
 
   int Loop(SearchResult& result) {
+    WithinMemoryBound();  // the previous round's closed set is dropped below
     heap_.clear();
     nodes_.clear();
     closed_ = StateTable();
@@ -893,10 +934,17 @@ class Search {
     PushStarts();
     std::uint64_t pops = 0;
     while (!heap_.empty()) {
-      if (++pops % kPollEvery == 0 && stop_.ShouldStop()) {
-        result.status = stop_.Cancelled() ? PlanStatus::kCancelled : PlanStatus::kTimeout;
-        if (result.status == PlanStatus::kTimeout) result.stop_reason = "time";
-        return -1;
+      if (++pops % kPollEvery == 0) {
+        if (stop_.ShouldStop()) {
+          result.status = stop_.Cancelled() ? PlanStatus::kCancelled : PlanStatus::kTimeout;
+          if (result.status == PlanStatus::kTimeout) result.stop_reason = "time";
+          return -1;
+        }
+        if (!WithinMemoryBound()) {
+          result.status = PlanStatus::kTimeout;
+          result.stop_reason = "memory";
+          return -1;
+        }
       }
       const Entry e = Pop();
       switch (e.kind) {
@@ -920,6 +968,28 @@ class Search {
     return -1;
   }
 
+  // The memory the search holds now (as allocated; the map entries of gaiting_known_
+  // counted with a red-black tree node's overhead).
+  std::uint64_t Bytes() const {
+    constexpr std::size_t kTreeNodeBytes = 32 + sizeof(std::pair<std::array<std::uint64_t, 3>, bool>);
+    std::size_t bytes = nodes_.capacity() * sizeof(Node) + heap_.capacity() * sizeof(Entry) +
+                        closed_.bytes() + reach_memo_.bytes() +
+                        gaiting_known_.size() * kTreeNodeBytes +
+                        walk_.capacity() * sizeof(StateKey) +
+                        sources_.capacity() * sizeof(SourceEntry) + source_in_region_.capacity();
+    for (int di = 0; di < 2; ++di) {
+      bytes += (run_[di].capacity() + order_[di].capacity()) * sizeof(int);
+    }
+    if (coverage_) bytes += coverage_->bytes();
+    return bytes;
+  }
+
+  // Records the peak memory; false once it exceeds the problem's bound.
+  bool WithinMemoryBound() {
+    peak_bytes_ = std::max(peak_bytes_, Bytes());
+    return problem_.max_bytes == 0 || peak_bytes_ <= problem_.max_bytes;
+  }
+
   void Reconstruct(int goal, SearchResult& result) const {
     for (int i = goal; i >= 0; i = nodes_[i].parent) {
       const Node& node = nodes_[i];
@@ -941,7 +1011,6 @@ class Search {
 
   std::array<std::vector<int>, 2> run_;                // per direction index, per sample
   std::array<std::vector<int>, 2> order_;              // admissible samples, longest run first
-  std::array<std::vector<int>, 2> order_run_;          // their runs
   std::vector<SourceEntry> sources_;                   // longest rolling run toward T first
   std::array<internal::BucketPairs, 2> source_pairs_;  // phase one, phase two
   std::vector<std::int8_t> source_in_region_;          // -1 unknown, else 0 or 1
@@ -952,8 +1021,10 @@ class Search {
   StateTable reach_memo_;  // reach key -> encoded reach
   std::vector<StateKey> walk_;
   std::map<std::array<std::uint64_t, 3>, bool> gaiting_known_;
+  std::optional<internal::CoverageBound> coverage_;
   bool validate_at_pop_ = false;
   std::uint64_t expansions_ = 0;
+  std::uint64_t peak_bytes_ = 0;
   bool out_of_expansions_ = false;
 };
 
@@ -962,6 +1033,11 @@ class Search {
 SearchResult SearchManipulationGraph(const LazyMaps& maps, const SearchProblem& problem,
                                      const StopCondition& stop) {
   return Search(maps, problem, stop).Run();
+}
+
+double internal::SearchHeuristic(const LazyMaps& maps, const SearchProblem& problem,
+                                 const GraphState& s) {
+  return Search(maps, problem, StopCondition()).Heuristic(s);
 }
 
 }  // namespace microdex

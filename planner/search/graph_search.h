@@ -99,15 +99,21 @@ struct SearchProblem {
   bool canonical = true;
   SearchHooks hooks;
   std::uint64_t max_expansions = 0;  ///< 0: no limit
+  /// The most memory the search may hold (`SearchResult::peak_bytes`); 0: no limit.
+  /// A search that would need more stops as kTimeout with stop reason "memory".
+  std::uint64_t max_bytes = 0;
 };
 
 /// The outcome of a search: an optimal path (least cost, then fewest gaiting steps).
 struct SearchResult {
   PlanStatus status = PlanStatus::kNoPath;
-  std::string stop_reason;       ///< kTimeout: "time" or "expansions"
+  std::string stop_reason;       ///< kTimeout: "time", "expansions" or "memory"
   std::vector<GraphStep> steps;  ///< kFound: the start first, the goal last
   StepCounts counts;
   std::uint64_t expansions = 0;
+  /// The most memory the search held at once: its nodes, heap, closed set, memos and
+  /// tables (as allocated), not the maps it asked.
+  std::uint64_t peak_bytes = 0;
   double seconds = 0;
 };
 
@@ -116,5 +122,15 @@ struct SearchResult {
 /// 65534 samples, a grid whose bounds do not hold 0 and T).
 SearchResult SearchManipulationGraph(const LazyMaps& maps, const SearchProblem& problem,
                                      const StopCondition& stop);
+
+namespace internal {
+
+/// The search's heuristic at the node `s` (graph_search.cc): a lower bound of the
+/// cost of every path from `s` to the goal, infinity where the search proves that
+/// none exists. `s` must be a node (its set in M_k, every finger in its region). For
+/// tests that hold it against exact costs-to-go.
+double SearchHeuristic(const LazyMaps& maps, const SearchProblem& problem, const GraphState& s);
+
+}  // namespace internal
 
 }  // namespace microdex

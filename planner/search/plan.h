@@ -51,7 +51,7 @@ struct PlanStep {
 /// A planning result (ARCHITECTURE.md, plan JSON).
 struct Plan {
   PlanStatus status = PlanStatus::kNoPath;
-  std::string stop_reason;  ///< for kTimeout: "time" or "expansions"
+  std::string stop_reason;  ///< for kTimeout: "time", "expansions" or "memory"
   std::string reason;       ///< kInvalidStart (or kNoPath before any search): why, in words
   double cost_um = 0;
   int goal_index = 0;
@@ -68,6 +68,7 @@ struct Plan {
   double min_margin = 0;
   double max_contact_drift_um = 0;
   std::uint64_t expansions = 0;
+  std::uint64_t search_peak_bytes = 0;  ///< the search's peak memory (SearchResult::peak_bytes)
   double seconds = 0;
   std::vector<PlanStep> steps;
 };

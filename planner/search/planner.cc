@@ -99,6 +99,11 @@ SearchHooks HooksFor(const SampledContour& sampled, const HandModel& hand, const
 
 Plan PlanRotation(const LazyMaps& maps, const HandModel& hand, const PlanRequest& request,
                   const StopCondition& stop) {
+  return internal::PlanRotationWith(&SearchManipulationGraph, maps, hand, request, stop);
+}
+
+Plan internal::PlanRotationWith(GraphSearchFn search, const LazyMaps& maps, const HandModel& hand,
+                                const PlanRequest& request, const StopCondition& stop) {
   const auto started = std::chrono::steady_clock::now();
   const GraspModel& model = maps.model();
   const SampledContour& sampled = model.sampled();
@@ -131,6 +136,7 @@ Plan PlanRotation(const LazyMaps& maps, const HandModel& hand, const PlanRequest
   problem.grid = grid;
   problem.fingers = fingers;
   problem.max_expansions = request.max_expansions;
+  problem.max_bytes = request.max_search_bytes;
   problem.canonical = hand.unlimited();
   switch (request.start.mode) {
     case StartMode::kExplicit: {
@@ -157,10 +163,11 @@ Plan PlanRotation(const LazyMaps& maps, const HandModel& hand, const PlanRequest
       break;
   }
   problem.hooks = HooksFor(sampled, hand, grid, request);
-  const SearchResult result = SearchManipulationGraph(maps, problem, stop);
+  const SearchResult result = search(maps, problem, stop);
   plan.status = result.status;
   plan.stop_reason = result.stop_reason;
   plan.expansions = result.expansions;
+  plan.search_peak_bytes = result.peak_bytes;
   if (result.status == PlanStatus::kFound) {
     FillPlanFromPath(result, model, hand, grid, request.gaiting_clearance_um, plan);
   }

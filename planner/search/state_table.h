@@ -44,6 +44,10 @@ class StateTable {
   }
 
   std::size_t size() const { return used_; }
+  /// The memory the table holds.
+  std::size_t bytes() const {
+    return keys_.capacity() * sizeof(StateKey) + values_.capacity() * sizeof(std::int32_t);
+  }
 
  private:
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};

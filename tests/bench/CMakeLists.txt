@@ -9,3 +9,5 @@ endforeach()
 if(TARGET tracking_bench)
   target_link_libraries(tracking_bench PRIVATE microdex::vision)
 endif()
+# plan_bench compares the search against its previous version, frozen in baseline/.
+target_sources(plan_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/baseline/previous_graph_search.cc)
