@@ -62,7 +62,7 @@ FlagParser MakeParser(ExperimentFlags& o) {
   parser.AddString("seed", &o.seed, "N", "seed of the random streams, a 64-bit unsigned integer [1]");
   parser.AddString("conditions", &o.conditions, "LIST", "sticky and/or non-sticky [sticky,non-sticky]");
   parser.AddString("max-expansions", &o.max_expansions, "N",
-                   "expansion budget per plan, 0 for none [" + std::to_string(kDefaultMaxExpansions) + "]");
+                   "expansion budget per plan, 0 for none [none]");
   parser.AddInt("threads", &o.threads, "N", "worker threads [all cores]");
   parser.AddString("shard", &o.shard, "i/N", "run only part i of N (merge the parts with 'merge')");
   parser.AddString("out", &o.out, "DIR", "directory for the JSON, CSV and figures [microdex-out]");
@@ -211,7 +211,13 @@ std::string OrDash(bool present, const char* format, double value) {
 void PrintObjects(const ExperimentReport& report, std::ostream& out) {
   const nlohmann::json& study = report.study;
   out << "study     seed " << study.at("seed") << ", " << report.layout.trials
-      << " trials per amplitude, expansion budget " << study.at("max_expansions") << " per plan";
+      << " trials per amplitude, expansion budget ";
+  const std::uint64_t budget = study.at("max_expansions").get<std::uint64_t>();
+  if (budget == 0) {
+    out << "none";
+  } else {
+    out << budget << " per plan";
+  }
   if (report.shard) out << ", shard " << report.shard->index << "/" << report.shard->count;
   out << "\n";
   for (const nlohmann::json& object : study.at("objects")) {

@@ -31,11 +31,13 @@ ExperimentObject ObjectFromProto(const v1::StudyObject& study, ProblemBuilder& p
   return object;
 }
 
+// Unset or 0 is no budget, as offline: the study's deadline and each plan's memory
+// bound protect the server.
 std::uint64_t ExpansionBudget(const v1::ExperimentRequest& request, const ServerLimits& limits) {
   if (!request.has_max_expansions()) return kDefaultMaxExpansions;
   const std::uint64_t asked = request.max_expansions();
-  if (asked == 0 || asked > limits.max_expansions) {
-    throw LimitError("max_expansions " + (asked == 0 ? std::string("0 (none)") : std::to_string(asked)) +
+  if (asked > limits.max_expansions) {
+    throw LimitError("max_expansions " + std::to_string(asked) +
                      " is over the server's limit of " + std::to_string(limits.max_expansions) +
                      " per plan");
   }

@@ -17,7 +17,7 @@ namespace microdex::server {
 /// parameters are those a plan would use), then ValidateExperimentSpec.
 /// @throws std::invalid_argument naming a bad value (an object id, an unknown
 /// condition, a malformed shard, ValidateExperimentSpec's reasons); LimitError for an
-/// expansion budget (0 means none) over `limits.max_expansions` or more plans than
+/// expansion budget over `limits.max_expansions` (unset or 0: none) or more plans than
 /// `limits.max_experiment_plans`.
 ExperimentSpec StudyFromProto(const v1::ExperimentRequest& request, ProblemBuilder& problems,
                               const ServerLimits& limits);

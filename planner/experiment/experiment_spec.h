@@ -50,9 +50,12 @@ struct ExperimentObject {
 /// positive, naming the object and the value.
 ModelParams ConditionParams(const ExperimentObject& object, Condition condition);
 
-/// The per-plan expansion budget of a study unless set: machine-independent, so that
-/// results do not depend on the machine (see docs/reproduction.md for the choice).
-inline constexpr std::uint64_t kDefaultMaxExpansions = 100'000;
+/// The per-plan expansion budget of a study unless set: none, since the exact search
+/// decides every plan (a budget would decide answers; see docs/reproduction.md).
+inline constexpr std::uint64_t kDefaultMaxExpansions = 0;
+/// The memory bound of one plan's search in a study unless set (a limit that protects
+/// the process, far above what the studies need; SearchResult::peak_bytes).
+inline constexpr std::uint64_t kDefaultMaxSearchBytes = std::uint64_t{4} << 30;
 /// The most trials per amplitude a study may ask for.
 inline constexpr int kMaxTrials = 1'000'000;
 /// The most plans (objects x amplitudes x trials x conditions) a study may ask for.

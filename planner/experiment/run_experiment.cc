@@ -29,7 +29,8 @@ struct Task {
 };
 
 TrialRecord RunTrial(const ExperimentSpec& spec, const StudyObject& study, const Task& task,
-                     const StopCondition& stop, double& seconds) {
+                     const ExperimentOptions& options, double& seconds) {
+  const StopCondition& stop = options.stop;
   const std::string& name = spec.objects[task.object].shape.name;
   const Condition condition = spec.conditions[task.condition];
   TrialRecord record;
@@ -43,10 +44,11 @@ TrialRecord RunTrial(const ExperimentSpec& spec, const StudyObject& study, const
   request.start.mode = StartMode::kExplicit;
   request.start.contacts.assign(record.start.begin(), record.start.end());
   request.max_expansions = spec.max_expansions;
+  request.max_search_bytes = options.max_search_bytes;
   const Plan plan =
       PlanRotation(*study.maps[static_cast<int>(condition)]->lazy, *study.hand, request, stop);
   // A plan stopped by the caller's deadline is not a budget hit: the run is incomplete.
-  record.status = plan.status == PlanStatus::kTimeout && plan.stop_reason != "expansions"
+  record.status = plan.status == PlanStatus::kTimeout && plan.stop_reason == "time"
                       ? PlanStatus::kCancelled
                       : plan.status;
   record.expansions = plan.expansions;
@@ -120,7 +122,7 @@ ExperimentRun RunExperiment(const ExperimentSpec& spec, const ExperimentOptions&
         return [&](int i) {
           const Task& task = tasks[i];
           double seconds = 0;
-          run.records[i] = RunTrial(spec, run.objects[task.object], task, options.stop, seconds);
+          run.records[i] = RunTrial(spec, run.objects[task.object], task, options, seconds);
           {
             std::lock_guard lock(seconds_mutex);
             plan_seconds += seconds;

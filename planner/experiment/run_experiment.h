@@ -16,6 +16,9 @@ namespace microdex {
 /// How a study runs (none of it changes the results).
 struct ExperimentOptions {
   int threads = 1;
+  /// Each plan's search memory bound; a plan that reaches it is a timeout (stop
+  /// reason "memory"), like one that spends its expansion budget.
+  std::uint64_t max_search_bytes = kDefaultMaxSearchBytes;
   StopCondition stop;
   ProgressFn progress;
 };

@@ -126,12 +126,10 @@ TEST(ExperimentRpcTest, StudiesOverTheServersLimitsGetResourceExhausted) {
   const RemoteClient client(server.connect());
   v1::ExperimentRequest too_many = BuiltinRequest("polygon");
   too_many.set_trials(6);  // 1 amplitude x 6 trials x 2 conditions = 12 plans
-  v1::ExperimentRequest no_budget = BuiltinRequest("polygon");
-  no_budget.set_max_expansions(0);
   v1::ExperimentRequest big_budget = BuiltinRequest("polygon");
   big_budget.set_max_expansions(501);
   for (const auto& [request, reason] : std::vector<std::pair<v1::ExperimentRequest, std::string>>{
-           {too_many, "12 plans"}, {no_budget, "0 (none)"}, {big_budget, "501"}}) {
+           {too_many, "12 plans"}, {big_budget, "501"}}) {
     const StudyAnswer answer = RunStudy(client, request, std::chrono::seconds(60));
     EXPECT_EQ(answer.status.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << reason;
     EXPECT_NE(answer.status.error_message().find(reason), std::string::npos)
