@@ -15,6 +15,7 @@ option(MICRODEX_BUILD_TESTS "Build the tests and benchmarks" ON)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(pugixml REQUIRED)
 # The service (proto/, server/, client/lib/): gRPC, protobuf, prometheus-cpp, OpenSSL.
 find_package(Protobuf REQUIRED)
 find_package(gRPC CONFIG REQUIRED)

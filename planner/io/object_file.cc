@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "planner/io/builtin_objects.h"
 #include "planner/io/drawing_outline.h"
@@ -33,25 +35,52 @@ std::vector<Vec2> ReadPointList(const std::string& key, const json& value) {
   return points;
 }
 
-ObjectShape ReadByExtension(const std::string& path, const std::string& text) {
-  const std::filesystem::path file(path);
-  std::string extension = file.extension().string();
+/// The lower-case extension of `path` (".svg").
+std::string LowerExtension(const std::filesystem::path& path) {
+  std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return std::tolower(c); });
+  return extension;
+}
+
+/// A drawing's path and the outline that "PATH.svg#NAME" or "PATH.dxf#NAME" picks;
+/// any other path as it is, with no selector.
+std::pair<std::string, std::string> SplitSelector(const std::string& spec) {
+  const size_t hash = spec.rfind('#');
+  if (hash == std::string::npos) return {spec, ""};
+  const std::string file = spec.substr(0, hash);
+  const std::string extension = LowerExtension(file);
+  if (extension != ".svg" && extension != ".dxf") return {spec, ""};
+  return {file, spec.substr(hash + 1)};
+}
+
+void CheckReadOptions(const ObjectReadOptions& options) {
+  if (options.um_per_unit && !(*options.um_per_unit > 0 && std::isfinite(*options.um_per_unit))) {
+    throw std::invalid_argument("um per drawing unit must be a positive number, got " +
+                                std::to_string(*options.um_per_unit));
+  }
+  if (!(options.chordal_tolerance_um > 0 && std::isfinite(options.chordal_tolerance_um))) {
+    throw std::invalid_argument("chordal tolerance must be a positive number of um, got " +
+                                std::to_string(options.chordal_tolerance_um));
+  }
+}
+
+ObjectShape ReadByExtension(const std::string& path, const std::string& selector,
+                            const std::string& text, const ObjectReadOptions& options) {
+  const std::string extension = LowerExtension(path);
+  if (extension == ".json") return ParseObjectJson(text);
   ObjectShape shape;
-  if (extension == ".json") {
-    shape = ParseObjectJson(text);
-  } else if (extension == ".svg") {
-    shape.points_um = internal::ReadSvgOutline(text);
-    // SVG's y axis points down; `0.0 - y` (not `-y`) keeps zeros positive.
-    for (Vec2& p : shape.points_um) p.y = 0.0 - p.y;
+  internal::DrawingOutline outline;
+  if (extension == ".svg") {
+    outline = internal::ReadSvgOutline(text, options, selector);
   } else if (extension == ".dxf") {
-    shape.points_um = internal::ReadDxfOutline(text);
+    outline = internal::ReadDxfOutline(text, options, selector);
   } else {
     throw std::invalid_argument("unknown extension '" + extension +
                                 "' (expected .json, .svg or .dxf)");
   }
-  if (shape.name.empty()) shape.name = file.stem().string();
+  shape.kind = outline.curved ? ContourKind::kCurve : ContourKind::kPolygon;
+  shape.points_um = std::move(outline.points_um);
   return shape;
 }
 
@@ -98,19 +127,23 @@ ObjectShape ParseObjectJson(std::string_view text) {
   return shape;
 }
 
-ObjectShape ReadObjectFile(const std::string& path) {
+ObjectShape ReadObjectFile(const std::string& spec, const ObjectReadOptions& options) {
+  CheckReadOptions(options);
+  const auto [path, selector] = SplitSelector(spec);
   const std::optional<std::string> text = internal::ReadFileText(path);
   if (!text) throw std::invalid_argument("cannot read object file '" + path + "'");
   try {
-    return ReadByExtension(path, *text);
+    ObjectShape shape = ReadByExtension(path, selector, *text, options);
+    if (shape.name.empty()) shape.name = std::filesystem::path(path).stem().string();
+    return shape;
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument("object file '" + path + "': " + e.what());
+    throw std::invalid_argument("object file '" + spec + "': " + e.what());
   }
 }
 
-ObjectShape ResolveObject(const std::string& spec) {
+ObjectShape ResolveObject(const std::string& spec, const ObjectReadOptions& options) {
   if (spec.starts_with(kBuiltinPrefix)) return BuiltinObject(spec.substr(kBuiltinPrefix.size()));
-  return ReadObjectFile(spec);
+  return ReadObjectFile(spec, options);
 }
 
 std::string ObjectToJson(const ObjectShape& shape) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -14,16 +15,30 @@ namespace microdex {
 /// the missing list. Geometry is checked later, by Contour::Make.
 ObjectShape ParseObjectJson(std::string_view text);
 
+/// The default largest distance between a curve of a drawing and the chords that
+/// replace it, in um: well under the default sampling step (0.25 um), well above the
+/// 0.001 um to which coordinates are rounded.
+inline constexpr double kDefaultChordalToleranceUm = 0.01;
+
+/// How a drawing (SVG, DXF) becomes an object.
+struct ObjectReadOptions {
+  /// Micrometres per drawing unit (an SVG user unit, a DXF drawing unit), over the
+  /// units the file states; empty: the file's units (none stated: 1 um per unit).
+  std::optional<double> um_per_unit;
+  /// The largest distance, in um, between a curve and its chords.
+  double chordal_tolerance_um = kDefaultChordalToleranceUm;
+};
+
 /// Reads an object file by its extension (case-insensitive): .json (above; a missing
-/// name becomes the file stem); .svg, the first <polygon points=...> or <path d=...>
-/// with absolute or relative M L H V Z commands (one subpath, no transform; user units
-/// read as um; y negated, since SVG's y axis points down); .dxf, the first LWPOLYLINE
-/// (straight segments only). SVG and DXF give a polygon named after the file stem.
+/// name becomes the file stem); .svg and .dxf, the drawing's one closed outline as
+/// docs/object-formats.md describes (a `curve` when any piece of it is curved, else a
+/// `polygon`, named after the file stem). A drawing's path may end in "#NAME" to pick
+/// one outline: the SVG element with id NAME, the DXF layer NAME.
 /// @throws std::invalid_argument whose message names the path.
-ObjectShape ReadObjectFile(const std::string& path);
+ObjectShape ReadObjectFile(const std::string& path, const ObjectReadOptions& options = {});
 
 /// "builtin:NAME" gives BuiltinObject(NAME); anything else is read by ReadObjectFile.
-ObjectShape ResolveObject(const std::string& spec);
+ObjectShape ResolveObject(const std::string& spec, const ObjectReadOptions& options = {});
 
 /// The object JSON text of `shape`; ParseObjectJson gives `shape` back exactly.
 std::string ObjectToJson(const ObjectShape& shape);

@@ -191,34 +191,36 @@ TEST(ReadObjectFileTest, ReadsSvgPathWithRelativeCommands) {
             (Points{{1, 1}, {11, 1}, {11, 11}, {0.5, 11}, {1, 1}}));
 }
 
-TEST(ReadObjectFileTest, ReadsTheFirstSvgShapeSkippingComments) {
+TEST(ReadObjectFileTest, ReadsTheOneSvgShapeSkippingComments) {
   const std::string path = WriteFile("p.svg", R"(<svg><!-- <path d="M 5 5 L 6 6 L 5 6"/> -->
-      <g><svg:path d="M 0 0 L 2 0 L 2 -2"/><polygon points="0 0 9 0 9 9"/></g></svg>)");
+      <g><svg:path d="M 0 0 L 2 0 L 2 -2"/></g></svg>)");
   EXPECT_EQ(AsPairs(ReadObjectFile(path).points_um), (Points{{0, 0}, {2, 0}, {2, 2}}));
 }
 
-TEST(ReadObjectFileTest, RejectsUnsupportedSvgPathCommand) {
-  const std::string path = WriteFile("c.svg", R"(<svg><path d="M 0 0 C 1 1 2 2 3 0 Z"/></svg>)");
-  EXPECT_EQ(ReadError(path),
-            "object file '" + path + "': svg path command 'C' is not supported (only M L H V Z)");
+TEST(ReadObjectFileTest, RejectsUnknownSvgPathCommand) {
+  const std::string path = WriteFile("c.svg", R"(<svg><path d="M 0 0 X 1 1 2 2 3 0 Z"/></svg>)");
+  EXPECT_EQ(ReadError(path), "object file '" + path +
+                                 "': <path> on line 1: svg path command 'X' at offset 6 is not an "
+                                 "SVG path command");
 }
 
-TEST(ReadObjectFileTest, RejectsSecondSvgSubpath) {
+TEST(ReadObjectFileTest, RejectsTwoSvgSubpathsNamingBoth) {
   const std::string path =
       WriteFile("two.svg", R"(<svg><path d="M 0 0 L 1 0 L 1 1 Z M 5 5 L 6 5 L 6 6"/></svg>)");
-  EXPECT_THAT(ReadError(path), HasSubstr("only one closed subpath is supported, got 'M' after Z"));
+  EXPECT_THAT(ReadError(path), HasSubstr("svg has 2 closed outlines, an object is one: <path> on "
+                                         "line 1 subpath 1 (1 x 1 um); <path> on line 1 subpath 2"));
 }
 
-TEST(ReadObjectFileTest, RejectsSvgTransform) {
+TEST(ReadObjectFileTest, AppliesSvgTransform) {
   const std::string path = WriteFile(
       "t.svg", R"svg(<svg><polygon transform="scale(2)" points="0 0 1 0 0 1"/></svg>)svg");
-  EXPECT_THAT(ReadError(path),
-              HasSubstr("svg <polygon> has a transform attribute, which is not supported"));
+  EXPECT_EQ(AsPairs(ReadObjectFile(path).points_um), (Points{{0, 0}, {2, 0}, {0, -2}}));
 }
 
 TEST(ReadObjectFileTest, RejectsSvgWithoutShape) {
-  const std::string path = WriteFile("empty.svg", R"(<svg><circle r="5"/></svg>)");
-  EXPECT_EQ(ReadError(path), "object file '" + path + "': svg has no <polygon> or <path> element");
+  const std::string path = WriteFile("empty.svg", R"(<svg><line x2="5" y2="5"/></svg>)");
+  EXPECT_EQ(ReadError(path),
+            "object file '" + path + "': svg has no closed outline that encloses an area");
 }
 
 TEST(ReadObjectFileTest, RejectsOddSvgPolygonPointCount) {
@@ -233,7 +235,8 @@ std::string Dxf(const std::vector<std::string>& pairs) {
   return text;
 }
 
-TEST(ReadObjectFileTest, ReadsTheFirstDxfLwpolyline) {
+// Verifies that the LINE and the degenerate LWPOLYLINE, enclosing nothing, are not outlines.
+TEST(ReadObjectFileTest, ReadsTheOneClosedDxfLwpolyline) {
   const std::string path = WriteFile(
       "plate.dxf",
       Dxf({"  0", "SECTION", "  2",        "ENTITIES", "  0", "LINE",   " 10",        "50",  " 20",
@@ -247,12 +250,11 @@ TEST(ReadObjectFileTest, ReadsTheFirstDxfLwpolyline) {
   EXPECT_EQ(AsPairs(shape.points_um), (Points{{0, 0}, {20.5, 0}, {0, -7}}));
 }
 
-TEST(ReadObjectFileTest, RejectsDxfArc) {
+TEST(ReadObjectFileTest, ReadsDxfBulgeAsACurve) {
   const std::string path =
-      WriteFile("arc.dxf", Dxf({"0", "LWPOLYLINE", "10", "0", "20", "0", "42", "0.5", "10", "1",
-                                "20", "0", "10", "1", "20", "1", "0", "EOF"}));
-  EXPECT_THAT(ReadError(path),
-              HasSubstr("dxf LWPOLYLINE arcs are not supported, got bulge 0.5 on line 8"));
+      WriteFile("arc.dxf", Dxf({"0", "LWPOLYLINE", "70", "1", "10", "0", "20", "0", "42", "0.5",
+                                "10", "1", "20", "0", "10", "1", "20", "1", "0", "EOF"}));
+  EXPECT_EQ(ReadObjectFile(path).kind, ContourKind::kCurve);
 }
 
 TEST(ReadObjectFileTest, RejectsDxfVertexCountMismatch) {
@@ -260,12 +262,22 @@ TEST(ReadObjectFileTest, RejectsDxfVertexCountMismatch) {
       WriteFile("n.dxf", Dxf({"0", "LWPOLYLINE", "90", "4", "10", "0", "20", "0", "10", "1", "20",
                               "0", "10", "1", "20", "1", "0", "EOF"}));
   EXPECT_THAT(ReadError(path),
-              HasSubstr("dxf LWPOLYLINE declares 4 vertices (group 90) but lists 3"));
+              HasSubstr("dxf LWPOLYLINE declares 4 vertices (group 90 on line 4) but lists 3"));
 }
 
-TEST(ReadObjectFileTest, RejectsDxfWithoutLwpolyline) {
+// Verifies the fuzzer's finding: a count of nan is named as such, not as a huge integer.
+TEST(ReadObjectFileTest, RejectsDxfVertexCountNanNamingIt) {
+  const std::string path =
+      WriteFile("n.dxf", Dxf({"0", "LWPOLYLINE", "90", "nan", "10", "0", "20", "0", "0", "EOF"}));
+  EXPECT_THAT(ReadError(path),
+              HasSubstr("dxf group 90 value \"nan\" on line 4 is not a finite number"));
+}
+
+TEST(ReadObjectFileTest, RejectsDxfWithoutClosedOutline) {
   const std::string path = WriteFile("line.dxf", Dxf({"0", "LINE", "10", "0", "0", "EOF"}));
-  EXPECT_EQ(ReadError(path), "object file '" + path + "': dxf has no LWPOLYLINE entity");
+  EXPECT_THAT(ReadError(path), HasSubstr("dxf has no closed outline that encloses an area; open: "
+                                         "LINE on line 2 (layer 0) from (0.000000, 0.000000) to "
+                                         "(0.000000, 0.000000) um"));
 }
 
 TEST(ResolveObjectTest, ResolvesBuiltinNames) {
