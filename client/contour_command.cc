@@ -1,5 +1,6 @@
 // `microdex contour`: an object file from an image of the object (vision/), for
 // `microdex plan --object FILE`.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -20,6 +21,7 @@ namespace {
 
 struct ContourOptions {
   std::optional<double> um_per_px;
+  std::optional<double> epsilon_um;
   std::optional<std::string> out;
   std::optional<std::string> name;
   bool dark_object = false;
@@ -29,6 +31,8 @@ struct ContourOptions {
 FlagParser MakeParser(ContourOptions& o) {
   FlagParser p;
   p.AddDouble("um-per-px", &o.um_per_px, "X", "image scale in micrometres per pixel (required)");
+  p.AddDouble("epsilon-um", &o.epsilon_um, "X",
+              "Douglas-Peucker tolerance of a curve's points, in um [a quarter pixel]");
   p.AddString("out", &o.out, "FILE", "write the object JSON here [standard output]");
   p.AddString("name", &o.name, "N", "object name [the image file stem]");
   p.AddBool("dark-object", &o.dark_object, "the object is darker than the background");
@@ -41,8 +45,23 @@ std::string Usage(const FlagParser& parser) {
          "Extracts the outer contour of the largest object in IMAGE (any format OpenCV reads;\n"
          "the object brighter than the background unless --dark-object) and writes it as an\n"
          "object file (ARCHITECTURE.md): kind polygon when a few straight sides fit it,\n"
-         "otherwise kind curve. y points up: y = -row * scale.\n\nflags:\n" +
+         "otherwise kind curve, its traced boundary simplified within --epsilon-um. Prints\n"
+         "the fitted error: the largest distance from the traced boundary to the object.\n"
+         "y points up: y = -row * scale.\n\nflags:\n" +
          parser.Help();
+}
+
+/// The largest distance, in um, from the traced boundary (simplified only within a
+/// hundredth of a pixel, i.e. as traced) to the outline of `object`.
+double FittedErrorUm(const cv::Mat& image, double um_per_px, vision::ExtractionOptions options,
+                     const Contour& object) {
+  options.tolerance_px = 0.01;
+  double worst = 0;
+  for (const Vec2& p : vision::ExtractContour(image, um_per_px, options)) {
+    // The object's frame is centred on its centroid; the traced points are not.
+    worst = std::max(worst, object.DistanceTo(p - object.centroid_input()));
+  }
+  return worst;
 }
 
 }  // namespace
@@ -66,12 +85,22 @@ int RunContourCommand(std::span<const std::string> args) {
 
   vision::ExtractionOptions extraction;
   extraction.dark_object = options.dark_object;
+  if (options.epsilon_um) {
+    if (!(*options.epsilon_um > 0)) {
+      throw UsageError("--epsilon-um must be positive, got " + Format("%g", *options.epsilon_um));
+    }
+    extraction.tolerance_px = *options.epsilon_um / *options.um_per_px;
+  }
   const std::string name = options.name.value_or(std::filesystem::path(path).stem().string());
   const ObjectShape shape = vision::ExtractObject(image, *options.um_per_px, name, extraction);
   const Contour contour = Contour::Make(shape);  // what `plan` will check
+  const std::string fit =
+      Format("fitted within %.3g um", FittedErrorUm(image, *options.um_per_px, extraction, contour));
   const std::string json = ObjectToJson(shape);
   if (!options.out) {
     std::cout << json;
+    std::cerr << (shape.kind == ContourKind::kPolygon ? "polygon, " : "curve, ")
+              << shape.points_um.size() << " points, " << fit << "\n";
     return kExitOk;
   }
   std::ofstream file(*options.out, std::ios::binary);
@@ -79,7 +108,7 @@ int RunContourCommand(std::span<const std::string> args) {
   if (!file) throw std::runtime_error("cannot write '" + *options.out + "'");
   std::cout << "wrote " << *options.out << ": " << (shape.kind == ContourKind::kPolygon ? "polygon" : "curve")
             << ", " << shape.points_um.size() << " points, area " << Format("%.1f", contour.area_um2())
-            << " um^2, perimeter " << Format("%.1f", contour.perimeter_um()) << " um\n";
+            << " um^2, perimeter " << Format("%.1f", contour.perimeter_um()) << " um, " << fit << "\n";
   return kExitOk;
 }
 

@@ -19,6 +19,7 @@ namespace {
 
 struct ExecuteOptions {
   std::string object = "builtin:arbitrary";
+  DrawingFlags drawing;
   std::optional<std::string> config;
   std::optional<double> step_um;
   std::optional<double> rotation_deg;
@@ -35,6 +36,7 @@ FlagParser MakeParser(ExecuteOptions& o) {
   FlagParser p;
   p.AddString("server", &o.server, "ADDR", "microdex-server started with --device-domain (required)");
   p.AddString("object", &o.object, "SPEC", "builtin:NAME or an object file [builtin:arbitrary]");
+  AddDrawingFlags(p, o.drawing);
   p.AddString("config", &o.config, "FILE", "configuration JSON over the object's defaults");
   p.AddDouble("step-um", &o.step_um, "X", "sampling step in um (overrides the config)");
   p.AddDouble("rotate", &o.rotation_deg, "DEG", "rotation, CCW positive (as plan) [the built-in's, else 90]");
@@ -50,14 +52,14 @@ FlagParser MakeParser(ExecuteOptions& o) {
 }
 
 v1::ExecuteRequest MakeRequest(const ExecuteOptions& o) {
-  const ObjectSetup setup = LoadObjectSetup(o.object, o.config, o.step_um);
+  const ObjectSetup setup = LoadObjectSetup(o.object, o.config, o.step_um, o.drawing.Options());
   PlanRequest plan;
   plan.rotate_deg = o.rotation_deg.value_or(
       o.object.starts_with(kBuiltinPrefix) ? BuiltinDefaultRotationDeg(o.object.substr(kBuiltinPrefix.size()))
                                            : 90.0);
   plan.start = ParseStartSpec(o.start);
   v1::ExecuteRequest request;
-  *request.mutable_plan() = client::PlanRequestMessage(client::ObjectRefFor(o.object), setup.params, plan);
+  *request.mutable_plan() = client::PlanRequestMessage(client::ObjectRefFor(o.object, o.drawing.Options()), setup.params, plan);
   if (o.mode != "open" && o.mode != "closed") {
     throw UsageError("--mode must be 'open' or 'closed', got '" + o.mode + "'");
   }

@@ -35,6 +35,7 @@ constexpr const char* kPaperObjects = "builtin:arbitrary,builtin:polygon";
 
 struct ExperimentFlags {
   std::string objects = kPaperObjects;
+  DrawingFlags drawing;
   std::optional<std::string> config;
   std::optional<double> step_um;
   std::string rotations = "45,90,135,180";
@@ -55,6 +56,7 @@ FlagParser MakeParser(ExperimentFlags& o) {
   FlagParser parser;
   parser.AddString("object", &o.objects, "SPECS",
                    "comma-separated objects, builtin:NAME or files [" + std::string(kPaperObjects) + "]");
+  AddDrawingFlags(parser, o.drawing);
   parser.AddString("config", &o.config, "FILE", "configuration JSON over each object's defaults");
   parser.AddDouble("step-um", &o.step_um, "X", "sampling step in um (overrides the config)");
   parser.AddString("rotations", &o.rotations, "LIST", "rotation amplitudes in degrees [45,90,135,180]");
@@ -137,7 +139,7 @@ std::vector<std::string> SplitObjects(const std::string& text) {
 ExperimentSpec MakeSpec(const ExperimentFlags& o) {
   ExperimentSpec spec;
   for (const std::string& source : SplitObjects(o.objects)) {
-    ObjectSetup setup = LoadObjectSetup(source, o.config, o.step_um);
+    ObjectSetup setup = LoadObjectSetup(source, o.config, o.step_um, o.drawing.Options());
     setup.shape.name = setup.name;
     spec.objects.push_back({source, std::move(setup.shape), setup.params});
   }

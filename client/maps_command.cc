@@ -35,6 +35,7 @@ constexpr std::uint64_t kMaxMapsBytes = std::uint64_t{4} << 30;
 
 struct MapsOptions {
   std::string object = "builtin:arbitrary";
+  DrawingFlags drawing;
   std::optional<std::string> config;
   std::optional<double> step_um;
   std::optional<int> threads;
@@ -50,6 +51,7 @@ FlagParser MakeParser(MapsOptions& options) {
   FlagParser parser;
   parser.AddString("object", &options.object, "SPEC",
                    "builtin:NAME or an object file (.json, .svg, .dxf) [builtin:arbitrary]");
+  AddDrawingFlags(parser, options.drawing);
   parser.AddString("config", &options.config, "FILE",
                    "configuration JSON over the object's defaults (MODEL.md)");
   parser.AddDouble("step-um", &options.step_um, "X", "sampling step in um (overrides the config)");
@@ -94,9 +96,10 @@ MapsSource LocalMaps(int threads) {
 
 // The maps of `object_spec` from microdex-server (computed there or its cache's): the
 // same maps, since the server sees every parameter.
-MapsSource RemoteMaps(const ServerFlags& flags, const std::string& object_spec) {
+MapsSource RemoteMaps(const ServerFlags& flags, const std::string& object_spec,
+                      const ObjectReadOptions& drawing) {
   std::shared_ptr<const client::RemoteClient> remote = ConnectToServer(flags);
-  return [remote, object = client::ObjectRefFor(object_spec)](
+  return [remote, object = client::ObjectRefFor(object_spec, drawing)](
              const GraspModel& model, const ProgressFn& progress, FullMaps& maps) {
     maps = std::move(remote->ComputeMaps(object, model.params(), true, progress).maps.value());
   };
@@ -248,7 +251,8 @@ int RunMapsCommand(std::span<const std::string> args) {
 
   MapsRun run;
   MapsReport& report = run.report;
-  const ObjectSetup setup = LoadObjectSetup(options.object, options.config, options.step_um);
+  const ObjectSetup setup = LoadObjectSetup(options.object, options.config, options.step_um,
+                                            options.drawing.Options());
   const ObjectShape& shape = setup.shape;
   const ModelParams& params = setup.params;
   run.sampled = std::make_shared<const SampledContour>(Contour::Make(shape), params);
@@ -282,7 +286,9 @@ int RunMapsCommand(std::span<const std::string> args) {
   }
 
   const MapsSource source =
-      options.remote.server ? RemoteMaps(options.remote, options.object) : LocalMaps(threads);
+      options.remote.server
+          ? RemoteMaps(options.remote, options.object, options.drawing.Options())
+          : LocalMaps(threads);
   D3ShareTable shares, non_sticky_shares;
   {
     ProgressBar bar("computing maps");

@@ -1,21 +1,48 @@
 #include "client/object_setup.h"
 
 #include <cctype>
+#include <iostream>
 
 #include "planner/io/config_file.h"
-#include "planner/io/object_file.h"
+#include "planner/object_warnings.h"
 
 namespace microdex::cli {
 
+ObjectReadOptions DrawingFlags::Options() const {
+  ObjectReadOptions options;
+  options.um_per_unit = um_per_unit;
+  if (chord_um) options.chordal_tolerance_um = *chord_um;
+  return options;
+}
+
+void AddDrawingFlags(FlagParser& parser, DrawingFlags& flags) {
+  parser.AddDouble("um-per-unit", &flags.um_per_unit, "X",
+                   "um per SVG user unit or DXF drawing unit, over the file's units [the file's "
+                   "units; none stated: 1]");
+  parser.AddDouble("chord-um", &flags.chord_um, "X",
+                   "largest distance between a drawing's curve and its chords, in um [" +
+                       Format("%g", kDefaultChordalToleranceUm) + "]");
+}
+
 ObjectSetup LoadObjectSetup(const std::string& spec, const std::optional<std::string>& config,
-                            const std::optional<double>& step_um) {
+                            const std::optional<double>& step_um,
+                            const ObjectReadOptions& drawing) {
   ObjectSetup setup;
   setup.spec = spec;
-  setup.shape = ResolveObject(spec);
+  setup.shape = ResolveObject(spec, drawing);
   setup.name = setup.shape.name.empty() ? "object" : setup.shape.name;
   setup.params = config ? ApplyConfigFile(*config, DefaultParamsFor(spec)) : DefaultParamsFor(spec);
   if (step_um) setup.params.step_um = *step_um;
   ValidateParams(setup.params);
+  try {
+    for (const std::string& warning :
+         ObjectWarnings(setup.name, Contour::Make(setup.shape), setup.params)) {
+      std::cerr << "warning: " << warning << "\n";
+    }
+  } catch (const std::invalid_argument&) {
+    // No warnings for an invalid contour: it is rejected where it is used (offline
+    // by the same check, remotely by the server under its own limits).
+  }
   return setup;
 }
 

@@ -3,7 +3,9 @@
 #include <optional>
 #include <string>
 
+#include "client/cli_options.h"
 #include "planner/geometry/contour.h"
+#include "planner/io/object_file.h"
 #include "planner/params.h"
 
 namespace microdex::cli {
@@ -18,10 +20,25 @@ struct ObjectSetup {
   ModelParams params;
 };
 
-/// Resolves `spec`, applies `config` and `step_um`, and validates the parameters.
+/// The flags that say how a drawing (SVG, DXF) becomes an object, given next to
+/// --object.
+struct DrawingFlags {
+  std::optional<double> um_per_unit;
+  std::optional<double> chord_um;
+
+  /// The read options these flags give (the defaults where a flag is absent).
+  ObjectReadOptions Options() const;
+};
+
+/// Adds --um-per-unit and --chord-um, writing into `flags`.
+void AddDrawingFlags(FlagParser& parser, DrawingFlags& flags);
+
+/// Resolves `spec` (a drawing read with `drawing`), applies `config` and `step_um`,
+/// validates the parameters, and prints ObjectWarnings to standard error.
 /// @throws std::invalid_argument naming the bad object, key or value.
 ObjectSetup LoadObjectSetup(const std::string& spec, const std::optional<std::string>& config,
-                            const std::optional<double>& step_um);
+                            const std::optional<double>& step_um,
+                            const ObjectReadOptions& drawing = {});
 
 /// A file name part made of an object name: its letters, digits, '-' and '_', other
 /// characters as '_'; "object" for an empty name.

@@ -30,6 +30,7 @@ namespace {
 
 struct PlanOptions {
   std::string object = "builtin:arbitrary";
+  DrawingFlags drawing;
   std::optional<std::string> config;
   std::optional<double> step_um;
   std::optional<double> rotate_deg;
@@ -48,6 +49,7 @@ struct PlanOptions {
 FlagParser MakeParser(PlanOptions& o) {
   FlagParser p;
   p.AddString("object", &o.object, "SPEC", "builtin:NAME or an object file [builtin:arbitrary]");
+  AddDrawingFlags(p, o.drawing);
   p.AddString("config", &o.config, "FILE", "configuration JSON over the object's defaults");
   p.AddDouble("step-um", &o.step_um, "X", "sampling step in um (overrides the config)");
   p.AddDouble("rotate", &o.rotate_deg, "DEG",
@@ -174,7 +176,7 @@ Plan PlanInProcess(std::shared_ptr<const SampledContour> sampled, const ModelPar
 // The same request through microdex-server: the server sees exactly these parameters,
 // so the plan (and all that is printed of it) is the in-process one.
 Plan PlanRemotely(const PlanOptions& o, const ObjectSetup& setup, const PlanRequest& request) {
-  return ConnectToServer(o.remote)->PlanRotation(client::ObjectRefFor(o.object), setup.params,
+  return ConnectToServer(o.remote)->PlanRotation(client::ObjectRefFor(o.object, o.drawing.Options()), setup.params,
                                                  request);
 }
 
@@ -198,7 +200,7 @@ int RunPlanCommand(std::span<const std::string> args) {
     throw UsageError("--time-limit must be positive, got " + Format("%g", *o.time_limit_s));
   }
 
-  const ObjectSetup setup = LoadObjectSetup(o.object, o.config, o.step_um);
+  const ObjectSetup setup = LoadObjectSetup(o.object, o.config, o.step_um, o.drawing.Options());
   const ModelParams& params = setup.params;
   auto sampled = std::make_shared<const SampledContour>(Contour::Make(setup.shape), params);
   const HandModel hand(params.hand, params.fingers, sampled->contour(), params.radius_um,

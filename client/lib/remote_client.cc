@@ -247,12 +247,12 @@ ConnectOptions MakeConnectOptions(const std::string& address, const std::string&
   return options;
 }
 
-v1::ObjectRef ObjectRefFor(const std::string& object_spec) {
+v1::ObjectRef ObjectRefFor(const std::string& object_spec, const ObjectReadOptions& options) {
   v1::ObjectRef object;
   if (object_spec.starts_with(kBuiltinPrefix)) {
     object.set_builtin(object_spec.substr(kBuiltinPrefix.size()));
   } else {
-    *object.mutable_shape() = ShapeToProto(ReadObjectFile(object_spec));
+    *object.mutable_shape() = ShapeToProto(ReadObjectFile(object_spec, options));
   }
   return object;
 }

@@ -12,6 +12,7 @@
 #include "microdex/v1/device.grpc.pb.h"
 #include "microdex/v1/microdex.grpc.pb.h"
 #include "planner/experiment/experiment_spec.h"
+#include "planner/io/object_file.h"
 #include "planner/maps/full_maps.h"
 #include "planner/params.h"
 #include "planner/search/plan.h"
@@ -117,8 +118,8 @@ class RemoteError : public std::runtime_error {
 void ThrowIfFailed(const grpc::Status& status);
 
 /// The object of an object spec as the CLI takes it: "builtin:NAME" by name, anything
-/// else read locally (ReadObjectFile) and sent inline.
-v1::ObjectRef ObjectRefFor(const std::string& object_spec);
+/// else read locally (ReadObjectFile, with `options` for a drawing) and sent inline.
+v1::ObjectRef ObjectRefFor(const std::string& object_spec, const ObjectReadOptions& options = {});
 
 /// The options of the CLI's `--server ADDR [--token-file FILE] [--ca-file FILE]`: the
 /// token is the first line of `token_file`, or $MICRODEX_TOKEN when no file is given.

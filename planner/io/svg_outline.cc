@@ -27,6 +27,21 @@ constexpr double kUmPerPx = 25400.0 / 96.0;
 /// cannot exhaust memory before Contour::Make applies the configured limits.
 constexpr size_t kMaxDocumentPoints = 1000000;
 
+/// `text` without the white space around it.
+std::string_view Trimmed(std::string_view text) {
+  while (!text.empty() && IsSvgSpace(text.front())) text.remove_prefix(1);
+  while (!text.empty() && IsSvgSpace(text.back())) text.remove_suffix(1);
+  return text;
+}
+
+/// `text` in lower case (CSS units and keywords ignore ASCII case).
+std::string Lower(std::string_view text) {
+  std::string lower(text);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return lower;
+}
+
 /// Micrometres per unit of an absolute CSS length unit; empty for "" and "%", which
 /// state no physical size.
 /// @throws std::invalid_argument for a relative unit (em, ex, ...) or an unknown one.
@@ -35,9 +50,7 @@ std::optional<double> UmPerLengthUnit(std::string_view unit, std::string_view wh
       {"um", 1.0},          {"mm", 1000.0},       {"cm", 10000.0}, {"q", 250.0},
       {"in", 25400.0},      {"pt", 25400.0 / 72}, {"pc", 25400.0 / 6},
       {"px", kUmPerPx}};
-  std::string lower(unit);
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
+  const std::string lower = Lower(unit);
   if (lower.empty() || lower == "%") return std::nullopt;
   if (const auto it = kUnits.find(lower); it != kUnits.end()) return it->second;
   throw std::invalid_argument("svg " + std::string(what) + " has unit \"" + std::string(unit) +
@@ -65,8 +78,7 @@ std::optional<Length> ReadLength(const pugi::xml_node& element, const char* name
   const std::string what = AttributeName(element.name(), name);
   size_t pos = 0;
   const auto number = NextSvgNumber(text, pos, what);
-  std::string_view unit = text.substr(pos);
-  while (!unit.empty() && IsSvgSpace(unit.back())) unit.remove_suffix(1);
+  const std::string_view unit = Trimmed(text.substr(pos));
   if (!number || unit.find_first_of(" \t\r\n,") != std::string_view::npos) {
     throw std::invalid_argument("svg " + what + " \"" + std::string(text.substr(0, 40)) +
                                 "\" is not a length");
@@ -95,13 +107,13 @@ double UserLength(const pugi::xml_node& element, const char* name, double fallba
   return value;
 }
 
-/// The value of presentation property `name` ("display", "visibility"): the style
-/// attribute's declaration wins over the attribute of that name (CSS cascade, without
-/// style sheets); empty when neither is given.
+/// The value of presentation property `name` ("display", "visibility"), in lower case: the style attribute's declaration wins over the
+/// attribute of that name (the CSS cascade, without style sheets); empty when neither
+/// is given.
 std::optional<std::string> Property(const pugi::xml_node& element, std::string_view name) {
-  std::optional<std::string> value;
+  std::optional<std::string_view> value;
   if (const pugi::xml_attribute attribute = element.attribute(std::string(name).c_str())) {
-    value = attribute.value();
+    value = Trimmed(attribute.value());
   }
   const std::string_view style = element.attribute("style").value();
   for (size_t start = 0; start < style.size();) {
@@ -110,18 +122,15 @@ std::optional<std::string> Property(const pugi::xml_node& element, std::string_v
     const std::string_view declaration = style.substr(start, end - start);
     start = end + 1;
     const size_t colon = declaration.find(':');
-    if (colon == std::string_view::npos) continue;
-    const auto trim = [](std::string_view s) {
-      while (!s.empty() && IsSvgSpace(s.front())) s.remove_prefix(1);
-      while (!s.empty() && IsSvgSpace(s.back())) s.remove_suffix(1);
-      return s;
-    };
-    if (trim(declaration.substr(0, colon)) != name) continue;
-    std::string_view v = trim(declaration.substr(colon + 1));
-    if (const size_t bang = v.find('!'); bang != std::string_view::npos) v = trim(v.substr(0, bang));
-    value = std::string(v);
+    if (colon == std::string_view::npos || Lower(Trimmed(declaration.substr(0, colon))) != name) {
+      continue;
+    }
+    std::string_view v = Trimmed(declaration.substr(colon + 1));
+    if (const size_t bang = v.find('!'); bang != std::string_view::npos) v = Trimmed(v.substr(0, bang));
+    value = v;
   }
-  return value;
+  if (!value) return std::nullopt;
+  return Lower(*value);
 }
 
 /// The element's name without an "svg:" prefix; empty for an element of another

@@ -210,6 +210,8 @@ TEST(SvgOutlineTest, HiddenShapesAreNotTheOutline) {
     <polygon display="none" points="0 0 510 0 0 510"/>
     <polygon style="fill:red; display : none" points="0 0 511 0 0 511"/>
     <g style="display:none"><polygon points="0 0 512 0 0 512"/></g>
+    <polygon display=" None " points="0 0 517 0 0 517"/>
+    <polygon style="DISPLAY:NONE !important" points="0 0 518 0 0 518"/>
     <polygon visibility="hidden" points="0 0 513 0 0 513"/>
     <g visibility="hidden"><polygon points="0 0 514 0 0 514"/>
       <polygon visibility="visible" points="0 0 7 0 0 7"/></g>
