@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <regex>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -91,6 +92,30 @@ TEST(ContourCommandTest, NamesAnUnreadableImage) {
   const CliResult result = RunCli(dir, "contour not_an_image.png --um-per-px 1");
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_THAT(result.err, HasSubstr("cannot read an image from 'not_an_image.png'"));
+}
+
+// Verifies --epsilon-um: the printed fitted error stays within it (Douglas-Peucker
+// keeps every traced point within the tolerance), and a larger tolerance gives fewer
+// points.
+TEST(ContourCommandTest, PrintsTheFittedErrorWithinEpsilon) {
+  const auto dir = TestDir();
+  const std::string image = WriteRenderedObject(dir, "arbitrary");
+  const auto points_and_error = [&](const std::string& epsilon) {
+    const CliResult run = RunCli(dir, "contour '" + image + "' --um-per-px " +
+                                          std::to_string(1.0 / kPxPerUm) + " --epsilon-um " +
+                                          epsilon + " --out a.json");
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    std::smatch match;
+    EXPECT_TRUE(std::regex_search(run.out, match,
+                                  std::regex(R"(curve, (\d+) points, .*fitted within ([0-9.e-]+) um)")))
+        << run.out;
+    return std::pair(std::stoi(match[1]), std::stod(match[2]));
+  };
+  const auto [fine_points, fine_error] = points_and_error("0.1");
+  const auto [coarse_points, coarse_error] = points_and_error("0.5");
+  EXPECT_LE(fine_error, 0.1 + 0.002);  // + the 0.001 um rounding of both outlines
+  EXPECT_LE(coarse_error, 0.5 + 0.002);
+  EXPECT_LT(coarse_points, fine_points);
 }
 
 }  // namespace

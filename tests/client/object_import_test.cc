@@ -1,17 +1,12 @@
 // The CLI with drawings (docs/object-formats.md): the documented example commands as
-// written, --um-per-unit, the object warnings, and the fitted error of `contour`.
+// written, --um-per-unit and the object warnings.
 #include <filesystem>
-#include <regex>
 #include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <opencv2/imgcodecs.hpp>
 
-#include "planner/io/builtin_objects.h"
 #include "tests/client/run_cli.h"
-#include "vision/camera_model.h"
-#include "vision/synthetic_camera.h"
 
 namespace microdex {
 namespace {
@@ -77,34 +72,6 @@ TEST(ObjectImportTest, WarnsOfAFingerLargerThanTheObject) {
   // 3.001 um: the chords' vertices, rounded to 0.001 um, about the polygon's centroid.
   EXPECT_THAT(run.err, HasSubstr("warning: the finger radius 5 um is larger than object 'tiny' "
                                  "(3.001 um from its centroid to its farthest point)"));
-}
-
-// Verifies --epsilon-um: the printed fitted error stays within it (Douglas-Peucker
-// keeps every traced point within the tolerance), and a larger tolerance gives fewer
-// points.
-TEST(ObjectImportTest, ContourPrintsTheFittedErrorWithinEpsilon) {
-  const auto dir = TestDir();
-  constexpr double kPxPerUm = 2.56;
-  const Contour object = Contour::Make(BuiltinObject("arbitrary"));
-  const cv::Mat image =
-      vision::SyntheticCamera(vision::OrthographicCameraModel(kPxPerUm), object, 5.0).Render({}, {}, 9);
-  ASSERT_TRUE(cv::imwrite((dir / "arbitrary.png").string(), image));
-  const auto points_and_error = [&](const std::string& epsilon) {
-    const CliResult run = RunCli(dir, "contour arbitrary.png --um-per-px " +
-                                          std::to_string(1.0 / kPxPerUm) + " --epsilon-um " +
-                                          epsilon + " --out a.json");
-    EXPECT_EQ(run.exit_code, 0) << run.err;
-    std::smatch match;
-    EXPECT_TRUE(std::regex_search(run.out, match,
-                                  std::regex(R"(curve, (\d+) points, .*fitted within ([0-9.e-]+) um)")))
-        << run.out;
-    return std::pair(std::stoi(match[1]), std::stod(match[2]));
-  };
-  const auto [fine_points, fine_error] = points_and_error("0.1");
-  const auto [coarse_points, coarse_error] = points_and_error("0.5");
-  EXPECT_LE(fine_error, 0.1 + 0.002);  // + the 0.001 um rounding of both outlines
-  EXPECT_LE(coarse_error, 0.5 + 0.002);
-  EXPECT_LT(coarse_points, fine_points);
 }
 
 }  // namespace

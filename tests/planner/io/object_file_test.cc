@@ -280,6 +280,24 @@ TEST(ReadObjectFileTest, RejectsDxfWithoutClosedOutline) {
                                          "(0.000000, 0.000000) um"));
 }
 
+// Verifies "FILE.svg#ID" and "FILE.dxf#LAYER": the part after '#' picks the outline,
+// the file is read without it, and messages name the whole spec.
+TEST(ReadObjectFileTest, HashPicksAnOutlineOfADrawing) {
+  const std::string svg = WriteFile("two.svg", R"(<svg><polygon id="a" points="0 0 1 0 0 1"/>
+      <polygon id="b" points="0 0 3 0 0 3"/></svg>)");
+  EXPECT_EQ(ReadObjectFile(svg + "#b").points_um.size(), 3u);
+  EXPECT_EQ(ReadObjectFile(svg + "#b").points_um[1].x, 3);
+  EXPECT_EQ(ReadObjectFile(svg + "#b").name, "two");
+  EXPECT_THAT(ReadError(svg + "#c"),
+              HasSubstr("object file '" + svg + "#c': svg has no drawn element with id \"c\""));
+  const std::string dxf = WriteFile("two.dxf", Dxf({"0", "CIRCLE", "8", "A", "40", "1", "0",
+                                                    "CIRCLE", "8", "B", "40", "2", "0", "EOF"}));
+  EXPECT_NEAR(ReadObjectFile(dxf + "#B").points_um[0].x, 2, 1e-9);
+  // A '#' that does not follow the extension is part of the file name.
+  const std::string hashed = WriteFile("part#1.svg", R"(<svg><circle r="2"/></svg>)");
+  EXPECT_EQ(ReadObjectFile(hashed).name, "part#1");
+}
+
 TEST(ResolveObjectTest, ResolvesBuiltinNames) {
   const ObjectShape disk = ResolveObject("builtin:disk");
   EXPECT_EQ(disk.name, "disk");
