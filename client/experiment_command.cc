@@ -26,6 +26,7 @@
 #include "planner/experiment/experiment_report.h"
 #include "planner/experiment/run_experiment.h"
 #include "planner/experiment/study_figures.h"
+#include "planner/io/check_config.h"
 #include "planner/io/map_figures.h"
 
 namespace microdex::cli {
@@ -89,6 +90,10 @@ FlagParser MakeMergeParser(MergeFlags& o) {
   return parser;
 }
 
+// Taken out of the arguments before the parser sees them (TakeCheckConfigFlag).
+constexpr const char* kCheckConfigHelp =
+    "  --check-config[=secrets-later]  check the flags and the files they name, run nothing\n";
+
 std::string Usage(const FlagParser& parser) {
   return "usage: microdex experiment [flags]\n"
          "       microdex experiment merge [--out DIR] [--json] SHARD.json...\n\n"
@@ -102,7 +107,7 @@ std::string Usage(const FlagParser& parser) {
          "machine). Writes DIR/experiment.json, trials.csv, results.csv, paired.csv and\n"
          "figures (costs, M_2 overlay, D_3 slice); a shard writes only\n"
          "DIR/experiment.shard-I-of-N.json.\n\nflags:\n" +
-         parser.Help();
+         parser.Help() + kCheckConfigHelp;
 }
 
 std::string MergeUsage(const FlagParser& parser) {
@@ -111,7 +116,7 @@ std::string MergeUsage(const FlagParser& parser) {
          "the result of the whole study: the same JSON as the unsharded run, but for\n"
          "\"timing\", which sums the parts. Writes the JSON, CSV and cost figures (the map\n"
          "figures need the maps: run the study without --shard for them).\n\nflags:\n" +
-         parser.Help();
+         parser.Help() + kCheckConfigHelp;
 }
 
 std::uint64_t ParseUnsigned(const std::string& flag, const std::string& text) {
@@ -279,7 +284,11 @@ void PrintSummary(const ExperimentReport& report, const std::vector<std::string>
   }
 }
 
-int RunMerge(std::span<const std::string> args) {
+// With --check-config: the shard files are not checked, since they are what the
+// shards of the same deployment write.
+int RunMerge(std::span<const std::string> all_args) {
+  std::vector<std::string> args(all_args.begin(), all_args.end());
+  const bool check = TakeCheckConfigFlag(args).has_value();
   MergeFlags options;
   const FlagParser parser = MakeMergeParser(options);
   const std::vector<std::string> files = parser.Parse(args);
@@ -288,6 +297,10 @@ int RunMerge(std::span<const std::string> args) {
     return kExitOk;
   }
   if (files.empty()) throw UsageError("merge needs the shard files (see 'microdex experiment merge --help')");
+  if (check) {
+    std::cout << "microdex experiment merge: config OK (" << files.size() << " shard files)\n";
+    return kExitOk;
+  }
   std::vector<ExperimentReport> shards;
   for (const std::string& file : files) {
     std::ifstream stream(file, std::ios::binary);
@@ -367,8 +380,10 @@ ExperimentReport RunRemotely(const ExperimentFlags& options, const ExperimentSpe
 
 }  // namespace
 
-int RunExperimentCommand(std::span<const std::string> args) {
-  if (!args.empty() && args[0] == "merge") return RunMerge(args.subspan(1));
+int RunExperimentCommand(std::span<const std::string> all_args) {
+  if (!all_args.empty() && all_args[0] == "merge") return RunMerge(all_args.subspan(1));
+  std::vector<std::string> args(all_args.begin(), all_args.end());
+  const std::optional<SecretFiles> check = TakeCheckConfigFlag(args);
   ExperimentFlags options;
   const FlagParser parser = MakeParser(options);
   const std::vector<std::string> positional = parser.Parse(args);
@@ -382,6 +397,14 @@ int RunExperimentCommand(std::span<const std::string> args) {
   const int threads = options.threads.value_or(std::max(1u, std::thread::hardware_concurrency()));
   if (threads < 1) throw UsageError("--threads must be at least 1, got " + std::to_string(threads));
   const ExperimentSpec spec = MakeSpec(options);
+  if (check) {
+    CheckNamedFiles({{"token file", options.remote.token_file.value_or(""), true},
+                     {"CA file", options.remote.ca_file.value_or(""), true}},
+                    *check);
+    std::cout << "microdex experiment: config OK (" << spec.objects.size() << " objects";
+    std::cout << ", shard " << spec.shard.index << "/" << spec.shard.count << ")\n";
+    return kExitOk;
+  }
 
   std::vector<std::string> written;
   const ExperimentReport report = options.remote.server ? RunRemotely(options, spec, written)

@@ -13,6 +13,7 @@ target_link_libraries(microdex_server_core
 target_compile_definitions(microdex_server_core PRIVATE MICRODEX_VERSION="${PROJECT_VERSION}")
 target_compile_options(microdex_server_core PRIVATE -Wall -Wextra)
 
-add_executable(microdex-server main.cc)
-target_link_libraries(microdex-server PRIVATE microdex::server_core gRPC::grpc++_reflection)
+# health_check.cc (`--health-check ADDR`) asks the health service as a client would.
+add_executable(microdex-server main.cc health_check.cc)
+target_link_libraries(microdex-server PRIVATE microdex::server_core microdex::client gRPC::grpc++_reflection)
 target_compile_options(microdex-server PRIVATE -Wall -Wextra)

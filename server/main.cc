@@ -1,7 +1,9 @@
 // microdex-server: the planning service (ARCHITECTURE.md, issue 5). Serves
 // microdex.v1.Planner, the standard health service and server reflection on one
-// address (loopback by default), Prometheus metrics on another; drains and exits on
-// SIGTERM or SIGINT.
+// address (loopback by default), Prometheus metrics on another, optionally the health
+// service alone on a plaintext port for probes; drains and exits on SIGTERM or SIGINT.
+// `--check-config` checks the configuration and starts nothing; `--health-check ADDR`
+// asks a server's health service once.
 #include <signal.h>
 
 #include <cstdlib>
@@ -9,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -23,8 +26,10 @@
 #include "server/device_bridge.h"
 #include "server/device_bridge_service.h"
 #include "server/disk_store.h"
+#include "server/health_check.h"
 #include "server/map_cache.h"
 #include "planner/experiment/experiment_spec.h"
+#include "planner/io/check_config.h"
 #include "server/planner_service.h"
 #include "server/precompute.h"
 #include "server/problem.h"
@@ -66,11 +71,14 @@ std::shared_ptr<grpc::ServerCredentials> Credentials(const ServerConfig& config)
 }
 
 // Written through a temporary and a rename, so that a reader never sees half of it.
-void WriteReadyFile(const std::string& path, int grpc_port, int metrics_port) {
+// " health=PORT" follows only with --health-listen.
+void WriteReadyFile(const std::string& path, int grpc_port, int metrics_port, int health_port) {
   const std::string temporary = path + ".tmp";
   {
     std::ofstream file(temporary);
-    file << "grpc=" << grpc_port << " metrics=" << metrics_port << "\n";
+    file << "grpc=" << grpc_port << " metrics=" << metrics_port;
+    if (health_port != 0) file << " health=" << health_port;
+    file << "\n";
     if (!file) throw std::runtime_error("cannot write ready file '" + temporary + "'");
   }
   std::filesystem::rename(temporary, path);
@@ -143,14 +151,32 @@ int Serve(const ServerConfig& config) {
     std::cerr << "microdex-server: error: cannot listen on " << config.listen << "\n";
     return 1;
   }
-  grpc::HealthCheckServiceInterface* health = server->GetHealthCheckService();
-  health->SetServingStatus(false);  // starting
+  // With --health-listen: a second, plaintext server whose only service is the default
+  // health service (EnableDefaultHealthCheckService above applies to it too).
+  std::unique_ptr<grpc::Server> health_server;
+  int health_port = 0;
+  if (!config.health_listen.empty()) {
+    grpc::ServerBuilder health_builder;
+    health_builder.AddListeningPort(config.health_listen, grpc::InsecureServerCredentials(),
+                                    &health_port);
+    health_server = health_builder.BuildAndStart();
+    if (health_server == nullptr || health_port == 0) {
+      std::cerr << "microdex-server: error: cannot listen on " << config.health_listen << "\n";
+      return 1;
+    }
+  }
   const std::string service_name = v1::Planner::service_full_name();
-  health->SetServingStatus(service_name, false);
+  const auto set_serving = [&](bool serving) {
+    for (grpc::Server* each : {server.get(), health_server.get()}) {
+      if (each == nullptr) continue;
+      each->GetHealthCheckService()->SetServingStatus(serving);
+      each->GetHealthCheckService()->SetServingStatus(service_name, serving);
+    }
+  };
+  set_serving(false);  // starting
   problems.PreloadBuiltins();
-  if (!config.ready_file.empty()) WriteReadyFile(config.ready_file, port, metrics.port());
-  health->SetServingStatus(true);
-  health->SetServingStatus(service_name, true);
+  if (!config.ready_file.empty()) WriteReadyFile(config.ready_file, port, metrics.port(), health_port);
+  set_serving(true);
   const std::string host = config.listen.substr(0, config.listen.rfind(':'));
   std::cout << "microdex-server: serving on " << host << ":" << port << " (" << workers
             << " workers, cache " << cache_dir.string() << ", "
@@ -159,6 +185,7 @@ int Serve(const ServerConfig& config) {
   if (!config.redis.empty()) std::cout << ", shared map store in Redis at " << config.redis;
   std::cout << ")";
   if (metrics.port() != 0) std::cout << ", metrics on port " << metrics.port();
+  if (health_port != 0) std::cout << ", health only on port " << health_port;
   if (bridge != nullptr) std::cout << ", device on DDS domain " << bridge->domain_id();
   std::cout << std::endl;
 
@@ -169,12 +196,12 @@ int Serve(const ServerConfig& config) {
   int received = 0;
   sigwait(&signals, &received);
   std::cout << "microdex-server: draining (signal " << received << ")" << std::endl;
-  health->SetServingStatus(service_name, false);
-  health->SetServingStatus(false);
+  set_serving(false);
   server->Shutdown(std::chrono::system_clock::now() + kDrainGrace);
   cache.Shutdown();
   pool.reset();  // runs what is queued (every call is finished by now), joins the workers
   server->Wait();
+  if (health_server != nullptr) health_server->Shutdown();
   std::cout << "microdex-server: stopped" << std::endl;
   return 0;
 }
@@ -192,14 +219,31 @@ int main(int argc, char** argv) {
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
   signal(SIGPIPE, SIG_IGN);
 
-  const std::vector<std::string> args(argv + 1, argv + argc);
+  std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
     std::cout << ServerUsage();
     return 0;
   }
   try {
+    const std::optional<microdex::SecretFiles> check = microdex::TakeCheckConfigFlag(args);
+    if (IsHealthCheck(args)) {
+      const HealthCheckArgs health = ParseHealthCheckArgs(args);
+      if (!check) return RunHealthCheck(health, std::cout);
+      microdex::CheckNamedFiles({{"CA file", health.ca_file, true}}, *check);
+      std::cout << "microdex-server: health check of " << health.address << ": config OK" << std::endl;
+      return 0;
+    }
     const ServerConfig config = ParseServerArgs(args);
     ValidateServerConfig(config);
+    if (check) {
+      microdex::CheckNamedFiles(ServerConfigFiles(config), *check);
+      microdex::CheckParentDirectory("the ready file", config.ready_file);
+      std::cout << "microdex-server: config OK ("
+                << (config.precompute.empty() ? "serve on " + config.listen : "precompute shard " + config.shard)
+                << (*check == microdex::SecretFiles::kMountedLater ? "; secret files not checked" : "")
+                << ")" << std::endl;
+      return 0;
+    }
     const int rc = config.precompute.empty() ? Serve(config) : RunPrecompute(config);
     // Everything is durable and every thread of ours joined: skip the library
     // teardown at exit, which in gRPC 1.51 waits a second or more for its own threads.

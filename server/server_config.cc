@@ -86,6 +86,13 @@ const std::vector<Option>& Options() {
        }},
       {"device-domain", "N", "join this DDS domain and serve the Device service (CYCLONEDDS_URI: config)",
        [](ServerConfig& c, const std::string& v) { c.device_domain = ParseIntegerFlag("device-domain", v); }},
+      {"health-listen", "HOST:PORT", "plaintext gRPC server of the health service only, for probes (default: none)",
+       [](ServerConfig& c, const std::string& v) { c.health_listen = v; }},
+      {"expose-metrics", "yes|no", "let --metrics bind a non-loopback address: no auth, no TLS (default no)",
+       [](ServerConfig& c, const std::string& v) {
+         if (v != "yes" && v != "no") throw std::invalid_argument("--expose-metrics must be 'yes' or 'no', got '" + v + "'");
+         c.expose_metrics = v == "yes";
+       }},
       {"test-write-pause-ms", "N", "fault-injection tests only: pause inside each cache write",
        [](ServerConfig& c, const std::string& v) { c.test_write_pause_ms = ParseIntegerFlag("test-write-pause-ms", v); }},
   };
@@ -162,7 +169,11 @@ ServerConfig ParseServerArgs(std::span<const std::string> args) {
 std::string ServerUsage() {
   std::string out =
       "usage: microdex-server [--config FILE] [flags]\n"
-      "  --config FILE  JSON with the flags' names as keys (dashes as underscores)\n";
+      "       microdex-server --health-check ADDR [--ca-file FILE] [--tls-server-name NAME] [--service NAME]\n"
+      "  --config FILE  JSON with the flags' names as keys (dashes as underscores)\n"
+      "  --check-config[=secrets-later]  check the flags, config and the files they name\n"
+      "      (secrets-later: not the tokens, TLS and password files), start nothing\n"
+      "  --health-check ADDR  ask the health service at ADDR once: exit 0 when SERVING, else 1\n";
   for (const Option& option : Options()) {
     out += "  --" + option.name + " " + option.value_name + "  " + option.help + "\n";
   }
@@ -224,10 +235,18 @@ void ValidateServerConfig(const ServerConfig& config) {
     throw std::invalid_argument("refusing a non-loopback Redis '" + config.redis +
                                 "' without a password (--redis-password-file)");
   }
-  if (!config.metrics.empty() && !IsLoopbackAddress(config.metrics)) {
+  if (!config.metrics.empty() && !IsLoopbackAddress(config.metrics) && !config.expose_metrics) {
     throw std::invalid_argument("the metrics endpoint has no authentication and must be on "
                                 "loopback, got '" + config.metrics + "'");
   }
+}
+
+std::vector<NamedFile> ServerConfigFiles(const ServerConfig& config) {
+  return {{"tokens file", config.tokens_file, true},
+          {"TLS certificate", config.tls_cert_file, true},
+          {"TLS key", config.tls_key_file, true},
+          {"Redis password file", config.redis_password_file, true},
+          {"precompute list", config.precompute, false}};
 }
 
 }  // namespace microdex::server

@@ -4,6 +4,9 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "planner/io/check_config.h"
 
 namespace microdex::server {
 
@@ -44,6 +47,12 @@ struct ServerConfig {
   std::string ready_file;  ///< written once serving: "grpc=PORT metrics=PORT"
   int test_write_pause_ms = 0;  ///< fault-injection tests only: pause inside cache writes
   int device_domain = -1;  ///< DDS domain of the device (serve microdex.v1.Device); -1: none
+  /// "HOST:PORT" of a plaintext gRPC server that serves only the health service (for
+  /// probes that have neither the CA nor a token); "": none.
+  std::string health_listen;
+  /// Lets `metrics` bind a non-loopback address (a scraper on the pod network); the
+  /// endpoint has no authentication and no TLS, so this is an explicit choice.
+  bool expose_metrics = false;
   ServerLimits limits;
 };
 
@@ -59,6 +68,10 @@ std::string ServerUsage();
 /// both token authentication and TLS.
 /// @throws std::invalid_argument naming the value.
 void ValidateServerConfig(const ServerConfig& config);
+
+/// The files that `config` names, for `--check-config`: the tokens file, the TLS
+/// certificate and key and the Redis password file (secrets), the precompute list.
+std::vector<NamedFile> ServerConfigFiles(const ServerConfig& config);
 
 /// Whether `address` ("host:port") names a loopback host: 127.0.0.0/8, [::1] or
 /// localhost.

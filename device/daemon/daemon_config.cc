@@ -102,7 +102,10 @@ DaemonConfig ParseDaemonArgs(std::span<const std::string> args) {
 }
 
 std::string DaemonUsage() {
-  std::string out = "usage: microdex-device --domain N --stage sim [flags]\n";
+  std::string out =
+      "usage: microdex-device --domain N --stage sim [flags]\n"
+      "  --check-config[=secrets-later]  check the flags, the object and the files named\n"
+      "      (CYCLONEDDS_URI's too), join no domain\n";
   for (const Flag& f : Flags()) {
     out += "  --" + f.name + (f.value_name.empty() ? "" : " " + f.value_name) + "  " + f.help + "\n";
   }

@@ -2,18 +2,22 @@
 // a DDS domain (CYCLONEDDS_URI names the Cyclone configuration), executes trajectory
 // goals on the stage (the simulated one: `--stage sim`), publishes goal status,
 // feedback, stage state and the tracked object pose; exits cleanly on SIGTERM or
-// SIGINT.
+// SIGINT. `--check-config` parses the flags, loads the object and checks the files
+// named (the Cyclone configuration of CYCLONEDDS_URI too), and joins no domain.
 #include <signal.h>
 
 #include <filesystem>
 #include <fstream>
+#include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "device/daemon/daemon_config.h"
 #include "device/daemon/device_node.h"
 #include "device/daemon/simulated_lab.h"
+#include "planner/io/check_config.h"
 
 namespace {
 
@@ -28,6 +32,16 @@ void WriteReadyFile(const std::string& path, int domain_id) {
   std::filesystem::rename(temporary, path);
 }
 
+// The Cyclone DDS configuration file that CYCLONEDDS_URI names ("file://PATH" or a
+// plain path); empty when it is unset or inline XML.
+std::string CycloneConfigFile() {
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  if (uri == nullptr) return "";
+  const std::string text = uri;
+  if (text.rfind("file://", 0) == 0) return text.substr(7);
+  return text.find('<') == std::string::npos ? text : "";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -39,14 +53,23 @@ int main(int argc, char** argv) {
   sigaddset(&signals, SIGINT);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
-  const std::vector<std::string> args(argv + 1, argv + argc);
+  std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
     std::cout << DaemonUsage();
     return 0;
   }
   try {
+    const std::optional<microdex::SecretFiles> check = microdex::TakeCheckConfigFlag(args);
     const DaemonConfig config = ParseDaemonArgs(args);
     SimulatedLab lab = MakeSimulatedLab(config);
+    if (check) {
+      microdex::CheckNamedFiles({{"Cyclone DDS configuration (CYCLONEDDS_URI)", CycloneConfigFile()}},
+                                *check);
+      microdex::CheckParentDirectory("the ready file", config.ready_file);
+      std::cout << "microdex-device: config OK (DDS domain " << config.domain_id << ", "
+                << lab.contour.name() << ")" << std::endl;
+      return 0;
+    }
     const std::string object = lab.contour.name();
     {
       DeviceNode node(config, std::move(lab));
