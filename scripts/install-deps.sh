@@ -4,6 +4,8 @@ set -euo pipefail
 packages=(cmake g++ make pkg-config libgtest-dev libgmock-dev libbenchmark-dev libglpk-dev
           nlohmann-json3-dev libpng-dev zlib1g-dev libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler prometheus-cpp-dev libssl-dev openssl python3-grpcio python3-protobuf
           cyclonedds-dev cyclonedds-tools libopencv-dev redis-server libhiredis-dev)
+# deploy/'s tests read the manifests (YAML).
+packages+=(python3-yaml)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,104 @@
+"""The container images, built and started with podman (root, runc, no network):
+build-images.sh builds them from the build tree; each binary finds its libraries in
+its image; they run as the non-root user; the server's HEALTHCHECK turns healthy;
+the device in the server's network namespace executes a plan through it over DDS on
+that namespace's loopback; `podman stop` (SIGTERM) drains the server, which exits 0.
+Exits 77 (skipped) when podman or the base image (deploy/containers/make-base.sh) is
+missing. Usage: images_test.py BUILD_DIR"""
+
+import os
+import shutil
+import subprocess
+import sys
+import time
+import unittest
+import uuid
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+CONTAINERS = os.path.normpath(os.path.join(HERE, "..", "..", "deploy", "containers"))
+PODMAN = ["podman", "--runtime", "runc"]
+RUN = PODMAN + ["run", "--pull=never", "--ulimit", "nofile=4096:4096", "--ulimit", "nproc=4096:4096"]
+BUILD_DIR = None
+
+
+def podman(*args, check=True, timeout=600):
+    result = subprocess.run(list(args), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            timeout=timeout)
+    if check and result.returncode != 0:
+        raise AssertionError(f"{' '.join(args)} failed ({result.returncode}):\n{result.stdout}")
+    return result
+
+
+def skip_reason():
+    if shutil.which("podman") is None:
+        return "podman is not installed"
+    if os.geteuid() != 0:
+        return "the images are built and run by root podman"
+    if podman(*PODMAN, "image", "exists", "localhost/microdex-base:bookworm", check=False).returncode != 0:
+        return "no base image localhost/microdex-base:bookworm (run deploy/containers/make-base.sh)"
+    return None
+
+
+def wait_until(condition, what, timeout=120):
+    end = time.monotonic() + timeout
+    while not condition():
+        if time.monotonic() > end:
+            raise AssertionError(f"timed out waiting for {what}")
+        time.sleep(0.5)
+
+
+class ImagesTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        podman("bash", os.path.join(CONTAINERS, "build-images.sh"), BUILD_DIR, timeout=1500)
+        cls.names = []
+
+    @classmethod
+    def tearDownClass(cls):
+        for name in cls.names:
+            podman(*PODMAN, "rm", "-f", "-t", "0", name, check=False)
+
+    def start(self, image, *args, network="none", env=()):
+        name = f"microdex-test-{uuid.uuid4().hex[:8]}"
+        self.names.append(name)
+        flags = [f"--env={e}" for e in env]
+        podman(*RUN, "-d", "--name", name, f"--network={network}", *flags, image, *args)
+        return name
+
+    def test_binaries_find_their_libraries_and_run_as_non_root(self):
+        for binary in ("microdex-server", "microdex-device", "microdex"):
+            out = podman(*RUN, "--rm", "--network=none", "--entrypoint", "ldd",
+                         "localhost/microdex-server:latest", f"/usr/local/bin/{binary}").stdout
+            self.assertNotIn("not found", out, binary)
+        out = podman(*RUN, "--rm", "--network=none", "--entrypoint", "id", "localhost/microdex-device:latest").stdout
+        self.assertIn("uid=10001(microdex)", out)
+        inspect = podman(*PODMAN, "image", "inspect", "--format", "{{json .Config.Healthcheck}}",
+                         "localhost/microdex-server:latest").stdout
+        self.assertIn("--health-check", inspect)
+
+    def test_server_turns_healthy_executes_on_the_device_and_drains(self):
+        server = self.start("localhost/microdex-server:latest", "--config", "/etc/microdex/server.json",
+                            "--device-domain", "0", env=["CYCLONEDDS_URI=file:///etc/microdex/cyclonedds.xml"])
+        wait_until(lambda: podman(*PODMAN, "healthcheck", "run", server, check=False).returncode == 0,
+                   "the server's HEALTHCHECK")
+        self.start("localhost/microdex-device:latest", network=f"container:{server}")
+        plan = podman(*PODMAN, "exec", server, "microdex", "plan", "--server", "127.0.0.1:50051",
+                      "--out", "/tmp/plan")
+        self.assertIn("cost", plan.stdout)
+        execute = podman(*PODMAN, "exec", server, "microdex", "execute", "--server", "127.0.0.1:50051")
+        self.assertEqual(execute.returncode, 0, execute.stdout)
+        podman(*PODMAN, "stop", "-t", "30", server)
+        code = podman(*PODMAN, "inspect", "--format", "{{.State.ExitCode}}", server).stdout.strip()
+        logs = podman(*PODMAN, "logs", server).stdout
+        self.assertEqual(code, "0", logs)
+        self.assertIn("microdex-server: draining (signal 15)", logs)
+        self.assertIn("microdex-server: stopped", logs)
+
+
+if __name__ == "__main__":
+    BUILD_DIR = sys.argv[1]
+    reason = skip_reason()
+    if reason:
+        print(f"SKIPPED: {reason}")
+        sys.exit(77)
+    unittest.main(argv=[sys.argv[0]], verbosity=2)

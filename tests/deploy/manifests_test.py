@@ -1,0 +1,103 @@
+"""The honesty test of deploy/: every command line of every Kubernetes manifest, the
+compose file, the systemd units and the Containerfile runs against the shipped
+binaries with --check-config=secrets-later (flags and config parsed, the files they
+name checked, nothing started), so that a renamed flag or a missing file breaks the
+build. Usage: manifests_test.py SERVER DEVICE CLI [DASHBOARD]"""
+
+import copy
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import deploy_files  # noqa: E402
+import host_run  # noqa: E402
+
+BINARIES = {}
+
+
+def dashboard_has_check_config():
+    path = BINARIES.get("microdex-dashboard")
+    if not path:
+        return False
+    result = subprocess.run([path, "--help"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    return "--check-config" in result.stdout
+
+
+class ManifestsTest(unittest.TestCase):
+    def check_all(self, commands):
+        """Runs every microdex command of `commands`; the ones not run, with why."""
+        skipped = []
+        with tempfile.TemporaryDirectory() as root:
+            for i, command in enumerate(commands):
+                name = os.path.basename(command.argv[0])
+                if name not in host_run.MICRODEX_BINARIES:
+                    skipped.append(f"{command.where}: '{name}' is not a microdex binary")
+                    continue
+                if name == "microdex-dashboard" and not dashboard_has_check_config():
+                    skipped.append(f"{command.where}: microdex-dashboard is not in this build "
+                                   "(or has no --check-config yet)")
+                    continue
+                with self.subTest(command.where):
+                    code, output = host_run.run_check_config(command, BINARIES, os.path.join(root, str(i)))
+                    self.assertEqual(code, 0, f"{command.where}: {command.argv}\n{output}")
+                    self.assertIn("config OK", output, command.where)
+        return skipped
+
+    def test_every_command_line_passes_check_config(self):
+        commands = deploy_files.all_commands()
+        checked_files = {c.where.split(":")[0] for c in commands}
+        # Every file that runs something is read (a reader that missed one would pass).
+        for name, docs in deploy_files.k8s_documents().items():
+            if any(d.get("kind") in ("Deployment", "StatefulSet", "Job") for d in docs):
+                self.assertIn(f"k8s/{name}", checked_files)
+        for name in os.listdir(os.path.join(deploy_files.DEPLOY, "systemd")):
+            self.assertIn(f"systemd/{name}", checked_files)
+        self.assertIn("compose.yaml", checked_files)
+        skipped = self.check_all(commands)
+        ran = len(commands) - len(skipped)
+        print(f"checked {ran} command lines; not run:\n  " + "\n  ".join(skipped))
+        self.assertGreaterEqual(ran, 20)
+
+    def test_a_renamed_flag_fails(self):
+        docs = deploy_files.k8s_documents()
+        job = next(d for d in docs["study-job.yaml"] if d["kind"] == "Job")
+        container = job["spec"]["template"]["spec"]["containers"][0]
+        container["command"] = [("--shards" if a == "--shard" else a) for a in container["command"]]
+        commands = [c for c in deploy_files.k8s_commands({"study-job.yaml": [job]}) if "index 1" in c.where]
+        with tempfile.TemporaryDirectory() as root:
+            code, output = host_run.run_check_config(commands[0], BINARIES, root)
+        self.assertEqual(code, 2, output)
+        self.assertIn("--shards", output)
+
+    def test_a_config_naming_a_missing_file_fails(self):
+        docs = copy.deepcopy(deploy_files.k8s_documents())
+        config_map = next(d for d in docs["precompute-job.yaml"] if d["kind"] == "ConfigMap")
+        config_map["data"] = {"other.json": "[]"}  # the list the Job names is gone
+        commands = [c for c in deploy_files.k8s_commands({"precompute-job.yaml": docs["precompute-job.yaml"]})
+                    if "index 0" in c.where]
+        with tempfile.TemporaryDirectory() as root:
+            code, output = host_run.run_check_config(commands[0], BINARIES, root)
+        self.assertNotEqual(code, 0, output)
+        self.assertIn("precompute list", output)
+        self.assertIn("does not exist", output)
+
+    def test_a_bad_value_in_a_configmap_fails(self):
+        docs = copy.deepcopy(deploy_files.k8s_documents())
+        config_map = next(d for d in docs["server-config.yaml"] if d["kind"] == "ConfigMap")
+        config_map["data"]["server.json"] = config_map["data"]["server.json"].replace(
+            '"expose_metrics": "yes"', '"expose_metrics": "no"')
+        commands = [c for c in deploy_files.k8s_commands(docs) if "Deployment" in c.where]
+        with tempfile.TemporaryDirectory() as root:
+            code, output = host_run.run_check_config(commands[0], BINARIES, root)
+        self.assertEqual(code, 2, output)
+        self.assertIn("metrics endpoint", output)
+
+
+if __name__ == "__main__":
+    names = ("microdex-server", "microdex-device", "microdex", "microdex-dashboard")
+    for name, path in zip(names, sys.argv[1:]):
+        BINARIES[name] = path if path and os.path.exists(path) else None
+    unittest.main(argv=[sys.argv[0]], verbosity=2)
