@@ -5,15 +5,19 @@ name checked, nothing started), so that a renamed flag or a missing file breaks 
 build. Usage: manifests_test.py SERVER DEVICE CLI [DASHBOARD]"""
 
 import copy
+import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
 import unittest
+import urllib.request
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import deploy_files  # noqa: E402
 import host_run  # noqa: E402
+import stack_processes  # noqa: E402
 
 BINARIES = {}
 
@@ -94,6 +98,38 @@ class ManifestsTest(unittest.TestCase):
             code, output = host_run.run_check_config(commands[0], BINARIES, root)
         self.assertEqual(code, 2, output)
         self.assertIn("metrics endpoint", output)
+
+
+class ManifestsAgreeTest(unittest.TestCase):
+    """What the manifests say of the server that --check-config cannot see."""
+
+    def test_ports_of_the_deployment_are_the_configs(self):
+        docs = deploy_files.k8s_documents()
+        config = json.loads(docs["server-config.yaml"][0]["data"]["server.json"])
+        deployment = docs["server-deployment.yaml"][0]["spec"]["template"]
+        ports = {p["name"]: p["containerPort"] for p in deployment["spec"]["containers"][0]["ports"]}
+        self.assertEqual(ports["grpc"], int(config["listen"].rsplit(":", 1)[1]))
+        self.assertEqual(ports["metrics"], int(config["metrics"].rsplit(":", 1)[1]))
+        self.assertEqual(deployment["metadata"]["annotations"]["prometheus.io/port"], str(ports["metrics"]))
+        for probe in ("startupProbe", "readinessProbe", "livenessProbe"):
+            command = deployment["spec"]["containers"][0][probe]["exec"]["command"]
+            self.assertEqual(command[command.index("--health-check") + 1], config["health_listen"])
+
+    def test_the_autoscaler_metric_is_exported(self):
+        hpa = deploy_files.k8s_documents()["server-hpa.yaml"][0]
+        names = [m["pods"]["metric"]["name"] for m in hpa["spec"]["metrics"] if m["type"] == "Pods"]
+        self.assertTrue(names)
+        with tempfile.TemporaryDirectory() as root:
+            server = stack_processes.Process(
+                "server", [BINARIES["microdex-server"], "--listen", "127.0.0.1:0", "--metrics", "127.0.0.1:0",
+                           "--cache-dir", os.path.join(root, "cache")], root, ready_flag="--ready-file")
+            try:
+                port = server.wait_ready()["metrics"]
+                text = urllib.request.urlopen(f"http://127.0.0.1:{port}/metrics", timeout=30).read().decode()
+            finally:
+                server.stop()
+        for name in names:
+            self.assertRegex(text, re.compile(rf"^{re.escape(name)}(\{{| )", re.M), f"{name} is not exported")
 
 
 if __name__ == "__main__":
