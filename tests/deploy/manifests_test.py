@@ -8,6 +8,7 @@ import copy
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -98,6 +99,27 @@ class ManifestsTest(unittest.TestCase):
             code, output = host_run.run_check_config(commands[0], BINARIES, root)
         self.assertEqual(code, 2, output)
         self.assertIn("metrics endpoint", output)
+
+    def test_units_pass_systemd_analyze_verify(self):
+        """Unknown keys and bad values of the hardening options (which systemd would
+        ignore with a warning) fail; ExecStart points to this build's binaries."""
+        analyze = shutil.which("systemd-analyze")
+        if analyze is None:
+            self.skipTest("systemd-analyze is not installed")
+        folder = os.path.join(deploy_files.DEPLOY, "systemd")
+        with tempfile.TemporaryDirectory() as root:
+            for name in sorted(os.listdir(folder)):
+                with open(os.path.join(folder, name)) as f:
+                    text = f.read()
+                binary = re.search(r"^ExecStart=/usr/local/bin/(\S+)", text, re.M).group(1)
+                if not BINARIES.get(binary):
+                    print(f"systemd/{name}: not verified, {binary} is not in this build")
+                    continue
+                with open(os.path.join(root, name), "w") as f:
+                    f.write(text.replace(f"/usr/local/bin/{binary}", os.path.abspath(BINARIES[binary])))
+                result = subprocess.run([analyze, "verify", os.path.join(root, name)], stdout=subprocess.PIPE,
+                                        stderr=subprocess.STDOUT, text=True, timeout=60)
+                self.assertEqual((result.returncode, result.stdout), (0, ""), name)
 
 
 class ManifestsAgreeTest(unittest.TestCase):
