@@ -13,16 +13,15 @@ context=$(mktemp -d)
 trap 'rm -rf "$context"' EXIT
 mkdir "$context/bin"
 targets=(server device redis)
-for binary in server/microdex-server device/daemon/microdex-device client/microdex \
-              client/dashboard/microdex-dashboard; do
-  if [[ -x "$build/$binary" ]]; then
-    cp "$build/$binary" "$context/bin/"
-    [[ "$binary" == */microdex-dashboard ]] && targets+=(dashboard)
-  elif [[ "$binary" != */microdex-dashboard ]]; then
-    echo "missing $build/$binary: build it first" >&2
-    exit 1
-  fi
+for binary in server/microdex-server device/daemon/microdex-device client/microdex; do
+  [[ -x "$build/$binary" ]] || { echo "missing $build/$binary: build it first" >&2; exit 1; }
+  cp "$build/$binary" "$context/bin/"
 done
+dashboard=$(find "$build" -name microdex-dashboard -type f -executable -print -quit)
+if [[ -n "$dashboard" ]]; then
+  cp "$dashboard" "$context/bin/"
+  targets+=(dashboard)
+fi
 cp "$here/Containerfile" "$here/server.json" "$here/../dds/cyclonedds-loopback.xml" "$context/"
 for target in "${targets[@]}"; do
   podman --runtime runc build --pull=never --network none --format docker \

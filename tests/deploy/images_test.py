@@ -3,6 +3,7 @@ build-images.sh builds them from the build tree; each binary finds its libraries
 its image; they run as the non-root user; the server's HEALTHCHECK turns healthy;
 the device in the server's network namespace executes a plan through it over DDS on
 that namespace's loopback; `podman stop` (SIGTERM) drains the server, which exits 0.
+The server runs with a read-only root file system and no capabilities.
 Exits 77 (skipped) when podman or the base image (deploy/containers/make-base.sh) is
 missing. Usage: images_test.py BUILD_DIR"""
 
@@ -58,10 +59,10 @@ class ImagesTest(unittest.TestCase):
         for name in cls.names:
             podman(*PODMAN, "rm", "-f", "-t", "0", name, check=False)
 
-    def start(self, image, *args, network="none", env=()):
+    def start(self, image, *args, network="none", env=(), extra=()):
         name = f"microdex-test-{uuid.uuid4().hex[:8]}"
         self.names.append(name)
-        flags = [f"--env={e}" for e in env]
+        flags = [f"--env={e}" for e in env] + list(extra)
         podman(*RUN, "-d", "--name", name, f"--network={network}", *flags, image, *args)
         return name
 
@@ -77,8 +78,13 @@ class ImagesTest(unittest.TestCase):
         self.assertIn("--health-check", inspect)
 
     def test_server_turns_healthy_executes_on_the_device_and_drains(self):
+        # As the Deployment runs it: read-only root, the cache a scratch volume owned by
+        # the user (":U", as fsGroup does for the emptyDir; podman 4.3 ignores a tmpfs
+        # mode= here), no capabilities, no privilege escalation.
         server = self.start("localhost/microdex-server:latest", "--config", "/etc/microdex/server.json",
-                            "--device-domain", "0", env=["CYCLONEDDS_URI=file:///etc/microdex/cyclonedds.xml"])
+                            "--device-domain", "0", env=["CYCLONEDDS_URI=file:///etc/microdex/cyclonedds.xml"],
+                            extra=["--read-only", "--tmpfs", "/var/cache/microdex:U",
+                                   "--cap-drop=ALL", "--security-opt=no-new-privileges"])
         wait_until(lambda: podman(*PODMAN, "healthcheck", "run", server, check=False).returncode == 0,
                    "the server's HEALTHCHECK")
         self.start("localhost/microdex-device:latest", network=f"container:{server}")
