@@ -36,6 +36,7 @@ class Mount:
     sub_path: str | None = None  # one file of `content`
     secret: bool = False         # a Secret: mounted only where it runs
     scratch: bool = False        # emptyDir, a volume, a runtime directory
+    in_image: bool = False       # a file of the image (COPY in the Containerfile)
 
 
 @dataclasses.dataclass
@@ -106,7 +107,7 @@ def image_stage(image):
 
 def image_mounts(stage):
     """The files that the image carries (COPY), as mounts."""
-    return [Mount(target, source=IMAGE_CONTEXT_SOURCES[name])
+    return [Mount(target, source=IMAGE_CONTEXT_SOURCES[name], in_image=True)
             for target, name in stage["copies"].items() if name in IMAGE_CONTEXT_SOURCES]
 
 

@@ -3,17 +3,25 @@ build-images.sh builds them from the build tree; each binary finds its libraries
 its image; they run as the non-root user; the server's HEALTHCHECK turns healthy;
 the device in the server's network namespace executes a plan through it over DDS on
 that namespace's loopback; `podman stop` (SIGTERM) drains the server, which exits 0.
-The server runs with a read-only root file system and no capabilities.
+The server runs with a read-only root file system and no capabilities. Then
+compose.yaml's stack in its images on the host's loopback (ComposeStackInContainersTest).
 Exits 77 (skipped) when podman or the base image (deploy/containers/make-base.sh) is
 missing. Usage: images_test.py BUILD_DIR"""
 
+import json
 import os
+import re
 import shutil
 import subprocess
 import sys
+import tempfile
 import time
 import unittest
 import uuid
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import compose_stack  # noqa: E402
+import host_run  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 CONTAINERS = os.path.normpath(os.path.join(HERE, "..", "..", "deploy", "containers"))
@@ -48,10 +56,13 @@ def wait_until(condition, what, timeout=120):
         time.sleep(0.5)
 
 
+def setUpModule():
+    podman("bash", os.path.join(CONTAINERS, "build-images.sh"), BUILD_DIR, timeout=1500)
+
+
 class ImagesTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        podman("bash", os.path.join(CONTAINERS, "build-images.sh"), BUILD_DIR, timeout=1500)
         cls.names = []
 
     @classmethod
@@ -99,6 +110,89 @@ class ImagesTest(unittest.TestCase):
         self.assertEqual(code, "0", logs)
         self.assertIn("microdex-server: draining (signal 15)", logs)
         self.assertIn("microdex-server: stopped", logs)
+
+
+class ComposeStackInContainersTest(unittest.TestCase):
+    """compose.yaml's services in their images, each container on the host's network
+    but bound to loopback only (the ports of compose_stack; a compose bridge network
+    would carry traffic off loopback): the real mounts (its config file with the
+    addresses mapped, the secrets, scratch volumes owned by the user), the images'
+    entrypoints."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.TemporaryDirectory()
+        cls.stack = compose_stack.ComposeStack(cls.dir.name)
+        cls.names = {}
+        for name in cls.stack.start_order():
+            command = cls.stack.commands[name]
+            image = cls.stack.compose["services"][name]["image"]
+            if podman(*PODMAN, "image", "exists", image, check=False).returncode != 0:
+                print(f"{name}: no image {image}, not started")
+                continue
+            rewrite = host_run.Rewriter(cls.stack.addresses(name))
+            flags, copies = [], {}
+            for i, mount in enumerate(command.mounts):
+                if mount.in_image:
+                    continue
+                if mount.scratch:
+                    flags += ["--tmpfs", f"{mount.target}:U"]
+                elif mount.secret:
+                    flags += ["-v", f"{mount.source}:{mount.target}:ro"]
+                else:
+                    copy = os.path.join(cls.dir.name, f"{name}-{i}")
+                    with open(mount.source) as src, open(copy, "w") as dst:
+                        dst.write(rewrite(src.read()))
+                    os.chmod(copy, 0o644)
+                    copies[mount.target] = copy
+                    flags += ["-v", f"{copy}:{mount.target}:ro"]
+            flags += [f"--env={k}={rewrite(v)}" for k, v in command.env.items()]
+            argv = cls.stack.own_flags(name, [rewrite(a) for a in command.argv])
+            container = f"microdex-stack-{name}-{uuid.uuid4().hex[:6]}"
+            cls.names[name] = container
+            podman(*RUN, "-d", "--name", container, "--network=host", *flags, image, *argv[1:])
+            cls.wait_serving(name, container, argv, copies)
+
+    @classmethod
+    def wait_serving(cls, name, container, argv, copies):
+        if name == "redis":
+            wait_until(lambda: cls.stack.redis("PING") == "PONG", "Redis answering PING")
+        elif "--config" in argv:
+            # The image's HEALTHCHECK asks the health port of the image's own config;
+            # here the port is mapped, so the probe runs from the host.
+            with open(copies[argv[argv.index("--config") + 1]]) as f:
+                health = json.load(f)["health_listen"]
+            server = os.path.join(BUILD_DIR, "server", "microdex-server")
+            wait_until(lambda: podman(server, "--health-check", health, check=False).returncode == 0,
+                       f"{name} SERVING on {health}")
+        elif podman(*PODMAN, "image", "inspect", "--format", "{{json .Config.Healthcheck}}",
+                    f"{cls.stack.compose['services'][name]['image']}").stdout.strip() not in ("null", ""):
+            wait_until(lambda: podman(*PODMAN, "healthcheck", "run", container, check=False).returncode == 0,
+                       f"{name}'s HEALTHCHECK")
+
+    @classmethod
+    def tearDownClass(cls):
+        for container in cls.names.values():
+            podman(*PODMAN, "rm", "-f", "-t", "0", container, check=False)
+        cls.dir.cleanup()
+
+    def test_plans_on_both_replicas_executes_on_the_device_and_stops(self):
+        cli = os.path.join(BUILD_DIR, "client", "microdex")
+        out = self.dir.name
+        a = self.stack.client(cli, "server-a", "plan", tempfile.mkdtemp(dir=out))
+        self.assertEqual(a.returncode, 0, a.stdout)
+        wait_until(lambda: self.stack.redis("DBSIZE") not in ("0", ""), "server-a's maps in Redis")
+        b = self.stack.client(cli, "server-b", "plan", tempfile.mkdtemp(dir=out))
+        self.assertEqual(b.returncode, 0, b.stdout)
+        cost = re.compile(r"cost[^\n]*")
+        self.assertTrue(cost.findall(a.stdout))
+        self.assertEqual(cost.findall(a.stdout), cost.findall(b.stdout))
+        execute = self.stack.client(cli, "server-a", "execute", out)
+        self.assertEqual(execute.returncode, 0, execute.stdout)
+        for name in reversed(list(self.names)):
+            podman(*PODMAN, "stop", "-t", "30", self.names[name])
+            code = podman(*PODMAN, "inspect", "--format", "{{.State.ExitCode}}", self.names[name]).stdout.strip()
+            self.assertEqual(code, "0", podman(*PODMAN, "logs", self.names[name]).stdout)
 
 
 if __name__ == "__main__":
