@@ -201,7 +201,7 @@ int Serve(const ServerConfig& config) {
   cache.Shutdown();
   pool.reset();  // runs what is queued (every call is finished by now), joins the workers
   server->Wait();
-  if (health_server != nullptr) health_server->Shutdown();
+  if (health_server != nullptr) health_server->Shutdown(std::chrono::system_clock::now() + kDrainGrace);
   std::cout << "microdex-server: stopped" << std::endl;
   return 0;
 }
@@ -228,7 +228,11 @@ int main(int argc, char** argv) {
     const std::optional<microdex::SecretFiles> check = microdex::TakeCheckConfigFlag(args);
     if (IsHealthCheck(args)) {
       const HealthCheckArgs health = ParseHealthCheckArgs(args);
-      if (!check) return RunHealthCheck(health, std::cout);
+      if (!check) {
+        const int rc = RunHealthCheck(health, std::cout);
+        std::cout.flush();
+        std::_Exit(rc);  // as below: a probe should not wait for gRPC's teardown
+      }
       microdex::CheckNamedFiles({{"CA file", health.ca_file, true}}, *check);
       std::cout << "microdex-server: health check of " << health.address << ": config OK" << std::endl;
       return 0;
