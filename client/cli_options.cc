@@ -5,6 +5,25 @@
 #include <cmath>
 
 namespace microdex::cli {
+namespace {
+
+// The Levenshtein distance between `a` and `b`.
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
 
 int ParseIntFlag(const std::string& flag, const std::string& text) {
   int value = 0;
@@ -61,6 +80,22 @@ const FlagParser::Flag* FlagParser::Find(const std::string& name) const {
   return it == flags_.end() ? nullptr : &*it;
 }
 
+std::string FlagParser::Suggest(const std::string& name) const {
+  std::string best;
+  std::size_t best_distance = std::string::npos;
+  for (const Flag& flag : flags_) {
+    const std::size_t distance = EditDistance(name, flag.name);
+    const std::size_t prefix = static_cast<std::size_t>(
+        std::mismatch(name.begin(), name.end(), flag.name.begin(), flag.name.end()).first - name.begin());
+    // A typo (two edits) or another ending of the same word (--rotation, --rotate).
+    if ((distance <= 2 || prefix >= 4) && distance < best_distance) {
+      best = flag.name;
+      best_distance = distance;
+    }
+  }
+  return best;
+}
+
 std::vector<std::string> FlagParser::Parse(std::span<const std::string> args) const {
   std::vector<std::string> positional;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -76,7 +111,11 @@ std::vector<std::string> FlagParser::Parse(std::span<const std::string> args) co
     const std::size_t equals = arg.find('=');
     const std::string name = arg.substr(2, equals == std::string::npos ? std::string::npos : equals - 2);
     const Flag* flag = Find(name);
-    if (flag == nullptr) throw UsageError("unknown flag --" + name);
+    if (flag == nullptr) {
+      const std::string suggestion = Suggest(name);
+      throw UsageError("unknown flag --" + name +
+                       (suggestion.empty() ? "" : " (did you mean --" + suggestion + "?)"));
+    }
     if (flag->value_name.empty()) {
       if (equals != std::string::npos) {
         throw UsageError("flag --" + name + " takes no value, got '" + arg.substr(equals + 1) + "'");

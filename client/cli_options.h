@@ -34,7 +34,8 @@ class FlagParser {
 
   /// Parses `args` (the arguments after the command name) and returns the positional
   /// ones.
-  /// @throws UsageError naming an unknown flag, a flag without its value, a boolean
+  /// @throws UsageError naming an unknown flag (with the nearest known one, "did you
+  /// mean --rotate?"), a flag without its value, a boolean
   /// flag given a value, or a value that is not a number (or not an integer, or not
   /// finite) for a numeric flag.
   std::vector<std::string> Parse(std::span<const std::string> args) const;
@@ -50,6 +51,8 @@ class FlagParser {
     std::function<void(const std::string& value)> set;
   };
   const Flag* Find(const std::string& name) const;
+  // The known flag nearest to the unknown `name`, or "" when none is near.
+  std::string Suggest(const std::string& name) const;
 
   std::vector<Flag> flags_;
 };

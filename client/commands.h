@@ -4,19 +4,15 @@
 #include <string>
 #include <string_view>
 
-namespace microdex::cli {
+#include "client/exit_codes.h"
 
-/// Exit statuses of `microdex`: success, a failure while working (I/O, a planner
-/// error), and bad input (a usage error or an invalid object, configuration or flag
-/// value; the message names the value).
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;
-inline constexpr int kExitBadInput = 2;
+namespace microdex::cli {
 
 /// A subcommand of `microdex`: its name, a one-line summary for the usage text, and
 /// its entry point, which receives the arguments after the command name and returns
-/// the exit status. Entry points throw std::invalid_argument for bad input and other
-/// std::exceptions for failures; `main` reports them.
+/// the exit status (client/exit_codes.h). Entry points throw std::invalid_argument for
+/// bad input, ExitError for a specific status and other std::exceptions for failures;
+/// `main` reports them.
 struct Command {
   std::string_view name;
   std::string_view summary;

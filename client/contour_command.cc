@@ -8,10 +8,12 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "client/cli_options.h"
 #include "client/commands.h"
+#include "planner/io/file_problem.h"
 #include "planner/io/object_file.h"
 #include "vision/contour_extraction.h"
 
@@ -40,9 +42,9 @@ std::string Usage(const FlagParser& parser) {
   return "usage: microdex contour IMAGE --um-per-px X [flags]\n\n"
          "Extracts the outer contour of the largest object in IMAGE (any format OpenCV reads;\n"
          "the object brighter than the background unless --dark-object) and writes it as an\n"
-         "object file (ARCHITECTURE.md): kind polygon when a few straight sides fit it,\n"
+         "object file (docs/formats.md): kind polygon when a few straight sides fit it,\n"
          "otherwise kind curve. y points up: y = -row * scale.\n\nflags:\n" +
-         parser.Help();
+         parser.Help() + std::string(kExitStatusHelp);
 }
 
 }  // namespace
@@ -61,8 +63,16 @@ int RunContourCommand(std::span<const std::string> args) {
   }
   if (!options.um_per_px) throw UsageError("contour needs --um-per-px (the image scale)");
   const std::string& path = positional[0];
+  if (!std::filesystem::is_regular_file(path)) {
+    throw std::invalid_argument(UnreadableFileMessage("image", path));
+  }
+  // OpenCV's own warning lines ("[ WARN:0@...] imread_(...)") would repeat our message.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
   const cv::Mat image = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
-  if (image.empty()) throw std::invalid_argument("cannot read an image from '" + path + "'");
+  if (image.empty()) {
+    throw std::invalid_argument("cannot read an image from '" + path +
+                                "': not an image format OpenCV reads (PNG, JPEG, TIFF, BMP, ...)");
+  }
 
   vision::ExtractionOptions extraction;
   extraction.dark_object = options.dark_object;

@@ -10,12 +10,19 @@
 #include "client/cli_options.h"
 #include "client/commands.h"
 #include "client/lib/remote_client.h"
+#include "client/device_calls.h"
 #include "client/object_setup.h"
+#include "client/progress_bar.h"
+#include "client/server_flags.h"
 #include "planner/io/builtin_objects.h"
 #include "planner/search/start_spec.h"
+#include "proto/convert.h"
 
 namespace microdex::cli {
 namespace {
+
+// The share of the progress bar that planning takes (the rest is execution).
+constexpr double kPlanningShare = 0.2;
 
 struct ExecuteOptions {
   std::string object = "builtin:arbitrary";
@@ -27,13 +34,14 @@ struct ExecuteOptions {
   std::optional<double> speed_um_per_s;
   std::optional<double> link_timeout_ms;
   bool json = false;
-  std::optional<std::string> server, token_file, ca_file;
+  ServerFlags remote;
+  bool quiet = false;
   bool help = false;
 };
 
 FlagParser MakeParser(ExecuteOptions& o) {
   FlagParser p;
-  p.AddString("server", &o.server, "ADDR", "microdex-server started with --device-domain (required)");
+  p.AddString("server", &o.remote.server, "ADDR", "microdex-server started with --device-domain (required)");
   p.AddString("object", &o.object, "SPEC", "builtin:NAME or an object file [builtin:arbitrary]");
   p.AddString("config", &o.config, "FILE", "configuration JSON over the object's defaults");
   p.AddDouble("step-um", &o.step_um, "X", "sampling step in um (overrides the config)");
@@ -43,8 +51,9 @@ FlagParser MakeParser(ExecuteOptions& o) {
   p.AddDouble("speed-um-s", &o.speed_um_per_s, "X", "largest finger speed [100]");
   p.AddDouble("link-timeout-ms", &o.link_timeout_ms, "X", "halt when the server is silent this long [device's]");
   p.AddBool("json", &o.json, "print the result as JSON");
-  p.AddString("token-file", &o.token_file, "FILE", "bearer token for --server [$MICRODEX_TOKEN]");
-  p.AddString("ca-file", &o.ca_file, "FILE", "CA certificate of a TLS --server");
+  p.AddString("token-file", &o.remote.token_file, "FILE", "bearer token for --server [$MICRODEX_TOKEN]");
+  p.AddString("ca-file", &o.remote.ca_file, "FILE", "CA certificate of a TLS --server");
+  AddQuietFlag(p, &o.quiet);
   p.AddBool("help", &o.help, "print this help");
   return p;
 }
@@ -103,32 +112,45 @@ int RunExecuteCommand(std::span<const std::string> args) {
   const std::vector<std::string> positional = parser.Parse(args);
   if (o.help) {
     std::cout << "usage: microdex execute --server ADDR [flags]\n\nPlans on the server and executes "
-                 "the plan on its device (microdex-device), printing the tracked result.\n\nflags:\n"
-              << parser.Help();
+                 "the plan on its device (microdex-device), printing the tracked result.\n"
+                 "Exits 0 when the execution completed; 3, 4 or 5 when no plan was found (as plan); "
+                 "8 (device_error) when the server has no device or the execution did not "
+                 "complete.\n\nflags:\n"
+              << parser.Help() << kExitStatusHelp;
     return kExitOk;
   }
   if (!positional.empty()) throw UsageError("unexpected argument '" + positional[0] + "'");
-  if (!o.server) throw UsageError("--server ADDR is required");
+  if (!o.remote.server) throw UsageError("--server ADDR is required");
   const v1::ExecuteRequest request = MakeRequest(o);
-  const client::RemoteClient remote(
-      client::MakeConnectOptions(*o.server, o.token_file.value_or(""), o.ca_file.value_or("")));
-  if (!remote.WaitUntilServing(std::chrono::seconds(10))) {
-    throw std::runtime_error("microdex-server at " + *o.server + " is not serving: " + remote.HealthStatus());
-  }
+  const std::unique_ptr<client::RemoteClient> remote = ConnectToServer(o.remote);
   const bool json = o.json;
-  const v1::ExecuteResult result = remote.Execute(request, [json](const v1::ExecuteEvent& event) {
-    if (json || !event.has_goal()) return;
-    const v1::GoalUpdate& goal = event.goal();
-    std::cout << "goal      " << goal.goal_id() << ": "
-              << v1::GoalState_Name(goal.state()).substr(std::string("GOAL_STATE_").size())
-              << (goal.reason().empty() ? "" : " (" + goal.reason() + ")") << std::endl;
-  });
+  v1::ExecuteResult result;
+  PlanStatus plan_status = PlanStatus::kFound;
+  {
+    // Planning (the maps' progress) fills the first fifth of the bar, the waypoints the rest.
+    ProgressBar bar("executing", ProgressWanted(o.quiet));
+    CallDevice(*o.remote.server, [&] {
+      result = remote->Execute(request, [&](const v1::ExecuteEvent& event) {
+        if (event.has_plan()) plan_status = PlanFromProto(event.plan().plan()).status;
+        if (event.has_progress()) bar.Update(kPlanningShare * event.progress().fraction_done());
+        if (event.has_feedback() && event.feedback().waypoint_count() > 0) {
+          const v1::ExecuteFeedback& f = event.feedback();
+          bar.Update(kPlanningShare + (1 - kPlanningShare) * f.waypoint_index() / f.waypoint_count());
+        }
+        if (json || !event.has_goal()) return;
+        const v1::GoalUpdate& goal = event.goal();
+        bar.WriteLine(std::cout, "goal      " + goal.goal_id() + ": " + GoalStateName(goal.state()) +
+                                     (goal.reason().empty() ? "" : " (" + goal.reason() + ")"));
+      });
+    });
+  }
   if (json) {
     std::cout << ResultJson(result, o.mode).dump(2) << "\n";
   } else {
     PrintResult(result, o.mode, std::cout);
   }
-  return result.completed() ? kExitOk : kExitFailure;
+  if (plan_status != PlanStatus::kFound) return ExitCodeFor(plan_status);
+  return result.completed() ? kExitOk : kExitDeviceError;
 }
 
 }  // namespace microdex::cli

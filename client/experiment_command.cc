@@ -26,6 +26,7 @@
 #include "planner/experiment/experiment_report.h"
 #include "planner/experiment/run_experiment.h"
 #include "planner/experiment/study_figures.h"
+#include "planner/io/file_problem.h"
 #include "planner/io/map_figures.h"
 
 namespace microdex::cli {
@@ -48,6 +49,7 @@ struct ExperimentFlags {
   bool json = false;
   bool no_images = false;
   ServerFlags remote;
+  bool quiet = false;
   bool help = false;
 };
 
@@ -69,6 +71,7 @@ FlagParser MakeParser(ExperimentFlags& o) {
   parser.AddBool("json", &o.json, "print the Experiment JSON instead of the summary");
   parser.AddBool("no-images", &o.no_images, "write no figures");
   AddServerFlags(parser, o.remote, "run the study");
+  AddQuietFlag(parser, &o.quiet);
   parser.AddBool("help", &o.help, "print this help");
   return parser;
 }
@@ -102,7 +105,7 @@ std::string Usage(const FlagParser& parser) {
          "machine). Writes DIR/experiment.json, trials.csv, results.csv, paired.csv and\n"
          "figures (costs, M_2 overlay, D_3 slice); a shard writes only\n"
          "DIR/experiment.shard-I-of-N.json.\n\nflags:\n" +
-         parser.Help();
+         parser.Help() + std::string(kExitStatusHelp);
 }
 
 std::string MergeUsage(const FlagParser& parser) {
@@ -111,7 +114,7 @@ std::string MergeUsage(const FlagParser& parser) {
          "the result of the whole study: the same JSON as the unsharded run, but for\n"
          "\"timing\", which sums the parts. Writes the JSON, CSV and cost figures (the map\n"
          "figures need the maps: run the study without --shard for them).\n\nflags:\n" +
-         parser.Help();
+         parser.Help() + std::string(kExitStatusHelp);
 }
 
 std::uint64_t ParseUnsigned(const std::string& flag, const std::string& text) {
@@ -291,7 +294,7 @@ int RunMerge(std::span<const std::string> args) {
   std::vector<ExperimentReport> shards;
   for (const std::string& file : files) {
     std::ifstream stream(file, std::ios::binary);
-    if (!stream) throw std::invalid_argument("cannot read shard file '" + file + "'");
+    if (!stream) throw std::invalid_argument(UnreadableFileMessage("shard file", file));
     nlohmann::json json;
     try {
       json = nlohmann::json::parse(stream);
@@ -332,7 +335,7 @@ ExperimentReport RunInProcess(const ExperimentFlags& options, int threads, const
                               std::vector<std::string>& written) {
   ExperimentRun run;
   {
-    ProgressBar bar("experiment");
+    ProgressBar bar("experiment", ProgressWanted(options.quiet));
     ExperimentOptions run_options;
     run_options.threads = threads;
     run_options.progress = [&bar](double f) { bar.Update(f); };
@@ -350,7 +353,7 @@ ExperimentReport RunRemotely(const ExperimentFlags& options, const ExperimentSpe
                              std::vector<std::string>& written) {
   client::RemoteExperiment remote;
   {
-    ProgressBar bar("experiment");
+    ProgressBar bar("experiment", ProgressWanted(options.quiet));
     remote = ConnectToServer(options.remote)->RunExperiment(spec, [&bar](double f) { bar.Update(f); });
   }
   nlohmann::json json;

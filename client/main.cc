@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "client/commands.h"
+#include "client/lib/remote_client.h"
 
 namespace microdex::cli {
 namespace {
@@ -41,6 +42,8 @@ std::string Usage() {
     out += "  " + std::string(command.name) + std::string(width - command.name.size() + 2, ' ') +
            std::string(command.summary) + "\n";
   }
+  out += "\nexit statuses (every command; docs/exit-codes.md):\n" + ExitCodeTable() +
+         "\ndocumentation: docs/cli.md (every command's flags), docs/formats.md, docs/model.md\n";
   return out;
 }
 
@@ -75,6 +78,13 @@ int main(int argc, char** argv) {
     // Every JSON that the client reads is user input (object, configuration).
     std::cerr << "microdex: error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const ExitError& e) {
+    std::cerr << "microdex: error: " << e.what() << "\n";
+    return e.code();
+  } catch (const microdex::client::RemoteError& e) {
+    // UNAVAILABLE: the server went away during the call.
+    std::cerr << "microdex: error: " << e.what() << "\n";
+    return e.code() == grpc::StatusCode::UNAVAILABLE ? kExitServerUnreachable : kExitServerError;
   } catch (const std::exception& e) {
     std::cerr << "microdex: error: " << e.what() << "\n";
     return kExitFailure;

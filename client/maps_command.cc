@@ -43,6 +43,7 @@ struct MapsOptions {
   bool no_images = false;
   std::optional<int> d3_removed_sample;
   ServerFlags remote;
+  bool quiet = false;
   bool help = false;
 };
 
@@ -60,6 +61,7 @@ FlagParser MakeParser(MapsOptions& options) {
   parser.AddInt("d3-removed-sample", &options.d3_removed_sample, "N",
                 "removed contact of the D_3 slice [the one with most D_3 entries]");
   AddServerFlags(parser, options.remote, "compute (or fetch cached) maps");
+  AddQuietFlag(parser, &options.quiet);
   parser.AddBool("help", &options.help, "print this help");
   return parser;
 }
@@ -70,7 +72,7 @@ std::string Usage(const FlagParser& parser) {
          "with sticky fingers and, for comparison, without adhesion (pull_off_uN = 0); prints\n"
          "their sizes and the share of D_3 among M_2, and writes figures of M_2 and of a\n"
          "D_3 slice (PNG and SVG) and of the object's samples (SVG).\n\nflags:\n" +
-         parser.Help();
+         parser.Help() + std::string(kExitStatusHelp);
 }
 
 std::string Percent(double fraction) {
@@ -285,7 +287,7 @@ int RunMapsCommand(std::span<const std::string> args) {
       options.remote.server ? RemoteMaps(options.remote, options.object) : LocalMaps(threads);
   D3ShareTable shares, non_sticky_shares;
   {
-    ProgressBar bar("computing maps");
+    ProgressBar bar("computing maps", ProgressWanted(options.quiet));
     const double split = non_sticky_model ? 0.5 : 1.0;
     report.maps = ComputeStats(*model, source, bar, 0.0, split, run.maps, shares);
     if (non_sticky_model) {

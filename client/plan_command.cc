@@ -1,4 +1,4 @@
-// `microdex plan`: the optimal in-hand rotation of an object (MODEL.md section 6), a
+// `microdex plan`: the optimal in-hand rotation of an object (docs/model.md section 6), a
 // readable summary or the plan JSON, a storyboard like the paper's Fig. 7-10, an
 // animation and a timed finger trajectory.
 #include <cstdio>
@@ -14,6 +14,7 @@
 #include "client/commands.h"
 #include "client/lib/remote_client.h"
 #include "client/object_setup.h"
+#include "client/progress_bar.h"
 #include "client/server_flags.h"
 #include "planner/contact/grasp_model.h"
 #include "planner/io/animation_html.h"
@@ -42,6 +43,7 @@ struct PlanOptions {
   std::optional<std::string> svg, png, html, csv;
   std::optional<double> speed_um_per_s;
   ServerFlags remote;
+  bool quiet = false;
   bool help = false;
 };
 
@@ -65,6 +67,7 @@ FlagParser MakeParser(PlanOptions& o) {
   p.AddString("csv", &o.csv, "FILE", "write the timed finger trajectory (CSV) here");
   p.AddDouble("speed-um-s", &o.speed_um_per_s, "X", "largest finger speed for the CSV [100]");
   AddServerFlags(p, o.remote, "plan");
+  AddQuietFlag(p, &o.quiet);
   p.AddBool("help", &o.help, "print this help");
   return p;
 }
@@ -186,8 +189,9 @@ int RunPlanCommand(std::span<const std::string> args) {
   const std::vector<std::string> positional = parser.Parse(args);
   if (o.help) {
     std::cout << "usage: microdex plan [flags]\n\nPlans the optimal in-hand rotation (A* over "
-                 "the maps, MODEL.md section 6).\n\nflags:\n"
-              << parser.Help();
+                 "the maps, docs/model.md section 6).\nExits 0 when a plan is found, 3 for "
+                 "no_path, 4 for a budget stop, 5 for an invalid start.\n\nflags:\n"
+              << parser.Help() << kExitStatusHelp;
     return kExitOk;
   }
   if (!positional.empty()) throw UsageError("unexpected argument '" + positional[0] + "'");
@@ -209,8 +213,13 @@ int RunPlanCommand(std::span<const std::string> args) {
   if (o.max_expansions) request.max_expansions = static_cast<std::uint64_t>(*o.max_expansions);
   const StopCondition stop = o.time_limit_s ? StopCondition::After(*o.time_limit_s) : StopCondition();
 
-  Plan plan = o.remote.server ? PlanRemotely(o, setup, request)
-                              : PlanInProcess(sampled, params, hand, request, stop);
+  Plan plan;
+  {
+    // The search reports no progress: a spinner with the elapsed time.
+    const ProgressBar spinner("planning", ProgressWanted(o.quiet));
+    plan = o.remote.server ? PlanRemotely(o, setup, request)
+                           : PlanInProcess(sampled, params, hand, request, stop);
+  }
   std::vector<std::string> written;
   if (plan.status == PlanStatus::kFound) {
     FillPlanGeometry(plan, *sampled, hand);
@@ -223,7 +232,7 @@ int RunPlanCommand(std::span<const std::string> args) {
     if (!written.empty()) std::cout << "files written:\n";
     for (const std::string& path : written) std::cout << "  " << path << "\n";
   }
-  return kExitOk;
+  return ExitCodeFor(plan.status);
 }
 
 }  // namespace microdex::cli

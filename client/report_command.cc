@@ -1,6 +1,7 @@
 // `microdex report`: the paper's two rotations executed on the simulated stage, open
 // loop and closed loop, with the default error sources of issue 6, against the
 // paper's figures (1.79 % for 132 degrees, 3.3 % for 206).
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -13,6 +14,7 @@
 #include "client/cli_options.h"
 #include "client/commands.h"
 #include "client/object_setup.h"
+#include "client/progress_bar.h"
 #include "device/core/sim_execution.h"
 #include "device/core/stage_settle.h"
 #include "planner/contact/grasp_model.h"
@@ -53,6 +55,7 @@ struct ReportOptions {
   std::optional<std::string> out;
   std::optional<int> seed;
   std::string pose = "vision";
+  bool quiet = false;
   bool help = false;
 };
 
@@ -259,14 +262,16 @@ int RunReportCommand(std::span<const std::string> args) {
   parser.AddInt("seed", &o.seed, "N", "seed of the simulated noise [1]");
   parser.AddString("pose", &o.pose, "SOURCE",
                    "vision (rendered frames, ECC tracking) or noisy (truth + noise) [vision]");
+  AddQuietFlag(parser, &o.quiet);
   parser.AddBool("help", &o.help, "print this help");
   const std::vector<std::string> positional = parser.Parse(args);
   if (o.help) {
     std::cout << "usage: microdex report [flags]\n\nExecutes the paper's two rotations "
                  "(arbitrary 132 deg, polygon 206 deg) open and closed loop on the simulated "
                  "stage with the default error sources, and compares the tracked errors with "
-                 "the paper's.\n\nflags:\n"
-              << parser.Help();
+                 "the paper's.\nExits 8 (device_error) when an execution does not complete."
+                 "\n\nflags:\n"
+              << parser.Help() << kExitStatusHelp;
     return kExitOk;
   }
   if (!positional.empty()) throw UsageError("unexpected argument '" + positional[0] + "'");
@@ -279,9 +284,15 @@ int RunReportCommand(std::span<const std::string> args) {
   device::SimulationErrors errors;
   if (o.seed) errors.seed = static_cast<std::uint64_t>(*o.seed);
   std::vector<Row> rows;
-  for (const PaperScenario& scenario : kScenarios) {
-    for (ExecutionMode mode : {ExecutionMode::kOpenLoop, ExecutionMode::kClosedLoop}) {
-      rows.push_back(RunScenario(scenario, mode, errors, o.pose));
+  {
+    // Progress in whole executions (each reports nothing while it runs).
+    ProgressBar bar("executing", ProgressWanted(o.quiet));
+    constexpr double kRuns = 2.0 * std::size(kScenarios);
+    for (const PaperScenario& scenario : kScenarios) {
+      for (ExecutionMode mode : {ExecutionMode::kOpenLoop, ExecutionMode::kClosedLoop}) {
+        rows.push_back(RunScenario(scenario, mode, errors, o.pose));
+        bar.Update(static_cast<double>(rows.size()) / kRuns);
+      }
     }
   }
   const nlohmann::json json = ReportJson(rows, errors, o.pose);
@@ -296,7 +307,9 @@ int RunReportCommand(std::span<const std::string> args) {
     std::ofstream text(std::filesystem::path(*o.out) / "report.txt");
     PrintTable(rows, errors, o.pose, text);
   }
-  return kExitOk;
+  const bool all_completed =
+      std::all_of(rows.begin(), rows.end(), [](const Row& row) { return row.result.completed; });
+  return all_completed ? kExitOk : kExitDeviceError;
 }
 
 }  // namespace microdex::cli

@@ -1,7 +1,8 @@
 #include "client/server_flags.h"
 
 #include <chrono>
-#include <stdexcept>
+
+#include "client/exit_codes.h"
 
 namespace microdex::cli {
 
@@ -15,8 +16,8 @@ std::unique_ptr<client::RemoteClient> ConnectToServer(const ServerFlags& flags) 
   auto remote = std::make_unique<client::RemoteClient>(client::MakeConnectOptions(
       flags.server.value(), flags.token_file.value_or(""), flags.ca_file.value_or("")));
   if (!remote->WaitUntilServing(std::chrono::seconds(10))) {
-    throw std::runtime_error("microdex-server at " + *flags.server +
-                             " is not serving: " + remote->HealthStatus());
+    throw ExitError(kExitServerUnreachable, "microdex-server at " + *flags.server +
+                                                " is not serving: " + remote->HealthStatus());
   }
   return remote;
 }

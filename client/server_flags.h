@@ -21,8 +21,9 @@ struct ServerFlags {
 void AddServerFlags(FlagParser& parser, ServerFlags& flags, const std::string& what);
 
 /// A client of the server that `flags` name, once its health service answers SERVING.
-/// @throws std::runtime_error naming the address and the health status when it does
-/// not within 10 s; std::invalid_argument for an unreadable token or CA file.
+/// @throws ExitError(kExitServerUnreachable) naming the address and the health status
+/// when it does not within 10 s; std::invalid_argument for an unreadable token or CA
+/// file.
 std::unique_ptr<client::RemoteClient> ConnectToServer(const ServerFlags& flags);
 
 }  // namespace microdex::cli

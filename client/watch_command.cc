@@ -8,10 +8,16 @@
 
 #include "client/cli_options.h"
 #include "client/commands.h"
+#include "client/device_calls.h"
 #include "client/lib/remote_client.h"
+#include "client/server_flags.h"
 
 namespace microdex::cli {
 namespace {
+
+// How long `watch` waits for an event by default: the daemon sends its latest pose at
+// once and then at its camera rate, so a silent stream means no daemon.
+constexpr double kDefaultIdleTimeoutS = 10;
 
 nlohmann::json EventJson(const v1::WatchEvent& event) {
   if (event.has_pose()) {
@@ -21,7 +27,7 @@ nlohmann::json EventJson(const v1::WatchEvent& event) {
                       {"stamp_ns", p.stamp_ns()}}}};
   }
   const v1::GoalUpdate& g = event.goal();
-  return {{"goal", {{"goal_id", g.goal_id()}, {"state", v1::GoalState_Name(g.state())},
+  return {{"goal", {{"goal_id", g.goal_id()}, {"state", GoalStateName(g.state())},
                     {"reason", g.reason()}, {"progress", g.progress()}}}};
 }
 
@@ -33,40 +39,57 @@ std::string EventLine(const v1::WatchEvent& event) {
            (p.tracking_ok() ? "tracking" : "LOST") + ", score " + Format("%.3f", p.score());
   }
   const v1::GoalUpdate& g = event.goal();
-  return "goal  " + g.goal_id() + ": " + v1::GoalState_Name(g.state()) +
+  return "goal  " + g.goal_id() + ": " + GoalStateName(g.state()) +
          (g.reason().empty() ? "" : " (" + g.reason() + ")");
 }
 
 }  // namespace
 
 int RunWatchCommand(std::span<const std::string> args) {
-  std::optional<std::string> server, token_file, ca_file;
+  ServerFlags remote;
   std::optional<int> count;
+  std::optional<double> idle_timeout_s;
   bool json = false, help = false;
   FlagParser parser;
-  parser.AddString("server", &server, "ADDR", "microdex-server started with --device-domain (required)");
+  parser.AddString("server", &remote.server, "ADDR",
+                   "microdex-server started with --device-domain (required)");
   parser.AddInt("count", &count, "N", "stop after N events [never]");
+  parser.AddDouble("idle-timeout", &idle_timeout_s, "S",
+                   "fail when no event comes for S seconds (no device running?) [" +
+                       Format("%g", kDefaultIdleTimeoutS) + "]");
   parser.AddBool("json", &json, "one JSON object a line");
-  parser.AddString("token-file", &token_file, "FILE", "bearer token for --server [$MICRODEX_TOKEN]");
-  parser.AddString("ca-file", &ca_file, "FILE", "CA certificate of a TLS --server");
+  parser.AddString("token-file", &remote.token_file, "FILE", "bearer token for --server [$MICRODEX_TOKEN]");
+  parser.AddString("ca-file", &remote.ca_file, "FILE", "CA certificate of a TLS --server");
   parser.AddBool("help", &help, "print this help");
   const std::vector<std::string> positional = parser.Parse(args);
   if (help) {
     std::cout << "usage: microdex watch --server ADDR [--count N] [--json]\n\nStreams the tracked "
-                 "pose and goal updates of the server's device.\n\nflags:\n"
-              << parser.Help();
+                 "pose and goal updates of the server's device.\nExits 8 (device_error) when the "
+                 "server has no device or no event comes within --idle-timeout.\n\nflags:\n"
+              << parser.Help() << kExitStatusHelp;
     return kExitOk;
   }
   if (!positional.empty()) throw UsageError("unexpected argument '" + positional[0] + "'");
-  if (!server) throw UsageError("--server ADDR is required");
+  if (!remote.server) throw UsageError("--server ADDR is required");
   if (count && *count < 1) throw UsageError("--count must be positive, got " + std::to_string(*count));
-  const client::RemoteClient remote(
-      client::MakeConnectOptions(*server, token_file.value_or(""), ca_file.value_or("")));
+  const double idle_s = idle_timeout_s.value_or(kDefaultIdleTimeoutS);
+  if (!(idle_s > 0)) throw UsageError("--idle-timeout must be positive, got " + Format("%g", idle_s));
+  const std::unique_ptr<client::RemoteClient> client = ConnectToServer(remote);
   int seen = 0;
-  remote.Watch([&](const v1::WatchEvent& event) {
-    std::cout << (json ? EventJson(event).dump() : EventLine(event)) << std::endl;
-    return !count || ++seen < *count;
+  bool active = true;
+  CallDevice(*remote.server, [&] {
+    active = client->Watch(
+        [&](const v1::WatchEvent& event) {
+          std::cout << (json ? EventJson(event).dump() : EventLine(event)) << std::endl;
+          return !count || ++seen < *count;
+        },
+        std::chrono::milliseconds(static_cast<long>(1000 * idle_s)));
   });
+  if (!active) {
+    throw ExitError(kExitDeviceError, "no event from the device of microdex-server at " + *remote.server +
+                                          " for " + Format("%g", idle_s) +
+                                          " s: is microdex-device running on its --device-domain?");
+  }
   return kExitOk;
 }
 

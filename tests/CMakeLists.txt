@@ -30,10 +30,13 @@ gtest_discover_tests(vision_tests DISCOVERY_TIMEOUT 60)
 file(GLOB_RECURSE MICRODEX_CLIENT_TESTS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/client/*_test.cc)
 if(MICRODEX_CLIENT_TESTS AND TARGET microdex)
-  add_executable(client_tests ${MICRODEX_CLIENT_TESTS})
+  # progress_bar_test.cc tests the client's progress line directly.
+  add_executable(client_tests ${MICRODEX_CLIENT_TESTS} ${PROJECT_SOURCE_DIR}/client/progress_bar.cc
+                 ${PROJECT_SOURCE_DIR}/client/cli_options.cc)
   target_link_libraries(client_tests PRIVATE microdex_test_support GTest::gtest_main)
   target_compile_definitions(client_tests PRIVATE
     MICRODEX_CLI="$<TARGET_FILE:microdex>"
+    MICRODEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MICRODEX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   add_dependencies(client_tests microdex)
   # contour_command_test renders and writes images.

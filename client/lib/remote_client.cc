@@ -1,8 +1,10 @@
 #include "client/lib/remote_client.h"
 
 #include <cctype>
+#include <condition_variable>
 #include <cstdlib>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -202,20 +204,56 @@ v1::ExecuteResult RemoteClient::Execute(
   return result;
 }
 
-void RemoteClient::Watch(const std::function<bool(const v1::WatchEvent&)>& on_event) const {
+bool RemoteClient::Watch(const std::function<bool(const v1::WatchEvent&)>& on_event,
+                         std::optional<std::chrono::milliseconds> idle_timeout) const {
   grpc::ClientContext context;
   Prepare(context);
+  // The watchdog cancels the call when no event came for `idle_timeout`.
+  std::mutex mutex;
+  std::condition_variable wake;
+  auto last_event = std::chrono::steady_clock::now();
+  bool done = false, idle = false;
+  std::thread watchdog;
+  if (idle_timeout) {
+    watchdog = std::thread([&] {
+      std::unique_lock<std::mutex> lock(mutex);
+      while (!wake.wait_until(lock, last_event + *idle_timeout, [&] { return done; })) {
+        if (std::chrono::steady_clock::now() >= last_event + *idle_timeout) {
+          idle = true;
+          context.TryCancel();
+          return;
+        }
+      }
+    });
+  }
+  const auto stop_watchdog = [&] {
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      done = true;
+    }
+    wake.notify_all();
+    if (watchdog.joinable()) watchdog.join();
+  };
   std::unique_ptr<grpc::ClientReader<v1::WatchEvent>> reader =
       device_stub_->Watch(&context, v1::WatchRequest());
   v1::WatchEvent event;
   while (reader->Read(&event)) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      last_event = std::chrono::steady_clock::now();
+    }
     if (!on_event(event)) {
+      stop_watchdog();
       context.TryCancel();
       reader->Finish();
-      return;
+      return true;
     }
   }
-  ThrowIfFailed(reader->Finish());
+  stop_watchdog();
+  const grpc::Status status = reader->Finish();
+  if (idle && status.error_code() == grpc::StatusCode::CANCELLED) return false;
+  ThrowIfFailed(status);
+  return true;
 }
 
 void RemoteClient::EmergencyStop(const std::string& reason, bool release) const {

@@ -78,8 +78,10 @@ class RemoteClient {
   v1::ExecuteResult Execute(const v1::ExecuteRequest& request,
                             const std::function<void(const v1::ExecuteEvent&)>& on_event) const;
   /// Streams the device's tracked poses (the latest first) and goal updates to
-  /// `on_event` until it returns false.
-  void Watch(const std::function<bool(const v1::WatchEvent&)>& on_event) const;
+  /// `on_event` until it returns false or, with `idle_timeout`, until no event came for
+  /// that long. Returns false when it stopped for the idle timeout.
+  bool Watch(const std::function<bool(const v1::WatchEvent&)>& on_event,
+             std::optional<std::chrono::milliseconds> idle_timeout = std::nullopt) const;
   /// Sends an emergency stop (or with `release`, clears one) to the device.
   void EmergencyStop(const std::string& reason, bool release) const;
 

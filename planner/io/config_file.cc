@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "planner/io/builtin_objects.h"
+#include "planner/io/file_problem.h"
 #include "planner/io/json_values.h"
 
 namespace microdex {
@@ -181,7 +182,7 @@ ModelParams ApplyConfigJson(std::string_view text, ModelParams base) {
 
 ModelParams ApplyConfigFile(const std::string& path, ModelParams base) {
   const std::optional<std::string> text = internal::ReadFileText(path);
-  if (!text) throw std::invalid_argument("cannot read configuration file '" + path + "'");
+  if (!text) throw std::invalid_argument(UnreadableFileMessage("configuration file", path));
   try {
     return ApplyConfigJson(*text, std::move(base));
   } catch (const std::invalid_argument& e) {

@@ -1,5 +1,6 @@
 #include "planner/io/json_values.h"
 
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -7,6 +8,7 @@
 namespace microdex::internal {
 
 std::optional<std::string> ReadFileText(const std::string& path) {
+  if (std::filesystem::is_directory(path)) return std::nullopt;  // opens, but reading throws
   std::ifstream file(path, std::ios::binary);
   if (!file) return std::nullopt;
   return std::string(std::istreambuf_iterator<char>(file), {});

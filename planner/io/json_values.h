@@ -9,7 +9,8 @@
 
 namespace microdex::internal {
 
-/// The contents of the file at `path`, or nothing when it cannot be opened.
+/// The contents of the file at `path`, or nothing when it cannot be opened or is a
+/// directory.
 std::optional<std::string> ReadFileText(const std::string& path);
 
 /// Parses `text`.

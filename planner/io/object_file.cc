@@ -9,6 +9,7 @@
 
 #include "planner/io/builtin_objects.h"
 #include "planner/io/drawing_outline.h"
+#include "planner/io/file_problem.h"
 #include "planner/io/json_values.h"
 
 namespace microdex {
@@ -100,7 +101,7 @@ ObjectShape ParseObjectJson(std::string_view text) {
 
 ObjectShape ReadObjectFile(const std::string& path) {
   const std::optional<std::string> text = internal::ReadFileText(path);
-  if (!text) throw std::invalid_argument("cannot read object file '" + path + "'");
+  if (!text) throw std::invalid_argument(UnreadableFileMessage("object file", path));
   try {
     return ReadByExtension(path, *text);
   } catch (const std::invalid_argument& e) {
