@@ -17,7 +17,7 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 3
 
 # The real `microdex` binary offline and with --server against a real server: the
 # same stdout and files.
-add_executable(cli_integration_tests cli_test.cc cli_process.cc)
+add_executable(cli_integration_tests cli_test.cc cli_exit_codes_test.cc cli_process.cc)
 target_link_libraries(cli_integration_tests PRIVATE microdex_server_process GTest::gtest_main)
 target_compile_definitions(cli_integration_tests PRIVATE MICRODEX_CLI_BIN="$<TARGET_FILE:microdex>")
 add_dependencies(cli_integration_tests microdex microdex-server)
@@ -47,7 +47,8 @@ set_tests_properties(python_client PROPERTIES TIMEOUT 300)
 
 # The device side over real Cyclone DDS on loopback: microdex-device, microdex-server
 # with --device-domain and the `microdex` client, each test in a DDS domain of its own.
-add_executable(device_integration_tests device_test.cc device_process.cc cli_process.cc)
+add_executable(device_integration_tests device_test.cc device_cli_test.cc device_process.cc
+  cli_process.cc)
 target_link_libraries(device_integration_tests PRIVATE microdex_server_process microdex::device_dds
   GTest::gtest_main)
 target_compile_definitions(device_integration_tests PRIVATE
