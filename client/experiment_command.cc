@@ -1,5 +1,5 @@
 // `microdex experiment`: Monte-Carlo studies of sticky against non-sticky fingers (the
-// paper's section V.D, Fig. 11-14; MODEL.md section 9), sharded runs and their merge.
+// paper's section V.D, Fig. 11-14; docs/model.md section 9), sharded runs and their merge.
 #include <algorithm>
 #include <cctype>
 #include <charconv>

@@ -1,4 +1,4 @@
-// `microdex maps`: the maps M_k, D_k, I_k of one object (MODEL.md section 5), their
+// `microdex maps`: the maps M_k, D_k, I_k of one object (docs/model.md section 5), their
 // sizes, the share of D_3 among M_2, and figures like the paper's Fig. 4, 5, 11, 12.
 #include <algorithm>
 #include <cctype>
@@ -52,7 +52,7 @@ FlagParser MakeParser(MapsOptions& options) {
   parser.AddString("object", &options.object, "SPEC",
                    "builtin:NAME or an object file (.json, .svg, .dxf) [builtin:arbitrary]");
   parser.AddString("config", &options.config, "FILE",
-                   "configuration JSON over the object's defaults (MODEL.md)");
+                   "configuration JSON over the object's defaults (docs/formats.md)");
   parser.AddDouble("step-um", &options.step_um, "X", "sampling step in um (overrides the config)");
   parser.AddInt("threads", &options.threads, "N", "worker threads [all cores]");
   parser.AddBool("json", &options.json, "print the Maps JSON instead of the summary");
@@ -68,7 +68,7 @@ FlagParser MakeParser(MapsOptions& options) {
 
 std::string Usage(const FlagParser& parser) {
   return "usage: microdex maps [flags]\n\n"
-         "Computes the maps M_1..M_3, D_2, D_3 and I_1..I_3 of an object (MODEL.md section 5),\n"
+         "Computes the maps M_1..M_3, D_2, D_3 and I_1..I_3 of an object (docs/model.md section 5),\n"
          "with sticky fingers and, for comparison, without adhesion (pull_off_uN = 0); prints\n"
          "their sizes and the share of D_3 among M_2, and writes figures of M_2 and of a\n"
          "D_3 slice (PNG and SVG) and of the object's samples (SVG).\n\nflags:\n" +

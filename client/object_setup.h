@@ -9,7 +9,7 @@
 namespace microdex::cli {
 
 /// An object and its parameters as the command line gives them: the object's own
-/// defaults (a built-in's scenario, MODEL.md section 9), the configuration file over
+/// defaults (a built-in's scenario, docs/model.md section 9), the configuration file over
 /// them, then the step flag over both.
 struct ObjectSetup {
   std::string spec;   ///< builtin:NAME or a path

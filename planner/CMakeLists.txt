@@ -1,5 +1,5 @@
 # microdex::planner: the pure planning library (no gRPC, DDS or OpenCV; see
-# ARCHITECTURE.md). Every .cc below this folder belongs to it.
+# docs/architecture.md). Every .cc below this folder belongs to it.
 file(GLOB_RECURSE MICRODEX_PLANNER_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(microdex_planner STATIC ${MICRODEX_PLANNER_SOURCES})

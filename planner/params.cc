@@ -101,7 +101,7 @@ void ValidateParams(const ModelParams& params) {
   RequireNonNegative("min_margin", params.min_margin);
   RequireFinite("w_ext", params.w_ext);
   RequireFinite("w_sub", params.w_sub);
-  // MODEL.md section 6: every cost must be positive.
+  // docs/model.md section 6: every cost must be positive.
   RequirePositive("cost_add_um", params.cost_add_um);
   RequirePositive("cost_readd_um", params.cost_readd_um);
   RequirePositive("cost_remove_um", params.cost_remove_um);

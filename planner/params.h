@@ -7,7 +7,7 @@
 
 namespace microdex {
 
-/// How adhesion enters the maps (MODEL.md section 5, options).
+/// How adhesion enters the maps (docs/model.md section 5, options).
 enum class AdhesionMode {
   kNominal,    ///< every finger sticks with `pull_off_uN`
   kWorstCase,  ///< D_k counts only the removed finger as sticky (paper VI.C)
@@ -27,8 +27,8 @@ struct HandSpec {
   std::vector<FingerBase> bases;   ///< empty for the default hand
 };
 
-/// Every parameter of the planning model (MODEL.md), with its defaults. The keys of
-/// the configuration file (ARCHITECTURE.md) map one to one onto these fields.
+/// Every parameter of the planning model (docs/model.md), with its defaults. The keys of
+/// the configuration file (docs/formats.md) map one to one onto these fields.
 struct ModelParams {
   int fingers = 3;
   double radius_um = 5.0;

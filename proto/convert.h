@@ -16,7 +16,7 @@ ObjectShape ShapeFromProto(const v1::ObjectShape& message);
 /// The message of `shape`; ShapeFromProto gives `shape` back exactly.
 v1::ObjectShape ShapeToProto(const ObjectShape& shape);
 
-/// The configuration JSON (ARCHITECTURE.md keys) of the fields present in `message`,
+/// The configuration JSON (docs/formats.md keys) of the fields present in `message`,
 /// for ApplyConfigJson: the server and the offline client then share one parser,
 /// one set of defaults and one set of error messages.
 nlohmann::json ParamsToConfigJson(const v1::Params& message);

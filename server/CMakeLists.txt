@@ -1,4 +1,4 @@
-# microdex-server: the gRPC service over the planner (ARCHITECTURE.md). The library
+# microdex-server: the gRPC service over the planner (docs/architecture.md). The library
 # holds everything but main(), so that tests link the same code.
 add_library(microdex_server_core STATIC
   calls.cc device_bridge.cc device_bridge_execution.cc device_bridge_service.cc

@@ -19,7 +19,7 @@ namespace microdex::server {
 /// What the device publishes, as the bridge hands it on.
 using DeviceEvent = std::variant<dds::GoalStatus, dds::GoalFeedback, dds::ObjectPose>;
 
-/// The server's side of DDS (the executor of ARCHITECTURE.md): joins the device's
+/// The server's side of DDS (the executor of docs/architecture.md): joins the device's
 /// domain, sends goals, cancels and emergency stops, beats the executor heartbeat
 /// while an execution holds a lease, and hands what the device publishes (goal
 /// status, feedback, tracked poses) to its listeners from one thread of its own,

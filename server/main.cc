@@ -1,4 +1,4 @@
-// microdex-server: the planning service (ARCHITECTURE.md, issue 5). Serves
+// microdex-server: the planning service (docs/architecture.md, issue 5). Serves
 // microdex.v1.Planner, the standard health service and server reflection on one
 // address (loopback by default), Prometheus metrics on another; drains and exits on
 // SIGTERM or SIGINT.

@@ -10,7 +10,7 @@
 namespace microdex::server {
 
 /// The canonical encoding of an object's geometry: its kind and its canonical points
-/// (Contour::canonical_points, MODEL.md section 1) as integers of 0.001 um. The name is
+/// (Contour::canonical_points, docs/model.md section 1) as integers of 0.001 um. The name is
 /// not part of it.
 std::string CanonicalObjectBytes(const Contour& contour);
 
@@ -18,7 +18,7 @@ std::string CanonicalObjectBytes(const Contour& contour);
 std::string ObjectId(const Contour& contour);
 
 /// The cache key of the full maps up to `max_k` of `contour` under `params`: the hex
-/// SHA-256 of the canonical object, every parameter that changes a map (MODEL.md
+/// SHA-256 of the canonical object, every parameter that changes a map (docs/model.md
 /// sections 2 to 5: radius, mu, pull-off, adhesion mode, step, gap, corner angle and
 /// clearance, minimum margin, w_ext, w_sub) and `kModelVersion`. The finger count,
 /// costs, hand and object position do not change maps up to k = 3 and are left out.

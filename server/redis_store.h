@@ -13,7 +13,7 @@ struct redisReply;
 
 namespace microdex::server {
 
-/// The map store that several server replicas share (ARCHITECTURE.md, shared
+/// The map store that several server replicas share (docs/architecture.md, shared
 /// deployments): a Redis server, entries under "microdex:maps:<map key>" holding the
 /// bytes of SerializeMaps, whose checksum is verified on every read (a corrupt value
 /// is deleted and recomputed, never served). Keys are content addresses, so replicas

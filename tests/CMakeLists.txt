@@ -52,3 +52,6 @@ target_link_libraries(device_tests PRIVATE microdex::device_core GTest::gtest_ma
 gtest_discover_tests(device_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(bench)
+if(TARGET microdex)
+  add_subdirectory(docs)
+endif()

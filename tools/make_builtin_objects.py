@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the built-in object files planner/data/<name>.json (MODEL.md sections 1, 9).
+"""Writes the built-in object files planner/data/<name>.json (docs/model.md sections 1, 9).
 
 The JSON files are the committed source of truth and are compiled into the planner
 library; this script documents how they were made and regenerates them:

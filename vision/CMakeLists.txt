@@ -1,5 +1,5 @@
 # microdex::vision: synthetic camera, calibration, pose tracking and contour
-# extraction (OpenCV; depends on the planner's geometry only, see ARCHITECTURE.md).
+# extraction (OpenCV; depends on the planner's geometry only, see docs/architecture.md).
 file(GLOB MICRODEX_VISION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(microdex_vision STATIC ${MICRODEX_VISION_SOURCES})
 add_library(microdex::vision ALIAS microdex_vision)

@@ -38,7 +38,7 @@ struct RemoteMaps {
 struct RemoteExperiment {
   std::vector<v1::ExperimentResult> results;
   std::vector<v1::StudyFigure> figures;
-  std::string report_json;  ///< the Experiment JSON (ARCHITECTURE.md)
+  std::string report_json;  ///< the Experiment JSON (docs/formats.md)
 };
 
 /// A small C++ client of microdex.v1.Planner: one channel, the token on every call, and

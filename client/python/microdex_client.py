@@ -64,7 +64,7 @@ class Client:
 
     def plan(self, builtin=None, shape=None, object_id=None, rotation_deg=None, params=None,
              timeout=None):
-        """Plans a rotation; returns the PlanReply (its .plan is the ARCHITECTURE.md plan)."""
+        """Plans a rotation; returns the PlanReply (its .plan is the docs/formats.md plan)."""
         request = pb.PlanRequest(object=object_ref(builtin, shape, object_id),
                                  params=pb.Params(**(params or {})))
         if rotation_deg is not None:

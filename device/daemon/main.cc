@@ -1,4 +1,4 @@
-// microdex-device: the daemon on the stage computer (ARCHITECTURE.md, issue 6). Joins
+// microdex-device: the daemon on the stage computer (docs/architecture.md, issue 6). Joins
 // a DDS domain (CYCLONEDDS_URI names the Cyclone configuration), executes trajectory
 // goals on the stage (the simulated one: `--stage sim`), publishes goal status,
 // feedback, stage state and the tracked object pose; exits cleanly on SIGTERM or

@@ -30,7 +30,7 @@ GraspModel::GraspModel(std::shared_ptr<const SampledContour> sampled, const Mode
     : sampled_(std::move(sampled)), params_(params) {
   ValidateParams(params_);
   const double lc = sampled_->contour().characteristic_length_um();
-  // MODEL.md section 4: e+- = v +- mu t with v = -n the inward normal; u = f_po n.
+  // docs/model.md section 4: e+- = v +- mu t with v = -n the inward normal; u = f_po n.
   wrenches_.reserve(sampled_->size());
   units_.reserve(sampled_->size());
   for (const Sample& s : sampled_->samples()) {
@@ -80,7 +80,7 @@ Vec3 GraspModel::PullOffSum(std::span<const int> set) const {
 }
 
 bool GraspModel::InW(std::span<const int> set, const Vec3& q) const {
-  // MODEL.md section 4: K_j = u_j + cone(e+, e-), so W(C) = sum u_j + cone(edges).
+  // docs/model.md section 4: K_j = u_j + cone(e+, e-), so W(C) = sum u_j + cone(edges).
   PolarCone cone;
   for (int j : set) CutEdges(cone, j);
   return cone.ConeContains(q - PullOffSum(set));
@@ -89,7 +89,7 @@ bool GraspModel::InW(std::span<const int> set, const Vec3& q) const {
 bool GraspModel::InM(std::span<const int> set) const {
   CheckSetSize(set);
   if (!IsAdmissibleSet(set)) return false;
-  PolarCone cone;  // MODEL.md section 5: the strict test
+  PolarCone cone;  // docs/model.md section 5: the strict test
   for (int j : set) CutGenerators(cone, j);
   if (!cone.IsZero()) return false;
   if (params_.min_margin > 0 && Margin(set) < params_.min_margin) return false;
@@ -110,7 +110,7 @@ bool GraspModel::InD(std::span<const int> set, int removed) const {
   }
   const std::span<const int> remaining(rest.data(), count);
   if (!InM(remaining)) return false;
-  // MODEL.md section 5, D_k (eq. 9): the rest resists -w_ext - w_po,i.
+  // docs/model.md section 5, D_k (eq. 9): the rest resists -w_ext - w_po,i.
   const Vec3 q = -w_ext_ - wrenches_[set[removed]].pull_off;
   if (params_.adhesion == AdhesionMode::kNominal) return InW(remaining, q);
   PolarCone edges;  // worst case: the remaining fingers hold by friction alone

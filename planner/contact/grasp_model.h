@@ -11,7 +11,7 @@
 
 namespace microdex {
 
-/// The wrenches of one contact (MODEL.md section 4), in (uN, uN, uN) with torques
+/// The wrenches of one contact (docs/model.md section 4), in (uN, uN, uN) with torques
 /// divided by L_c.
 struct ContactWrenches {
   Vec3 edge_plus;   ///< wrench of e+ = v + mu t
@@ -23,7 +23,7 @@ struct ContactWrenches {
 Vec3 WrenchOf(Vec2 f_uN, Vec2 p_um, double lc_um);
 
 /// The contact model of one sampled object under one set of parameters: the
-/// predicates M_k, D_k, I_k of MODEL.md section 5 on sets of sample indices, and the
+/// predicates M_k, D_k, I_k of docs/model.md section 5 on sets of sample indices, and the
 /// grasp margin. Sets are given as distinct sample indices in any order.
 class GraspModel {
  public:
@@ -40,7 +40,7 @@ class GraspModel {
   /// True when the finger discs at samples `a` and `b` do not overlap:
   /// |c_a - c_b| >= 2 r + gap.
   bool DiscsClear(int a, int b) const;
-  /// Geometric admissibility (MODEL.md section 3): every sample admissible, all
+  /// Geometric admissibility (docs/model.md section 3): every sample admissible, all
   /// distinct, no two discs overlapping.
   bool IsAdmissibleSet(std::span<const int> set) const;
 
@@ -63,10 +63,10 @@ class GraspModel {
   bool InD(std::span<const int> set, int removed) const;
   /// I_k: in M_k and -w_ext - w_sub in W(C) (eq. 10).
   bool InI(std::span<const int> set) const;
-  /// The grasp margin of `set` (MODEL.md section 8), exact.
+  /// The grasp margin of `set` (docs/model.md section 8), exact.
   double Margin(std::span<const int> set) const;
   /// `q` in W(set) = sum of pull-off wrenches + cone(edges), with the tolerance of
-  /// MODEL.md section 5.
+  /// docs/model.md section 5.
   bool InW(std::span<const int> set, const Vec3& q) const;
   /// The external wrench w_ext as a wrench (torque divided by L_c).
   const Vec3& external_wrench() const { return w_ext_; }

@@ -8,13 +8,13 @@
 namespace microdex {
 
 /// Tolerance of the strict equilibrium test: the grasp margin must exceed it
-/// (MODEL.md section 5, tolerances).
+/// (docs/model.md section 5, tolerances).
 inline constexpr double kStrictTolerance = 1e-9;
 /// Tolerance of `q in W(C)`: a point of W(C) within this of q in every coordinate.
 inline constexpr double kMembershipTolerance = 1e-9;
 
 /// The polar cone P = {y : y.g <= 0 for every generator g} of a set of wrench
-/// generators, built by successive cuts. It is the fast kernel of MODEL.md section 5:
+/// generators, built by successive cuts. It is the fast kernel of docs/model.md section 5:
 /// the generators positively span R^3 (the strict test) exactly when P shrinks to
 /// {0}, and a point q lies in cone(generators) exactly when q.r <= 0 for every
 /// extreme ray r of P. A cone can be built for a pair of contacts once and then
@@ -70,7 +70,7 @@ class PolarCone {
 
 /// The grasp margin of a set of unit generators: the radius of the largest
 /// origin-centred ball inside their convex hull (Ferrari-Canny extended with
-/// adhesion, MODEL.md section 8); zero or negative when the origin is not interior.
+/// adhesion, docs/model.md section 8); zero or negative when the origin is not interior.
 /// Exact (facet enumeration), for at most `PolarCone::kMaxCuts` points.
 double HullMargin(std::span<const Vec3> unit_generators);
 

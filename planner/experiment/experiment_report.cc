@@ -17,7 +17,7 @@ json ShareJson(const D3Share& share) {
   return {{"compatible", share.compatible}, {"removable", share.removable}, {"fraction", share.fraction()}};
 }
 
-// MODEL.md section 5 (reported sizes) and the paper's V.C.1 share of D_3 among M_2.
+// docs/model.md section 5 (reported sizes) and the paper's V.C.1 share of D_3 among M_2.
 json MapsJson(const ConditionMaps& maps, const StudyObject& study) {
   if (!maps.full) return {{"full", false}};
   const MapSizes& sizes = *maps.sizes;

@@ -16,7 +16,7 @@ namespace microdex {
 /// The version of the Experiment JSON that this code writes and reads.
 inline constexpr int kExperimentJsonVersion = 1;
 
-/// A study's result as written and read (ARCHITECTURE.md, Experiment JSON): the study
+/// A study's result as written and read (docs/formats.md, Experiment JSON): the study
 /// (the spec and the facts of each object, kept as JSON), the shard, the records, the
 /// statistics recomputed from the records, and timing. Everything but `timing` depends
 /// only on the spec, so that two runs, or a merge of shards and the whole run, write

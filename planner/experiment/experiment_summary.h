@@ -24,7 +24,7 @@ struct StudyLayout {
 /// The layout of `spec`.
 StudyLayout LayoutOf(const ExperimentSpec& spec);
 
-/// The statistics of one object, condition and amplitude (ARCHITECTURE.md, Experiment
+/// The statistics of one object, condition and amplitude (docs/formats.md, Experiment
 /// JSON `results`). Costs and step counts are over the converged (found) trials.
 struct ConditionSummary {
   std::string object;
@@ -44,7 +44,7 @@ struct ConditionSummary {
   std::uint64_t expansions_max = 0;
 };
 
-/// The paired comparison of one object (MODEL.md section 9, the paper's "about 40 %
+/// The paired comparison of one object (docs/model.md section 9, the paper's "about 40 %
 /// cheaper") over the trials that converged in both conditions: the differences
 /// (non-sticky - sticky) of their costs, the relative savings (non-sticky - sticky) /
 /// non-sticky, and the saving of the mean costs 1 - mean(sticky) / mean(non-sticky).

@@ -47,7 +47,7 @@ std::array<StartContact, 2> DrawInitialGrasp(std::span<const std::array<StartCon
                                              std::uint64_t seed, const std::string& object_name,
                                              double rotation_deg, int trial);
 
-/// Runs the trials of `spec` in its shard (MODEL.md section 9, statistics): prepares
+/// Runs the trials of `spec` in its shard (docs/model.md section 9, statistics): prepares
 /// every object, then plans every (trial unit, condition) on `options.threads` threads
 /// with an explicit start, the spec's expansion budget and gaiting paths checked,
 /// placing each record by its index, so that the records depend only on the spec.

@@ -5,7 +5,7 @@
 namespace microdex {
 namespace {
 
-// MODEL.md section 5: the full maps of `model` up to the largest k that fits `budget`
+// docs/model.md section 5: the full maps of `model` up to the largest k that fits `budget`
 // bytes (null when not even k = 2 does).
 std::shared_ptr<const FullMaps> ComputeFitting(const GraspModel& model, std::uint64_t budget,
                                                int threads, const StopCondition& stop,
@@ -35,7 +35,7 @@ ConditionMaps MakeConditionMaps(std::shared_ptr<const SampledContour> sampled,
   return maps;
 }
 
-// MODEL.md section 9 (statistics): the candidate two-finger initial grasps.
+// docs/model.md section 9 (statistics): the candidate two-finger initial grasps.
 std::vector<std::array<StartContact, 2>> CandidateGrasps(const LazyMaps& non_sticky,
                                                          const HandModel& hand) {
   const GraspModel& model = non_sticky.model();

@@ -41,7 +41,7 @@ struct StudyObject {
   /// Indexed by Condition: always non-sticky (the grasps are drawn from it), sticky when
   /// the study has that condition.
   std::array<std::optional<ConditionMaps>, 2> maps;
-  /// The candidate initial grasps (MODEL.md section 9, statistics), in a fixed order:
+  /// The candidate initial grasps (docs/model.md section 9, statistics), in a fixed order:
   /// every pair {a < b} of the non-sticky I_2 with fingers (0, 1) for the default hand;
   /// with travel regions, every ordered finger pair (f_a, f_b) that reaches a and b at
   /// rotation 0. Uniform draws over this list are uniform over named grasps.

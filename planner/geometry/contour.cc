@@ -11,7 +11,7 @@
 namespace microdex {
 namespace {
 
-// MODEL.md section 1: coordinates are rounded to 0.001 um on input.
+// docs/model.md section 1: coordinates are rounded to 0.001 um on input.
 double RoundToNanometre(double v) { return std::round(v * 1000.0) / 1000.0; }
 
 std::string Describe(Vec2 p) {

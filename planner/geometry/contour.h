@@ -7,7 +7,7 @@
 
 namespace microdex {
 
-/// How a contour's points are to be read (MODEL.md section 1).
+/// How a contour's points are to be read (docs/model.md section 1).
 enum class ContourKind {
   kPolygon,  ///< the points are the vertices of a polygon; every vertex is a corner
   kCurve,    ///< the points are a dense polyline approximating a smooth boundary
@@ -27,7 +27,7 @@ struct ContourLimits {
   int max_samples = 20000;           ///< samples that the step may give
 };
 
-/// A validated, normalized object contour in the object frame (MODEL.md section 1):
+/// A validated, normalized object contour in the object frame (docs/model.md section 1):
 /// coordinates rounded to 0.001 um, duplicates and the closing point dropped,
 /// counter-clockwise, origin at the area centroid.
 class Contour {

@@ -7,7 +7,7 @@
 namespace microdex {
 namespace {
 
-// MODEL.md section 2: the sample nearest to abscissa `s_um` along the contour, ties
+// docs/model.md section 2: the sample nearest to abscissa `s_um` along the contour, ties
 // going to the lower index.
 int NearestSample(double s_um, double step_um, int count) {
   const double x = s_um / step_um;
@@ -56,7 +56,7 @@ SampledContour::SampledContour(Contour contour, const ModelParams& params,
     throw std::invalid_argument(out.str());
   }
   const int count = std::max(3, static_cast<int>(wanted));
-  step_um_ = perimeter / count;  // MODEL.md section 2: d = L / S
+  step_um_ = perimeter / count;  // docs/model.md section 2: d = L / S
 
   samples_.resize(count);
   for (int j = 0; j < count; ++j) {
@@ -69,7 +69,7 @@ SampledContour::SampledContour(Contour contour, const ModelParams& params,
     sample.centre_um = sample.point_um + radius_um_ * sample.normal;
   }
   MarkVertexSamples(contour_, params, step_um_, samples_);
-  // MODEL.md section 3: the disc must not enter the object (no second contact).
+  // docs/model.md section 3: the disc must not enter the object (no second contact).
   for (Sample& sample : samples_) {
     sample.admissible = !sample.vertex && !contour_.Contains(sample.centre_um) &&
                         contour_.DistanceTo(sample.centre_um) >= radius_um_ * (1 - 1e-6);

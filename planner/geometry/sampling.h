@@ -8,7 +8,7 @@
 
 namespace microdex {
 
-/// One sample of the discrete regular sampling (MODEL.md sections 2 and 3).
+/// One sample of the discrete regular sampling (docs/model.md sections 2 and 3).
 struct Sample {
   double s_um = 0;       ///< curvilinear abscissa, counter-clockwise from vertex 0
   Vec2 point_um;         ///< p_j, object frame

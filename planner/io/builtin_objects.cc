@@ -20,7 +20,7 @@ void RequireBuiltin(const std::string& name) {
   throw std::invalid_argument(message + ")");
 }
 
-// MODEL.md section 9: both scenarios use three fingers of radius 5 um, step 1 um and
+// docs/model.md section 9: both scenarios use three fingers of radius 5 um, step 1 um and
 // C_a 150, C_ar 8, C_r 10 um.
 ModelParams ScenarioParams(double mu, double pull_off_uN, const std::string& hand_preset) {
   ModelParams params;

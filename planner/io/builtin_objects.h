@@ -22,7 +22,7 @@ std::vector<std::string> BuiltinObjectNames();
 /// @throws std::invalid_argument naming `name` and listing the known names.
 ObjectShape BuiltinObject(const std::string& name);
 
-/// The parameters a built-in object takes without a configuration file (MODEL.md
+/// The parameters a built-in object takes without a configuration file (docs/model.md
 /// section 9): the scenario values for arbitrary and polygon, ModelParams{} for the others.
 /// @throws std::invalid_argument as BuiltinObject does for an unknown name.
 ModelParams BuiltinScenarioParams(const std::string& name);

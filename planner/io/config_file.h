@@ -8,7 +8,7 @@
 
 namespace microdex {
 
-/// Applies the keys of a JSON configuration (ARCHITECTURE.md) over `base`, then runs
+/// Applies the keys of a JSON configuration (docs/formats.md) over `base`, then runs
 /// ValidateParams. Keys, all optional: fingers, radius_um, mu, pull_off_uN, adhesion
 /// ("nominal" | "worst_case"), step_um, gap_um, corner_deg, corner_clearance_um,
 /// min_margin, w_ext and w_sub ([fx_uN, fy_uN, torque_uN_um]), cost_add_um,

@@ -22,7 +22,7 @@ nlohmann::json ShareToJson(const D3Share& share) {
           {"fraction", share.fraction()}};
 }
 
-// MODEL.md section 5, reported sizes: D_k from k = 2; fractions over C(S, k).
+// docs/model.md section 5, reported sizes: D_k from k = 2; fractions over C(S, k).
 void AddStats(const MapsStats& stats, int samples, int max_k, int removed_sample,
               double removed_s_um, nlohmann::json& out) {
   const MapSizes& sizes = stats.sizes;

@@ -20,7 +20,7 @@ struct MapsStats {
   D3Share total_share;  ///< D_3 among M_2 over every removed sample
 };
 
-/// What `microdex maps` reports (ARCHITECTURE.md, Maps JSON).
+/// What `microdex maps` reports (docs/formats.md, Maps JSON).
 struct MapsReport {
   std::string object;  ///< the object spec as given ("builtin:arbitrary" or a path)
   std::string object_name;
@@ -39,7 +39,7 @@ struct MapsReport {
 
 /// The Maps JSON of `report`: object, object_name, params (ParamsToJson), samples,
 /// step_um, admissible_samples, vertex_samples, M, D, I ({"k": count}), fractions
-/// ({"M": {"k": count / C(S, k)}, "D": ..., "I": ...}, MODEL.md section 5), seconds,
+/// ({"M": {"k": count / C(S, k)}, "D": ..., "I": ...}, docs/model.md section 5), seconds,
 /// d3_share ({removed_sample, removed_s_um, slice, all}, each share as {compatible,
 /// removable, fraction}), non_sticky (the same counts, fractions, seconds and shares)
 /// when present, and images ({kind: path}) when any were written.

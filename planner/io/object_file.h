@@ -7,7 +7,7 @@
 
 namespace microdex {
 
-/// Parses an object JSON (ARCHITECTURE.md): {"name": "...", "kind": "polygon",
+/// Parses an object JSON (docs/formats.md): {"name": "...", "kind": "polygon",
 /// "vertices_um": [[x, y], ...]} or {"name": "...", "kind": "curve", "points_um":
 /// [[x, y], ...]}. "name" is optional (empty when absent); "kind" and its list are not.
 /// @throws std::invalid_argument naming the unknown key, the value of a wrong type or

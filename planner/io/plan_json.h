@@ -7,7 +7,7 @@
 
 namespace microdex {
 
-/// The plan JSON of ARCHITECTURE.md: status, cost_um, goal_index, rotation_step_deg,
+/// The plan JSON of docs/formats.md: status, cost_um, goal_index, rotation_step_deg,
 /// rotation_deg_requested, rotation_deg_reached, samples, step_um, roll_steps,
 /// add_steps, readd_steps, remove_steps, gaiting_steps, min_margin,
 /// max_contact_drift_um, expansions, seconds, stop_reason and reason (only when set),

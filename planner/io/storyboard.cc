@@ -119,7 +119,7 @@ void DrawPanel(Canvas& canvas, const Scene& scene, int panel) {
   }
   const double r = sampled.radius_um();
   if (scene.options.mu > 0) {
-    // MODEL.md section 4: the cone edges n +- mu t, drawn on the finger's side.
+    // docs/model.md section 4: the cone edges n +- mu t, drawn on the finger's side.
     for (const PlanContact& c : step.contacts) {
       const Sample& s = sampled.sample(c.sample);
       const Vec2 p = hand.ToWorld(s.point_um, theta);

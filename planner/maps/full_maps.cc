@@ -95,7 +95,7 @@ MapStatus ComputeFullMaps(const GraspModel& model, int max_k, int threads,
   });
   if (!pairs_done) return MapStatus::kStopped;
 
-  // D_2 needs C \ {i} in M_1, empty by MODEL.md section 5; evaluated for any the
+  // D_2 needs C \ {i} in M_1, empty by docs/model.md section 5; evaluated for any the
   // model admits.
   if (max_k >= 2) {
     internal::ForEachSetBit(out.M[1].words().data(), out.M[1].words().size(), [&](int j) {

@@ -11,7 +11,7 @@
 
 namespace microdex {
 
-/// The largest k for which maps are computed in full (MODEL.md section 5; larger k
+/// The largest k for which maps are computed in full (docs/model.md section 5; larger k
 /// are evaluated lazily by `LazyMaps`).
 inline constexpr int kMaxFullK = 3;
 
@@ -25,7 +25,7 @@ struct FullMaps {
   std::array<BitVector, kMaxFullK + 1> M;  ///< M[k]; index 0 unused
   std::array<BitVector, kMaxFullK + 1> D;  ///< D[k]; index 0 and 1 unused (empty)
   std::array<BitVector, kMaxFullK + 1> I;  ///< I[k]; index 0 unused; empty if i_equals_m
-  /// True when I_k = M_k for every k (w_sub = 0 or w_ext + w_sub = 0, MODEL.md
+  /// True when I_k = M_k for every k (w_sub = 0 or w_ext + w_sub = 0, docs/model.md
   /// section 5): then `I` holds no bits (saving a third of the memory at k = 3) and
   /// `InI` answers from `M`.
   bool i_equals_m = false;

@@ -192,7 +192,7 @@ bool LazyMaps::InD(std::span<const int> set, int removed) const {
   const SortedSet sorted = Canonical(set, model_->samples(), &removed);
   if (full_ != nullptr && sorted.k <= full_->max_k) return full_->InD(sorted.span(), removed);
   return Memoized(*memo_, sorted, kBitD + removed, [&] {
-    // MODEL.md section 5, D_k: C \ {i} in M_(k-1), answered from the maps first.
+    // docs/model.md section 5, D_k: C \ {i} in M_(k-1), answered from the maps first.
     if (sorted.k < 2) return false;
     std::array<int, kMaxSetSize> rest{};
     std::copy(sorted.s.begin(), sorted.s.begin() + removed, rest.begin());

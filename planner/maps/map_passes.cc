@@ -72,7 +72,7 @@ void PairPass::operator()(int b) {
   if (!out.i_equals_m) OrBitsAtomic(out.I[2].words(), base, i_, b);
 }
 
-// MODEL.md section 5, exploited: monotonicity (an admissible triple with a pair in M_2
+// docs/model.md section 5, exploited: monotonicity (an admissible triple with a pair in M_2
 // is in M_3; with a pair in I_2 and in M_3, it is in I_3), so only triples without
 // such a pair need the strict test; D_3 (eq. 9) needs the remaining pair in M_2 and
 // q in W(pair), with q formed exactly as GraspModel::InD forms it. Without adhesion,
@@ -142,7 +142,7 @@ void TriplePass::TriplesWithLargest(int x, int c) {
   FillD(x, c, m_xc, rank_base);
 }
 
-// MODEL.md section 5, I_k (eq. 10).
+// docs/model.md section 5, I_k (eq. 10).
 void TriplePass::FillI(int x, int c, std::uint64_t xc, std::uint64_t rank_base) {
   FullMaps& out = in_.out;
   const std::uint64_t words = WordsFor(x);

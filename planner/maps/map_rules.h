@@ -16,7 +16,7 @@ struct ModelLoads {
 ModelLoads LoadsOf(const GraspModel& model);
 
 /// True when I_k = M_k for every k: -w_ext - w_sub is -w_ext, which M_k already
-/// holds, or zero (MODEL.md section 5, I_k).
+/// holds, or zero (docs/model.md section 5, I_k).
 bool IEqualsM(const GraspModel& model);
 
 /// @throws std::invalid_argument unless 1 <= max_k <= kMaxFullK.

@@ -8,7 +8,7 @@
 
 namespace microdex {
 
-/// The reported sizes of the maps (MODEL.md section 5): M[k] and I[k] count sets,
+/// The reported sizes of the maps (docs/model.md section 5): M[k] and I[k] count sets,
 /// D[k] counts (set, removable member) pairs; zero beyond the computed k.
 struct MapSizes {
   std::array<std::uint64_t, 6> M{}, D{}, I{};

@@ -9,7 +9,7 @@
 
 namespace microdex::internal {
 
-/// The strict test (MODEL.md section 5) of a pair {lo, hi}, lo < hi, plus a third
+/// The strict test (docs/model.md section 5) of a pair {lo, hi}, lo < hi, plus a third
 /// contact c > hi, decided exactly as GraspModel::InM decides the sorted triple: the
 /// PolarCone of the pair, cut once, then PolarCone::IsZeroWith G(c).
 class StrictPairTest {
@@ -25,7 +25,7 @@ class StrictPairTest {
 };
 
 /// The test q in cone(friction edges of {lo, hi}) that W(C) membership reduces to
-/// (MODEL.md section 4), decided as GraspModel::InW and InD decide it: by the
+/// (docs/model.md section 4), decided as GraspModel::InW and InD decide it: by the
 /// PolarPolygon filter where it is certain, else by PolarCone::ConeContains.
 class EdgePairTest {
  public:

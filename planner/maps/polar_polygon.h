@@ -15,7 +15,7 @@ enum class Verdict { kIn, kOut, kUnsure };
 
 /// The polar cone {y : y.g <= 0 for every g} of the unit friction edges of a pair of
 /// contacts, as a spherical convex polygon (its extreme rays in cyclic order), built
-/// once per pair so that W(C) membership (MODEL.md section 4) on the pair takes a few
+/// once per pair so that W(C) membership (docs/model.md section 4) on the pair takes a few
 /// dot products.
 ///
 /// It is a filter in front of PolarCone, not a replacement: it decides only where q

@@ -19,7 +19,7 @@ class ContourCurvature {
   double Mean(double a_um, double b_um) const;
 
   /// How far a contact truly moves along the contour in the rolling step from sample
-  /// `from` to the adjacent sample `to` (MODEL.md section 6): dtheta / (kappa + 1/r),
+  /// `from` to the adjacent sample `to` (docs/model.md section 6): dtheta / (kappa + 1/r),
   /// with kappa the mean curvature between them and dtheta = d / r. The model moves it
   /// by d; the difference is the drift that plans report.
   double RollAdvanceUm(int from, int to) const;

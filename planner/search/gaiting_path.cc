@@ -318,7 +318,7 @@ std::optional<std::vector<Vec2>> GaitingSpace::GridPath(Vec2 a, Vec2 b) const {
   }
   SourceSearch& search = *cache.front();
 
-  // MODEL.md section 7: A* on the grid, Euclidean costs and heuristic. It stops when
+  // docs/model.md section 7: A* on the grid, Euclidean costs and heuristic. It stops when
   // no open node can improve the best way into the goal found so far: a link costs
   // exactly the heuristic of its node.
   const auto heuristic = [&](int i) { return Length(Node(i) - b); };
@@ -407,7 +407,7 @@ std::optional<std::vector<Vec2>> GaitingSpace::FreePath(Vec2 a, Vec2 b) const {
 
 namespace {
 
-// MODEL.md section 7: the detach (or attach) segment c -> c + 2 r n. The disc may
+// docs/model.md section 7: the detach (or attach) segment c -> c + 2 r n. The disc may
 // touch the object but never enter it, and never overlaps another finger's disc.
 bool ContactSegmentFree(const SampledContour& sampled, const HandModel& hand,
                         const internal::GaitingSpace& space, int finger, double theta_rad, Vec2 c,

@@ -13,7 +13,7 @@
 namespace microdex {
 
 /// One end of a gaiting move: a contact at `sample` (detach/attach along the normal
-/// between c and c + 2 r n, MODEL.md section 7) or the finger's home.
+/// between c and c + 2 r n, docs/model.md section 7) or the finger's home.
 struct GaitingEnd {
   bool is_contact;
   int sample;
@@ -24,7 +24,7 @@ struct GaitingEnd {
 /// the finger's travel region; world-frame waypoints including the detach/attach
 /// segments; nullopt if none exists.
 ///
-/// MODEL.md section 7. A contact end contributes `c` and `c + 2 r n`; the segment
+/// docs/model.md section 7. A contact end contributes `c` and `c + 2 r n`; the segment
 /// between them may touch the object (its disc never enters it) and stays `2 r` from
 /// the other centres. The free part keeps the centre at least `r + clearance_um`
 /// from the object and `2 r + clearance_um` from every other centre, inside the
@@ -53,7 +53,7 @@ inline constexpr int kMaxGridCells = 250000;
 
 class ObjectDistanceGrid;
 
-/// The free space of one gaiting query in the object frame (MODEL.md section 7) and
+/// The free space of one gaiting query in the object frame (docs/model.md section 7) and
 /// the grid that `PlanGaitingPath` searches: node `i` is at `Node(i)`, its 8
 /// neighbours are the adjacent nodes. Tests use it to compare with a brute-force
 /// search on the same graph.

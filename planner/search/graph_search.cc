@@ -13,7 +13,7 @@
 #include "planner/search/bucket_pairs.h"
 #include "planner/search/state_table.h"
 
-// MODEL.md section 6: A* over (t, finger samples, last_removed) with costs d, C_a,
+// docs/model.md section 6: A* over (t, finger samples, last_removed) with costs d, C_a,
 // C_ar, C_r, the heuristic d |T - t| sharpened below, keys compared as (cost within a
 // relative 1e-9, then fewer gaiting steps), and deeper nodes first among ties.
 //
@@ -36,7 +36,7 @@
 // checked on the paths found (see Run).
 //
 // Canonical mode (default hand). With no travel limits, finger identity matters only
-// through last_removed (MODEL.md section 6): the cost of every step and every map test
+// through last_removed (docs/model.md section 6): the cost of every step and every map test
 // depend on the set of engaged samples and on whether a removed finger is waiting to
 // be re-added. Nodes are therefore keyed by (sorted engaged samples, last_removed is
 // set, side of T); the node keeps one concrete naming for the output. Because maps do
@@ -95,7 +95,7 @@ using internal::StateKey;
 using internal::StateTable;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-constexpr double kCostTolerance = 1e-9;  // MODEL.md section 6
+constexpr double kCostTolerance = 1e-9;  // docs/model.md section 6
 constexpr int kPollEvery = 64;
 constexpr int kF = kMaxPlanFingers;
 
@@ -772,7 +772,7 @@ class Search {
     }
   }
 
-  // The map and hand tests of the step (MODEL.md sections 5 and 6).
+  // The map and hand tests of the step (docs/model.md sections 5 and 6).
   bool Valid(const Entry& e, const GraphState& s) const {
     std::array<int, kF> set{};
     switch (e.action) {

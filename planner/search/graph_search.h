@@ -15,7 +15,7 @@ namespace microdex {
 /// The most fingers a plan handles (the map kernels take up to five contacts).
 inline constexpr int kMaxPlanFingers = 5;
 
-/// A node of the manipulation graph (MODEL.md section 6): the rotation index `t`,
+/// A node of the manipulation graph (docs/model.md section 6): the rotation index `t`,
 /// each finger's contact sample (-1 when free) and the finger removed by the step
 /// that led here (-1 for none).
 struct GraphState {
@@ -28,7 +28,7 @@ struct GraphState {
   friend bool operator==(const GraphState&, const GraphState&) = default;
 };
 
-/// The rotation discretization of a request (MODEL.md section 6, goal and bounds):
+/// The rotation discretization of a request (docs/model.md section 6, goal and bounds):
 /// `dtheta = d / r`, goal index `T`, and the node bounds `min(0, T) - W .. max(0, T) + W`
 /// with `W = ceil(2 pi / dtheta)`.
 struct RotationGrid {
@@ -48,7 +48,7 @@ inline constexpr int kMaxGoalIndex = 10'000'000;
 RotationGrid MakeRotationGrid(double step_um, double radius_um, double rotate_deg);
 
 /// How many steps of each kind a path takes; its cost is
-/// `roll d + add C_a + readd C_ar + remove C_r` (MODEL.md section 6).
+/// `roll d + add C_a + readd C_ar + remove C_r` (docs/model.md section 6).
 struct StepCounts {
   int roll = 0;
   int add = 0;    ///< adds of a finger other than the last removed one
@@ -72,12 +72,12 @@ struct SearchHooks {
   /// rotation index `t`. Empty for the default hand (no travel limits).
   std::function<bool(int finger, int sample, int t)> reaches;
   /// Whether finger `finger`'s detach point at sample `sample` (c + 2 r n, the end of
-  /// the normal segment of MODEL.md section 7) lies in its travel region at rotation
+  /// the normal segment of docs/model.md section 7) lies in its travel region at rotation
   /// index `t`: a cheap necessary condition of `gaiting`, tested with the step. Empty
   /// for the default hand.
   std::function<bool(int finger, int sample, int t)> detach_reaches;
   /// Whether the add or remove of `finger` from `from` to `to` has a gaiting path
-  /// (MODEL.md section 7). Asked lazily: for the gaiting steps of each path found, the
+  /// (docs/model.md section 7). Asked lazily: for the gaiting steps of each path found, the
   /// search repeating without the edges that fail (see graph_search.cc). Removing
   /// other engaged fingers from `from` and `to` must never turn true into false (they
   /// are obstacles).
@@ -111,7 +111,7 @@ struct SearchResult {
   double seconds = 0;
 };
 
-/// A* over the graph of MODEL.md section 6 with the maps of `maps`; polls `stop`.
+/// A* over the graph of docs/model.md section 6 with the maps of `maps`; polls `stop`.
 /// @throws std::invalid_argument for a bad problem (fingers out of range, more than
 /// 65534 samples, a grid whose bounds do not hold 0 and T).
 SearchResult SearchManipulationGraph(const LazyMaps& maps, const SearchProblem& problem,

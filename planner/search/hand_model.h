@@ -8,7 +8,7 @@
 
 namespace microdex {
 
-/// The hand's geometry (MODEL.md section 6, hand geometry): per finger an
+/// The hand's geometry (docs/model.md section 6, hand geometry): per finger an
 /// axis-aligned travel box for its centre in the world frame and a home position,
 /// with the object frame placed at `object_position_um` (o) and rotated by the plan.
 ///

@@ -19,7 +19,7 @@ struct StartCheck {
   std::string reason;
 };
 
-/// Checks an explicit start (MODEL.md section 6, start): distinct admissible samples,
+/// Checks an explicit start (docs/model.md section 6, start): distinct admissible samples,
 /// discs clear, the set in I_k, every finger in its travel region at rotation 0.
 /// @throws std::invalid_argument for an empty start, an unknown finger or a sample out
 /// of range, naming the value.

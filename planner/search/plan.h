@@ -10,7 +10,7 @@
 namespace microdex {
 
 /// Outcome of a planning request (OMPL's PlannerStatus is the model). "No path" is
-/// a normal answer, proven over the finite graph of MODEL.md section 6.
+/// a normal answer, proven over the finite graph of docs/model.md section 6.
 enum class PlanStatus {
   kFound,         ///< an optimal plan
   kNoPath,        ///< proven: no plan exists in the bounded graph
@@ -35,7 +35,7 @@ struct PlanContact {
   double s_um = 0;  ///< curvilinear abscissa of the sample
 };
 
-/// One step of a plan (ARCHITECTURE.md, plan JSON).
+/// One step of a plan (docs/formats.md, plan JSON).
 struct PlanStep {
   StepAction action = StepAction::kStart;
   int finger = -1;          ///< the finger added or removed; -1 for start and roll
@@ -48,7 +48,7 @@ struct PlanStep {
   double cost_um = 0;
 };
 
-/// A planning result (ARCHITECTURE.md, plan JSON).
+/// A planning result (docs/formats.md, plan JSON).
 struct Plan {
   PlanStatus status = PlanStatus::kNoPath;
   std::string stop_reason;  ///< for kTimeout: "time" or "expansions"

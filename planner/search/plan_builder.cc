@@ -87,7 +87,7 @@ void FillPlanFromPath(const SearchResult& path, const GraspModel& model, const H
       if (gaiting) out.path_world_um = *gaiting;
       drift[step.finger] = 0;
     } else if (step.action == StepAction::kRoll) {
-      // MODEL.md section 6: the contact truly advances dtheta / (kappa + 1/r), the
+      // docs/model.md section 6: the contact truly advances dtheta / (kappa + 1/r), the
       // model d; one roll step toward higher t moves contacts to lower abscissa.
       const int dir = s.t - before->t;
       for (int f = 0; f < fingers; ++f) {

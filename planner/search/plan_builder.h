@@ -7,10 +7,10 @@
 
 namespace microdex {
 
-/// Writes the steps and totals of a found path into `plan` (MODEL.md section 8,
-/// ARCHITECTURE.md plan JSON): per step the engaged contacts, finger centres in the
+/// Writes the steps and totals of a found path into `plan` (docs/model.md section 8,
+/// docs/formats.md plan JSON): per step the engaged contacts, finger centres in the
 /// object and world frames (the object frame rotated CCW by t dtheta, then placed by
-/// the hand), the gaiting path of adds and removes (MODEL.md section 7; empty when none
+/// the hand), the gaiting path of adds and removes (docs/model.md section 7; empty when none
 /// exists) and the step cost; the totals, the smallest grasp margin along the plan and
 /// the largest contact drift (each contact's accumulated difference between its true
 /// rolling advance and d, over its stay on the object).

@@ -60,7 +60,7 @@ class RegionTest {
 };
 
 // The travel-region tests of `hand` (none for the default hand) and, when the request
-// checks them, the gaiting paths (MODEL.md section 7).
+// checks them, the gaiting paths (docs/model.md section 7).
 SearchHooks HooksFor(const SampledContour& sampled, const HandModel& hand, const RotationGrid& grid,
                      const PlanRequest& request) {
   SearchHooks hooks;

@@ -10,7 +10,7 @@
 
 namespace microdex {
 
-/// A rotation request (MODEL.md section 6).
+/// A rotation request (docs/model.md section 6).
 struct PlanRequest {
   double rotate_deg = 90.0;          ///< counter-clockwise positive
   StartSpec start;                   ///< best by default

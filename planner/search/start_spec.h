@@ -6,7 +6,7 @@
 
 namespace microdex {
 
-/// How the initial grasp of a plan is chosen (MODEL.md section 6, start).
+/// How the initial grasp of a plan is chosen (docs/model.md section 6, start).
 enum class StartMode {
   kBest,      ///< the optimal plan over every admissible two-finger initial grasp at once
   kRandom,    ///< one grasp drawn uniformly from the admissible two-finger grasps

@@ -31,7 +31,7 @@ void Append(std::vector<TrajectoryFrame>& frames, TrajectoryFrame next, double s
   frames.push_back(std::move(next));
 }
 
-// MODEL.md section 6: t -> t + 1 moves every contact j -> j - 1, and t -> t - 1 the
+// docs/model.md section 6: t -> t + 1 moves every contact j -> j - 1, and t -> t - 1 the
 // other way; every centre follows its offset path while the object turns.
 void AppendRoll(std::vector<TrajectoryFrame>& frames, const Plan& plan, std::size_t k,
                 const SampledContour& sampled, const HandModel& hand, double speed) {

@@ -26,7 +26,7 @@ struct TrajectoryOptions {
   double clearance_um = 0.0;          ///< for gaiting paths the plan lacks (FillPlanGeometry)
 };
 
-/// The timed motion of every finger centre along `plan` (MODEL.md section 8). During
+/// The timed motion of every finger centre along `plan` (docs/model.md section 8). During
 /// a roll each engaged centre follows `RollingCentrePath` while the object turns
 /// uniformly, sampled at sub-steps of at most 0.5 degrees and r / 20 of centre travel
 /// (so the centre follows the arc, never the chord); during a gaiting step the moving
@@ -34,7 +34,7 @@ struct TrajectoryOptions {
 /// where they are (their home at the start). Between frames the fastest centre moves
 /// at `max_speed_um_per_s`.
 /// @throws std::invalid_argument for a non-positive speed, a roll whose contacts do
-/// not move one sample the way MODEL.md section 6 says, or a gaiting step without a
+/// not move one sample the way docs/model.md section 6 says, or a gaiting step without a
 /// path (after FillPlanGeometry), naming the step.
 std::vector<TrajectoryFrame> BuildTrajectory(const Plan& plan, const SampledContour& sampled,
                                              const HandModel& hand,

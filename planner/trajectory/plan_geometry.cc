@@ -72,7 +72,7 @@ void FillPlanGeometry(Plan& plan, const SampledContour& sampled, const HandModel
     }
     const bool add = step.action == StepAction::kAdd;
     if ((!add && step.action != StepAction::kRemove) || !step.path_world_um.empty()) continue;
-    // MODEL.md section 7: the finger moves while the object stands still.
+    // docs/model.md section 7: the finger moves while the object stands still.
     if (k == 0 || step.finger < 0 || step.finger >= fingers) {
       ThrowForStep(k,
                    "an add or remove step needs a previous step and a valid finger, got finger " +

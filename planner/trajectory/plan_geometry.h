@@ -10,15 +10,15 @@
 namespace microdex {
 
 /// The object rotation of rotation index `t`: t * dtheta with dtheta = d / r
-/// (MODEL.md section 6).
+/// (docs/model.md section 6).
 double RotationRad(const SampledContour& sampled, int rotation_index);
 
-/// Fills what the search left empty in `plan` (MODEL.md section 8): per step, the
+/// Fills what the search left empty in `plan` (docs/model.md section 8): per step, the
 /// rotation in degrees (always, from the rotation index), the finger centres in the object and
 /// world frames (one entry per finger of `hand`, none for a free finger) and, for add and remove
 /// steps, the gaiting waypoints (world frame): a removed finger goes from its contact to its home,
 /// an added one from its home to its contact, avoiding the fingers engaged after the step with
-/// `clearance_um` (MODEL.md section 7). A gaiting path that does not exist is left
+/// `clearance_um` (docs/model.md section 7). A gaiting path that does not exist is left
 /// empty. Fields already filled (centres: one entry per finger) are kept.
 /// @throws std::invalid_argument naming the step when a contact's finger or sample
 /// is out of range, or an add/remove step names no valid finger.

@@ -10,7 +10,7 @@ namespace microdex {
 
 /// The object-frame path of a finger centre of radius `radius_um` while its contact
 /// slides along `contour` from abscissa `s_from_um` by `ds_um` (negative: clockwise),
-/// as during a roll (MODEL.md sections 6 and 8): the offset curve of the contour, not
+/// as during a roll (docs/model.md sections 6 and 8): the offset curve of the contour, not
 /// the chord. Along an edge the centre is `p + r n`; around a convex vertex it turns
 /// on a circle of radius r about the vertex (pieces of at most 2 degrees); at a
 /// concave vertex it passes through the point where the two edges' offset lines
