@@ -38,12 +38,14 @@ add_executable(microdex_load_bench load_bench.cc)
 target_link_libraries(microdex_load_bench PRIVATE microdex_server_process)
 add_dependencies(microdex_load_bench microdex-server)
 
-# The Python client and its example against the real server.
+# The Python package and its example (examples/plan_rotation.py) against the real server.
 add_test(NAME python_client
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_client_test.py
-                 $<TARGET_FILE:microdex-server> ${PROJECT_BINARY_DIR}/client/python/gen
-                 ${PROJECT_SOURCE_DIR}/client/python)
+                 $<TARGET_FILE:microdex-server> ${PROJECT_BINARY_DIR}/client/python/package
+                 ${PROJECT_SOURCE_DIR})
 set_tests_properties(python_client PROPERTIES TIMEOUT 300)
+add_test(NAME python_package_install
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python_install_test.sh ${PROJECT_BINARY_DIR})
 
 # The device side over real Cyclone DDS on loopback: microdex-device, microdex-server
 # with --device-domain and the `microdex` client, each test in a DDS domain of its own.

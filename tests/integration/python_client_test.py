@@ -1,9 +1,13 @@
 #!/usr/bin/python3
-"""The Python client against a real microdex-server on 127.0.0.1 (port 0): health,
-server info, a plan and its SVG plot through client/python/plan_example.py, an
-INVALID_ARGUMENT with its reason.
+"""The Python package `microdex` against a real microdex-server on 127.0.0.1 (port 0):
+health, server info, a plan (plan() returns the Plan, status_name works on it), the
+example examples/plan_rotation.py run as the README shows it, an invalid parameter
+with its reason.
 
-    python_client_test.py SERVER_BINARY STUBS_DIR CLIENT_DIR
+    python_client_test.py SERVER_BINARY PACKAGE_DIR SOURCE_DIR
+
+PACKAGE_DIR is the package as the build assembles it (<build>/client/python/package),
+the same files that scripts/install.sh installs.
 """
 
 import os
@@ -13,13 +17,10 @@ import tempfile
 import time
 import unittest
 
-SERVER, STUBS, CLIENT_DIR = sys.argv[1:4]
-os.environ["MICRODEX_PYTHON_STUBS"] = STUBS
-sys.path.insert(0, CLIENT_DIR)
+SERVER, PACKAGE, SOURCE = sys.argv[1:4]
+sys.path.insert(0, PACKAGE)
 
-import grpc  # noqa: E402
-
-import microdex_client as mc  # noqa: E402
+import microdex  # noqa: E402
 
 
 class PythonClientTest(unittest.TestCase):
@@ -39,7 +40,7 @@ class PythonClientTest(unittest.TestCase):
             time.sleep(0.05)
         port = open(ready).read().split()[0].split("=")[1]
         cls.address = "127.0.0.1:" + port
-        cls.client = mc.Client(cls.address)
+        cls.client = microdex.Client(cls.address)
 
     @classmethod
     def tearDownClass(cls):
@@ -56,16 +57,54 @@ class PythonClientTest(unittest.TestCase):
         self.assertEqual(info.model_version, "microdex-model-1")
         self.assertIn("polygon", info.builtin_objects)
 
+    def run_example(self, *args):
+        # As written in its docstring, from the repository root; the package comes from
+        # PYTHONPATH here, from the install directory after scripts/install.sh.
+        return subprocess.run(
+            ["/usr/bin/python3", "examples/plan_rotation.py", "--server", self.address] + list(args),
+            cwd=SOURCE, env=dict(os.environ, PYTHONPATH=PACKAGE), capture_output=True,
+            text=True, timeout=300)
+
     def test_example_plans_and_plots(self):
         svg = os.path.join(self.dir.name, "plan.svg")
-        done = subprocess.run(
-            [sys.executable, os.path.join(CLIENT_DIR, "plan_example.py"), "--server", self.address,
-             "--object", "polygon", "--svg", svg],
-            capture_output=True, text=True, timeout=300)
+        done = self.run_example("--object", "builtin:polygon", "--rotate", "206", "--svg", svg)
         self.assertEqual(done.returncode, 0, done.stderr)
-        self.assertIn("polygon: found", done.stdout)
+        self.assertIn("builtin:polygon: found", done.stdout)
+        self.assertIn("requested 206.00", done.stdout)
         with open(svg) as f:
             self.assertIn("<polyline", f.read())
+
+    def test_example_takes_an_object_file(self):
+        triangle = os.path.join(self.dir.name, "triangle.json")
+        with open(triangle, "w") as f:
+            f.write('{"kind": "polygon", "vertices_um": [[0, 0], [60, 0], [30, 51.96]]}')
+        done = self.run_example("--object", triangle, "--svg", os.path.join(self.dir.name, "t.svg"))
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertIn(": found", done.stdout)
+
+    def test_example_help_is_complete(self):
+        done = self.run_example("--help")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        for flag in ("--server", "--object", "--rotate", "--svg", "--token-file", "--ca-file"):
+            self.assertIn(flag, done.stdout)
+        self.assertIn("invalid start (as `microdex plan`)", done.stdout)
+
+    def test_plan_returns_the_plan(self):
+        plan = self.client.plan(builtin="polygon", rotate=90)
+        self.assertEqual(microdex.status_name(plan), "found")
+        self.assertAlmostEqual(plan.rotation_deg_requested, 90.0)
+        self.assertGreater(len(plan.steps), 1)
+        reply = self.client.plan_reply(builtin="polygon", rotate=90)
+        self.assertEqual(microdex.status_name(reply), "found")
+        self.assertIn(reply.cache_tier, ("memory", "disk", "shared", "computed", "coalesced"))
+
+    def test_no_path_status_name(self):
+        # Two non-sticky fingers on a triangle: no equilibrium pair (contacts on two sides
+        # have normals 120 degrees apart, beyond two friction cones of 16.7), no plan.
+        plan = self.client.plan(
+            shape=microdex.make_shape("triangle", "polygon", [(0, 0), (60, 0), (30, 51.96)]),
+            params={"fingers": 2, "pull_off_uN": 0, "step_um": 2})
+        self.assertEqual(microdex.status_name(plan), "no_path")
 
     def test_reflection_lists_the_planner(self):
         # ServerReflectionRequest{list_services: ""} (field 7), spoken without stubs.
@@ -76,13 +115,11 @@ class PythonClientTest(unittest.TestCase):
         self.assertEqual(len(replies), 1)
         self.assertIn(b"microdex.v1.Planner", replies[0])
 
-    def test_bad_parameter_is_invalid_argument_with_reason(self):
-        with self.assertRaises(grpc.RpcError) as caught:
+    def test_bad_parameter_is_rejected_with_reason(self):
+        with self.assertRaises(microdex.PlanRejected) as caught:
             self.client.plan(builtin="polygon", params={"mu": -0.5})
-        self.assertEqual(caught.exception.code(), grpc.StatusCode.INVALID_ARGUMENT)
-        self.assertIn("mu", caught.exception.details())
-        self.assertIn("-0.5", caught.exception.details())
-
+        self.assertIn("mu", str(caught.exception))
+        self.assertIn("-0.5", str(caught.exception))
 
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1])
