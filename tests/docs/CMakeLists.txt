@@ -8,5 +8,5 @@ add_test(NAME docs_cli_up_to_date
                  $<TARGET_FILE:microdex> ${PROJECT_SOURCE_DIR}/docs/cli.md --check)
 add_test(NAME docs_examples
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_documented_examples.py
-                 $<TARGET_FILE:microdex> ${PROJECT_SOURCE_DIR})
+                 $<TARGET_FILE:microdex> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:microdex-server>)
 set_tests_properties(docs_examples PROPERTIES TIMEOUT 900)

@@ -2,10 +2,12 @@
 """Runs every `build/client/microdex ...` command of the ```sh blocks of README.md and
 docs/*.md (but docs/reproduction.md), in order, in a fresh directory that looks like the
 repository root (build/client/microdex, examples/, deploy/), and fails when one exits
-non-zero. Commands with --server need a running server and device: they are skipped
-(tests/integration covers them). Synopses belong in ```text blocks.
+non-zero. Commands with --server 127.0.0.1:50051 run against a real microdex-server
+started here on a port of its own (the address replaced); `execute` and `watch` need a
+device too and are skipped (tests/integration covers them). Synopses belong in
+```text blocks.
 
-    run_documented_examples.py MICRODEX_BINARY SOURCE_DIR
+    run_documented_examples.py MICRODEX_BINARY SOURCE_DIR SERVER_BINARY
 """
 
 import glob
@@ -16,9 +18,12 @@ import struct
 import subprocess
 import sys
 import tempfile
+import time
 import zlib
 
 PREFIX = "build/client/microdex "
+DOCUMENTED_SERVER = "127.0.0.1:50051"
+NEEDS_DEVICE = ("build/client/microdex execute", "build/client/microdex watch")
 SKIPPED_PAGES = {"reproduction.md"}
 # The fewest commands the pages must show; fewer means the parsing went wrong.
 MIN_COMMANDS = 15
@@ -59,38 +64,67 @@ def write_png(path, size=200, radius=60):
                 chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
 
 
+def start_server(binary, root):
+    """A microdex-server on 127.0.0.1, port chosen by the kernel; (process, address)."""
+    ready = os.path.join(root, "server.ready")
+    log = open(os.path.join(root, "server.log"), "w")
+    server = subprocess.Popen([binary, "--listen", "127.0.0.1:0", "--metrics", "off", "--cache-dir",
+                               os.path.join(root, "cache"), "--ready-file", ready],
+                              stdout=log, stderr=subprocess.STDOUT)
+    deadline = time.time() + 120
+    while not (os.path.exists(ready) and os.path.getsize(ready) > 0):
+        if server.poll() is not None or time.time() > deadline:
+            raise RuntimeError("microdex-server did not start")
+        time.sleep(0.05)
+    with open(ready) as f:
+        port = re.search(r"grpc=(\d+)", f.read()).group(1)
+    return server, "127.0.0.1:" + port
+
+
 def main():
-    binary, source = sys.argv[1], sys.argv[2]
+    binary, source, server_binary = sys.argv[1], sys.argv[2], sys.argv[3]
     pages = [os.path.join(source, "README.md")] + sorted(
         p for p in glob.glob(os.path.join(source, "docs", "*.md"))
         if os.path.basename(p) not in SKIPPED_PAGES)
-    failures, ran, skipped = [], 0, 0
+    failures = []
     with tempfile.TemporaryDirectory() as root:
         os.makedirs(os.path.join(root, "build", "client"))
         os.symlink(binary, os.path.join(root, "build", "client", "microdex"))
         for folder in ("examples", "deploy"):
             os.symlink(os.path.join(source, folder), os.path.join(root, folder))
         write_png(os.path.join(root, "part.png"))
-        for page in pages:
-            for command in sh_commands(page):
-                if not command.startswith(PREFIX):
-                    continue
-                if "--server" in command:
-                    skipped += 1
-                    continue
-                done = subprocess.run(shlex.split(command), cwd=root, capture_output=True,
-                                      text=True, timeout=600)
-                ran += 1
-                status = "ok" if done.returncode == 0 else "FAILED (%d)" % done.returncode
-                print("%s: %s: %s" % (os.path.relpath(page, source), command, status))
-                if done.returncode != 0:
-                    failures.append(command)
-                    print(done.stderr)
-    print("%d commands ran, %d with --server skipped, %d failed" % (ran, skipped, len(failures)))
+        server, address = start_server(server_binary, root)
+        try:
+            ran, skipped = run_pages(pages, source, root, address, failures)
+        finally:
+            server.terminate()
+            server.wait(timeout=60)
+    print("%d commands ran, %d needing a device skipped, %d failed" % (ran, skipped, len(failures)))
     if ran < MIN_COMMANDS:
         print("expected at least %d documented commands" % MIN_COMMANDS)
         return 1
     return 1 if failures else 0
+
+
+def run_pages(pages, source, root, address, failures):
+    """Runs the commands of `pages` in `root`; (commands run, commands skipped)."""
+    ran, skipped = 0, 0
+    for page in pages:
+        for command in sh_commands(page):
+            if not command.startswith(PREFIX):
+                continue
+            if command.startswith(NEEDS_DEVICE):
+                skipped += 1
+                continue
+            done = subprocess.run(shlex.split(command.replace(DOCUMENTED_SERVER, address)), cwd=root,
+                                  capture_output=True, text=True, timeout=600)
+            ran += 1
+            status = "ok" if done.returncode == 0 else "FAILED (%d)" % done.returncode
+            print("%s: %s: %s" % (os.path.relpath(page, source), command, status))
+            if done.returncode != 0:
+                failures.append(command)
+                print(done.stderr)
+    return ran, skipped
 
 
 if __name__ == "__main__":

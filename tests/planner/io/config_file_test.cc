@@ -162,7 +162,7 @@ TEST(ApplyConfigFileTest, ErrorsNameThePath) {
                   StrEq("configuration file '" + path + "': mu must be non-negative, got -1")));
   EXPECT_THAT([] { ApplyConfigFile("/nonexistent/c.json", ModelParams{}); },
               ThrowsMessage<std::invalid_argument>(
-                  StrEq("cannot read configuration file '/nonexistent/c.json'")));
+                  StrEq("cannot read configuration file '/nonexistent/c.json': it does not exist")));
 }
 
 TEST(ParamsToJsonTest, HoldsExactlyTheConfigurationKeysInSortedOrder) {

@@ -153,7 +153,7 @@ TEST(ReadObjectFileTest, EmptyFileIsInvalidJson) {
 
 TEST(ReadObjectFileTest, RejectsMissingFile) {
   EXPECT_EQ(ReadError("/nonexistent/part.json"),
-            "cannot read object file '/nonexistent/part.json'");
+            "cannot read object file '/nonexistent/part.json': it does not exist");
 }
 
 TEST(ReadObjectFileTest, RejectsUnknownExtension) {
