@@ -1,4 +1,4 @@
-// `microdex maps`: the maps M_k, D_k, I_k of one object (MODEL.md section 5), their
+// `microdex maps`: the maps M_k, D_k, I_k of one object (docs/model.md section 5), their
 // sizes, the share of D_3 among M_2, and figures like the paper's Fig. 4, 5, 11, 12.
 #include <algorithm>
 #include <cctype>
@@ -44,6 +44,7 @@ struct MapsOptions {
   bool no_images = false;
   std::optional<int> d3_removed_sample;
   ServerFlags remote;
+  bool quiet = false;
   bool help = false;
 };
 
@@ -53,7 +54,7 @@ FlagParser MakeParser(MapsOptions& options) {
                    "builtin:NAME or an object file (.json, .svg, .dxf) [builtin:arbitrary]");
   AddDrawingFlags(parser, options.drawing);
   parser.AddString("config", &options.config, "FILE",
-                   "configuration JSON over the object's defaults (MODEL.md)");
+                   "configuration JSON over the object's defaults (docs/formats.md)");
   parser.AddDouble("step-um", &options.step_um, "X", "sampling step in um (overrides the config)");
   parser.AddInt("threads", &options.threads, "N", "worker threads [all cores]");
   parser.AddBool("json", &options.json, "print the Maps JSON instead of the summary");
@@ -62,17 +63,18 @@ FlagParser MakeParser(MapsOptions& options) {
   parser.AddInt("d3-removed-sample", &options.d3_removed_sample, "N",
                 "removed contact of the D_3 slice [the one with most D_3 entries]");
   AddServerFlags(parser, options.remote, "compute (or fetch cached) maps");
+  AddQuietFlag(parser, &options.quiet);
   parser.AddBool("help", &options.help, "print this help");
   return parser;
 }
 
 std::string Usage(const FlagParser& parser) {
   return "usage: microdex maps [flags]\n\n"
-         "Computes the maps M_1..M_3, D_2, D_3 and I_1..I_3 of an object (MODEL.md section 5),\n"
+         "Computes the maps M_1..M_3, D_2, D_3 and I_1..I_3 of an object (docs/model.md section 5),\n"
          "with sticky fingers and, for comparison, without adhesion (pull_off_uN = 0); prints\n"
          "their sizes and the share of D_3 among M_2, and writes figures of M_2 and of a\n"
          "D_3 slice (PNG and SVG) and of the object's samples (SVG).\n\nflags:\n" +
-         parser.Help();
+         parser.Help() + std::string(kExitStatusHelp);
 }
 
 std::string Percent(double fraction) {
@@ -291,7 +293,7 @@ int RunMapsCommand(std::span<const std::string> args) {
           : LocalMaps(threads);
   D3ShareTable shares, non_sticky_shares;
   {
-    ProgressBar bar("computing maps");
+    ProgressBar bar("computing maps", ProgressWanted(options.quiet));
     const double split = non_sticky_model ? 0.5 : 1.0;
     report.maps = ComputeStats(*model, source, bar, 0.0, split, run.maps, shares);
     if (non_sticky_model) {

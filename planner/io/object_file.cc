@@ -11,6 +11,7 @@
 
 #include "planner/io/builtin_objects.h"
 #include "planner/io/drawing_outline.h"
+#include "planner/io/file_problem.h"
 #include "planner/io/json_values.h"
 
 namespace microdex {
@@ -131,7 +132,7 @@ ObjectShape ReadObjectFile(const std::string& spec, const ObjectReadOptions& opt
   CheckReadOptions(options);
   const auto [path, selector] = SplitSelector(spec);
   const std::optional<std::string> text = internal::ReadFileText(path);
-  if (!text) throw std::invalid_argument("cannot read object file '" + path + "'");
+  if (!text) throw std::invalid_argument(UnreadableFileMessage("object file", path));
   try {
     ObjectShape shape = ReadByExtension(path, selector, *text, options);
     if (shape.name.empty()) shape.name = std::filesystem::path(path).stem().string();
