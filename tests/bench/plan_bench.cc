@@ -132,6 +132,10 @@ void RunCase(const std::string& object, const Variant& variant, double step_um, 
 // The expansion budget of the previous search on random starts (the former default of
 // the experiments), so that its hard cases end.
 constexpr std::uint64_t kBaselineBudget = 100000;
+// The time limit of the current search per random start, so that the bench ends; a
+// plan that reaches it is counted as a timeout (the target is 1 s per found plan and
+// 5 s per proof).
+constexpr double kCurrentSeconds = 20;
 
 // The statuses and costs of one search over the random starts of a case.
 struct SearchTally {
@@ -218,9 +222,9 @@ int RunRandomStarts(const std::string& object, double pull_off_uN, int seeds) {
     const Plan before = internal::PlanRotationWith(&baseline::PreviousSearchManipulationGraph, maps,
                                                    hand, request, StopCondition());
     previous.Add(before, 1e3 * (ThreadCpuSeconds() - cpu_start));
-    request.max_expansions = std::getenv("PLAN_BENCH_BUDGET") ? std::atoll(std::getenv("PLAN_BENCH_BUDGET")) : 0;
+    request.max_expansions = 0;
     cpu_start = ThreadCpuSeconds();
-    const Plan now = PlanRotation(maps, hand, request);
+    const Plan now = PlanRotation(maps, hand, request, StopCondition::After(kCurrentSeconds));
     current.Add(now, 1e3 * (ThreadCpuSeconds() - cpu_start));
     if (std::getenv("PLAN_BENCH_VERBOSE") != nullptr) {
       std::fprintf(stderr, "%s %s seed %d: previous %s %llu exp %.1f ms, current %s %llu exp %.1f ms %.1f MB\n",
@@ -288,8 +292,9 @@ int main(int argc, char** argv) {
   }
   const int seeds = argc > 2 ? std::atoi(argv[2]) : 200;
   std::printf("\nrandom starts: %d seeds per case, 180 degrees, scenario hands, step 1 um, warm lazy "
-              "maps; current search without a budget, previous with %llu expansions\n",
-              seeds, static_cast<unsigned long long>(kBaselineBudget));
+              "maps; current search without a budget (%.0f s time limit), previous with %llu "
+              "expansions\n",
+              seeds, kCurrentSeconds, static_cast<unsigned long long>(kBaselineBudget));
   std::printf("%-9s %-10s %-9s %6s %6s %6s %9s %9s %9s %8s %8s %8s %7s %7s %7s\n", "object",
               "condition", "search", "found", "nopath", "timeout", "exp_med", "exp_p99", "exp_max",
               "cpu_med", "cpu_p99", "cpu_max", "MB_med", "MB_p99", "MB_max");
