@@ -1035,9 +1035,19 @@ SearchResult SearchManipulationGraph(const LazyMaps& maps, const SearchProblem& 
   return Search(maps, problem, stop).Run();
 }
 
-double internal::SearchHeuristic(const LazyMaps& maps, const SearchProblem& problem,
-                                 const GraphState& s) {
-  return Search(maps, problem, StopCondition()).Heuristic(s);
+struct internal::SearchHeuristic::Impl {
+  StopCondition never;
+  Search search;
+  Impl(const LazyMaps& maps, const SearchProblem& problem) : search(maps, problem, never) {}
+};
+
+internal::SearchHeuristic::SearchHeuristic(const LazyMaps& maps, const SearchProblem& problem)
+    : impl_(std::make_unique<Impl>(maps, problem)) {}
+
+internal::SearchHeuristic::~SearchHeuristic() = default;
+
+double internal::SearchHeuristic::operator()(const GraphState& s) {
+  return impl_->search.Heuristic(s);
 }
 
 }  // namespace microdex

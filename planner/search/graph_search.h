@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -125,11 +126,22 @@ SearchResult SearchManipulationGraph(const LazyMaps& maps, const SearchProblem& 
 
 namespace internal {
 
-/// The search's heuristic at the node `s` (graph_search.cc): a lower bound of the
-/// cost of every path from `s` to the goal, infinity where the search proves that
-/// none exists. `s` must be a node (its set in M_k, every finger in its region). For
-/// tests that hold it against exact costs-to-go.
-double SearchHeuristic(const LazyMaps& maps, const SearchProblem& problem, const GraphState& s);
+/// The search's heuristic (graph_search.cc), for tests that hold it against exact
+/// costs-to-go.
+class SearchHeuristic {
+ public:
+  /// For searches of `problem` over `maps`; both must outlive it.
+  SearchHeuristic(const LazyMaps& maps, const SearchProblem& problem);
+  ~SearchHeuristic();
+  /// At the node `s` (its set in M_k, every finger in its region): a lower bound of
+  /// the cost of every path from `s` to the goal, infinity where the search proves
+  /// that none exists.
+  double operator()(const GraphState& s);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace internal
 

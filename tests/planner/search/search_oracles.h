@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <queue>
 #include <string>
@@ -112,6 +113,66 @@ class BruteForceGraph {
       }
     }
     return {};
+  }
+
+  /// The nodes reachable from `starts` with their edges, and each node's least cost to
+  /// a goal (infinity where none), by a backward Dijkstra over the explicit graph.
+  struct CostsToGoal {
+    std::vector<GraphState> nodes;
+    std::vector<double> cost_to_goal;
+    std::vector<std::vector<std::pair<int, double>>> edges;  // (node, step cost)
+  };
+  CostsToGoal SolveBackward(const std::vector<GraphState>& starts) {
+    CostsToGoal out;
+    std::unordered_map<std::uint64_t, int> index;
+    const auto intern = [&](const GraphState& s) {
+      const auto [it, inserted] = index.emplace(Pack(s), static_cast<int>(out.nodes.size()));
+      if (inserted) {
+        out.nodes.push_back(s);
+        out.edges.emplace_back();
+      }
+      return it->second;
+    };
+    for (const GraphState& s : starts) intern(s);
+    for (std::size_t i = 0; i < out.nodes.size(); ++i) {
+      const GraphState s = out.nodes[i];
+      if (s.t == grid_.goal_index && s.Engaged(n_) >= 2) continue;  // a goal ends paths
+      for (const auto& [next, step] : Successors(s)) {
+        const ModelParams& p = model_.params();
+        const double cost = step == kRoll    ? model_.sampled().step_um()
+                            : step == kAdd   ? p.cost_add_um
+                            : step == kReadd ? p.cost_readd_um
+                                             : p.cost_remove_um;
+        const int j = intern(next);
+        out.edges[i].emplace_back(j, cost);
+      }
+    }
+    std::vector<std::vector<std::pair<int, double>>> into(out.nodes.size());
+    for (std::size_t i = 0; i < out.nodes.size(); ++i) {
+      for (const auto& [j, cost] : out.edges[i]) into[j].emplace_back(static_cast<int>(i), cost);
+    }
+    out.cost_to_goal.assign(out.nodes.size(), std::numeric_limits<double>::infinity());
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    for (std::size_t i = 0; i < out.nodes.size(); ++i) {
+      const GraphState& s = out.nodes[i];
+      if (s.t == grid_.goal_index && s.Engaged(n_) >= 2) {
+        out.cost_to_goal[i] = 0;
+        open.emplace(0.0, static_cast<int>(i));
+      }
+    }
+    while (!open.empty()) {
+      const auto [cost, j] = open.top();
+      open.pop();
+      if (cost > out.cost_to_goal[j]) continue;
+      for (const auto& [i, step] : into[j]) {
+        if (cost + step < out.cost_to_goal[i]) {
+          out.cost_to_goal[i] = cost + step;
+          open.emplace(cost + step, i);
+        }
+      }
+    }
+    return out;
   }
 
   /// Whether `s` (at t = 0) is an admissible named initial grasp.
