@@ -2,7 +2,7 @@
 # holds everything but main(), so that tests link the same code.
 add_library(microdex_server_core STATIC
   calls.cc device_bridge.cc device_bridge_execution.cc device_bridge_service.cc
-  disk_store.cc experiment_call.cc map_cache.cc map_key.cc map_store.cc planner_service.cc
+  disk_store.cc experiment_call.cc job.cc job_registry.cc job_store.cc map_cache.cc map_key.cc map_store.cc planner_service.cc
   precompute.cc problem.cc redis_store.cc server_config.cc server_metrics.cc sha256.cc token_auth.cc worker_pool.cc)
 add_library(microdex::server_core ALIAS microdex_server_core)
 find_package(PkgConfig REQUIRED)

@@ -124,10 +124,12 @@ class StreamCall : public grpc::ServerWriteReactor<Event> {
   }
 
   /// Sends `event` after every event sent before it; never replaced, unlike Progress.
+  /// A progress event still waiting is dropped: it is older than `event`.
   void Send(Event event) {
     {
       std::lock_guard lock(mutex_);
       if (status_) return;
+      progress_.reset();
       queued_.push_back(std::move(event));
     }
     Pump();

@@ -80,10 +80,11 @@ fs::path DiskStore::MapPath(std::string_view key) const {
   return root_ / "maps" / std::string(key.substr(0, 2)) / (std::string(key) + ".maps");
 }
 
-void DiskStore::WriteAtomically(const fs::path& path, std::string_view bytes) const {
+void WriteFileAtomically(const fs::path& path, std::string_view bytes, const fs::path& temporary_dir,
+                         std::chrono::milliseconds pause) {
   static std::atomic<std::uint64_t> counter{0};
   const fs::path temporary =
-      root_ / "tmp" /
+      temporary_dir /
       (path.filename().string() + "." + std::to_string(::getpid()) + "." +
        std::to_string(counter.fetch_add(1)) + ".tmp");
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
@@ -91,7 +92,7 @@ void DiskStore::WriteAtomically(const fs::path& path, std::string_view bytes) co
   try {
     const size_t half = bytes.size() / 2;
     WriteAll(fd, bytes.substr(0, half), temporary);
-    if (write_pause_.count() > 0) std::this_thread::sleep_for(write_pause_);
+    if (pause.count() > 0) std::this_thread::sleep_for(pause);
     WriteAll(fd, bytes.substr(half), temporary);
     if (::fsync(fd) != 0) throw IoError("cannot fsync", temporary);
   } catch (...) {
@@ -108,6 +109,10 @@ void DiskStore::WriteAtomically(const fs::path& path, std::string_view bytes) co
     throw failure;
   }
   FsyncDirectory(path.parent_path());
+}
+
+void DiskStore::WriteAtomically(const fs::path& path, std::string_view bytes) const {
+  WriteFileAtomically(path, bytes, root_ / "tmp", write_pause_);
 }
 
 DiskStore::LoadResult DiskStore::Load(std::string_view key) const {

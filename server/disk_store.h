@@ -50,6 +50,15 @@ class DiskStore final : public MapStore {
   int removed_temporaries_ = 0;
 };
 
+/// Writes `bytes` to `path` through a temporary in `temporary_dir` (same file system),
+/// fsynced and renamed into place, then fsyncs the directory: a crash leaves the old
+/// file or the new one, never part of one. `pause` (fault-injection tests only) sleeps
+/// halfway through the write.
+/// @throws std::runtime_error naming the path on an I/O error (the temporary is removed).
+void WriteFileAtomically(const std::filesystem::path& path, std::string_view bytes,
+                         const std::filesystem::path& temporary_dir,
+                         std::chrono::milliseconds pause = std::chrono::milliseconds(0));
+
 /// Whether `key` is 64 lowercase hex digits (a map key or object id).
 bool IsContentKey(std::string_view key);
 

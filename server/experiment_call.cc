@@ -93,8 +93,10 @@ ExperimentSpec StudyFromProto(const v1::ExperimentRequest& request, ProblemBuild
 
 std::optional<std::deque<v1::ExperimentEvent>> RunStudy(const ExperimentSpec& spec, int threads,
                                                         const StopCondition& stop,
-                                                        const ProgressFn& progress) {
+                                                        const ProgressFn& progress,
+                                                        std::function<void(const TrialRecord&)> on_record) {
   ExperimentOptions options;
+  options.on_record = std::move(on_record);
   options.threads = threads;
   options.stop = stop;
   options.progress = progress;

@@ -1,10 +1,12 @@
 #pragma once
 
 #include <deque>
+#include <functional>
 #include <optional>
 
 #include "microdex/v1/microdex.pb.h"
 #include "planner/experiment/experiment_spec.h"
+#include "planner/experiment/trial_record.h"
 #include "planner/stop_condition.h"
 #include "server/problem.h"
 #include "server/server_config.h"
@@ -25,9 +27,11 @@ ExperimentSpec StudyFromProto(const v1::ExperimentRequest& request, ProblemBuild
 /// Runs `spec` on `threads` threads of the calling worker and returns the events that
 /// answer it: one result per object, condition and amplitude, the map figures (whole
 /// studies only) and the Experiment JSON, last. None when `stop` fired first.
+/// `on_record` (may be null) receives each trial as it finishes (ExperimentOptions).
 /// @throws std::invalid_argument when an object cannot be prepared (RunExperiment).
 std::optional<std::deque<v1::ExperimentEvent>> RunStudy(const ExperimentSpec& spec, int threads,
                                                         const StopCondition& stop,
-                                                        const ProgressFn& progress);
+                                                        const ProgressFn& progress,
+                                                        std::function<void(const TrialRecord&)> on_record);
 
 }  // namespace microdex::server

@@ -23,6 +23,7 @@
 #include "server/device_bridge.h"
 #include "server/device_bridge_service.h"
 #include "server/disk_store.h"
+#include "server/job_registry.h"
 #include "server/map_cache.h"
 #include "planner/experiment/experiment_spec.h"
 #include "server/planner_service.h"
@@ -117,10 +118,13 @@ int Serve(const ServerConfig& config) {
   MapCache cache({config.cache_memory_bytes, config.limits.max_map_seconds}, store);
   ProblemBuilder problems(config.limits, disk);
   ServerMetrics metrics(config.metrics, cache, *pool);
+  JobRegistry jobs(config.jobs_dir.empty() ? cache_dir / "jobs" : std::filesystem::path(config.jobs_dir),
+                   {config.jobs_keep, config.jobs_max_age_hours});
   const ServiceDeps deps{pool.get(), &cache, &problems,
                          [&metrics](const std::string& method, grpc::StatusCode code, double s) {
                            metrics.RecordRequest(method, StatusCodeName(code), s);
-                         }};
+                         },
+                         &jobs};
   PlannerService service(config, std::move(auth), deps);
   // With --device-domain: the DDS bridge to microdex-device and the Device service.
   std::unique_ptr<DeviceBridge> bridge;
@@ -147,11 +151,12 @@ int Serve(const ServerConfig& config) {
   health->SetServingStatus(false);  // starting
   const std::string service_name = v1::Planner::service_full_name();
   health->SetServingStatus(service_name, false);
+  const std::string host = config.listen.substr(0, config.listen.rfind(':'));
+  jobs.SetReplica(!config.replica.empty() ? config.replica : host + ":" + std::to_string(port));
   problems.PreloadBuiltins();
   if (!config.ready_file.empty()) WriteReadyFile(config.ready_file, port, metrics.port());
   health->SetServingStatus(true);
   health->SetServingStatus(service_name, true);
-  const std::string host = config.listen.substr(0, config.listen.rfind(':'));
   std::cout << "microdex-server: serving on " << host << ":" << port << " (" << workers
             << " workers, cache " << cache_dir.string() << ", "
             << disk->List().size() << " entries on disk, " << disk->removed_temporaries()
@@ -160,6 +165,8 @@ int Serve(const ServerConfig& config) {
   std::cout << ")";
   if (metrics.port() != 0) std::cout << ", metrics on port " << metrics.port();
   if (bridge != nullptr) std::cout << ", device on DDS domain " << bridge->domain_id();
+  std::cout << ", " << jobs.loaded() << " jobs kept";
+  for (const std::string& path : jobs.discarded()) std::cout << ", discarded corrupt job file " << path;
   std::cout << std::endl;
 
   sigset_t signals;
@@ -172,6 +179,7 @@ int Serve(const ServerConfig& config) {
   health->SetServingStatus(service_name, false);
   health->SetServingStatus(false);
   server->Shutdown(std::chrono::system_clock::now() + kDrainGrace);
+  jobs.Shutdown();  // jobs still running stop and are kept as interrupted
   cache.Shutdown();
   pool.reset();  // runs what is queued (every call is finished by now), joins the workers
   server->Wait();

@@ -7,6 +7,7 @@
 
 #include "planner/io/builtin_objects.h"
 #include "planner/io/map_figures.h"
+#include "planner/experiment/run_experiment.h"
 #include "planner/maps/map_sizes.h"
 #include "planner/search/planner.h"
 #include "proto/convert.h"
@@ -83,6 +84,74 @@ v1::MapsSummary Summarize(const Problem& problem, const MapOutcome& outcome) {
   summary.set_cache_tier(std::string(ToString(outcome.source)));
   summary.set_bytes(maps.bytes());
   return summary;
+}
+
+
+// The status that a job's final `info` stands for (OK for a success).
+Status FinalStatus(const v1::JobInfo& info) {
+  if (info.state() == v1::JOB_STATE_SUCCEEDED) return Status::OK;
+  const int code = info.grpc_code() != 0 ? info.grpc_code() : static_cast<int>(StatusCode::UNKNOWN);
+  return Status(static_cast<StatusCode>(code), info.error());
+}
+
+// A RunExperiment call following its job: the study's events, progress, then the
+// job's outcome as the call's status.
+JobWatcher ExperimentWatcher(const std::shared_ptr<StreamCall<v1::ExperimentEvent>>& call) {
+  auto last = std::make_shared<v1::JobInfo>();
+  return JobWatcher{
+      [call] { return call->control()->IsCancelled(); },
+      [call, last](const v1::JobEvent& event) {
+        if (event.has_study()) call->Send(event.study());
+        if (event.has_state()) *last = event.state();
+      },
+      [call](const v1::JobEvent& event) {
+        v1::ExperimentEvent progress;
+        progress.mutable_progress()->set_stage("experiment");
+        progress.mutable_progress()->set_fraction_done(event.state().fraction_done());
+        call->Progress(std::move(progress));
+      },
+      [call, last] {
+        const Status status = FinalStatus(*last);
+        if (status.ok()) {
+          call->Finish({}, Status::OK);
+        } else {
+          call->Fail(status);
+        }
+      }};
+}
+
+// A WatchJob call: every event as it is, ending OK after the final state.
+JobWatcher StreamWatcher(const std::shared_ptr<StreamCall<v1::JobEvent>>& call) {
+  return JobWatcher{[call] { return call->control()->IsCancelled(); },
+                    [call](const v1::JobEvent& event) { call->Send(event); },
+                    [call](const v1::JobEvent& event) { call->Progress(event); },
+                    [call] { call->Finish({}, Status::OK); }};
+}
+
+v1::JobEvent TrialEvent(const TrialRecord& record) {
+  v1::JobEvent event;
+  v1::TrialOutcome* trial = event.mutable_trial();
+  trial->set_object(record.object);
+  trial->set_condition(ToString(record.condition));
+  trial->set_rotation_deg(record.rotation_deg);
+  trial->set_trial(record.trial);
+  trial->set_status(RecordStatusName(record.status));
+  trial->set_cost_um(record.cost_um);
+  trial->set_gaiting_steps(record.gaiting_steps);
+  return event;
+}
+
+// The plans of `spec` in its shard.
+int StudyPlans(const ExperimentSpec& spec) {
+  const int objects = static_cast<int>(spec.objects.size());
+  const int amplitudes = static_cast<int>(spec.rotations_deg.size());
+  int units = 0;
+  for (int o = 0; o < objects; ++o) {
+    for (int a = 0; a < amplitudes; ++a) {
+      for (int t = 0; t < spec.trials; ++t) units += InShard(spec.shard, o, a, t, amplitudes, spec.trials);
+    }
+  }
+  return units * static_cast<int>(spec.conditions.size());
 }
 
 }  // namespace
@@ -344,38 +413,25 @@ grpc::ServerUnaryReactor* PlannerService::GetMapImage(grpc::CallbackServerContex
   return call.get();
 }
 
-void PlannerService::Experiment(const v1::ExperimentRequest& request,
-                                StreamCall<v1::ExperimentEvent>& call) const {
-  const ExperimentSpec spec = StudyFromProto(request, *deps_.problems, config_.limits);
-  const CallControl& control = *call.control();
-  const double limit = config_.limits.max_experiment_seconds;
-  const StopCondition stop(std::min(control.deadline(), SecondsFromNow(limit)), control.cancelled());
-  auto progress = [&call](double fraction) {
-    v1::ExperimentEvent event;
-    event.mutable_progress()->set_stage("experiment");
-    event.mutable_progress()->set_fraction_done(fraction);
-    call.Progress(std::move(event));
-  };
-  if (auto events = RunStudy(spec, config_.map_threads, stop, progress)) {
-    call.Finish(std::move(*events), Status::OK);
-  } else {
-    std::ostringstream why;
-    why << "the experiment ran longer than the server's limit of " << limit << " s";
-    call.Fail(StoppedStatus(control, why.str()));
-  }
-}
-
 grpc::ServerWriteReactor<v1::ExperimentEvent>* PlannerService::RunExperiment(
     grpc::CallbackServerContext* context, const v1::ExperimentRequest* request) {
   auto call = StreamCall<v1::ExperimentEvent>::Start(context, "RunExperiment", deps_.recorder);
   if (const std::optional<Status> denied = Admit(*context)) {
     call->Fail(*denied);
   } else if (!deps_.pool->TrySubmit([this, call, request = *request] {
+               v1::JobSpec spec;
+               *spec.mutable_study() = request;
+               std::shared_ptr<Job> job;
                try {
-                 Experiment(request, *call);
+                 job = LaunchJob(spec, call->control()->deadline());
                } catch (...) {
                  call->Fail(CurrentExceptionStatus());
+                 return;
                }
+               // The study runs as a job (listed, kept, watchable), which this call
+               // follows and stops when its caller leaves.
+               call->control()->OnCancelled([job] { job->Cancel("the RunExperiment caller left"); });
+               job->Watch(ExperimentWatcher(call));
              })) {
     call->Fail(QueueFull(*deps_.pool));
   }
@@ -456,6 +512,144 @@ grpc::ServerUnaryReactor* PlannerService::GetServerInfo(grpc::CallbackServerCont
   info.set_tls(!config_.tls_cert_file.empty());
   for (const std::string& name : BuiltinObjectNames()) info.add_builtin_objects(name);
   call->Finish(Status::OK, info);
+  return call.get();
+}
+
+// ---- jobs ----
+
+std::shared_ptr<Job> PlannerService::LaunchJob(const v1::JobSpec& spec,
+                                               StopCondition::Clock::time_point deadline) {
+  std::shared_ptr<Job> job;
+  if (spec.has_study()) {
+    ExperimentSpec study = StudyFromProto(spec.study(), *deps_.problems, config_.limits);
+    job = deps_.jobs->Create(spec, deadline);
+    deps_.pool->Submit([this, job, study = std::move(study)] { RunStudyJob(*job, study); });
+  } else if (spec.has_maps()) {
+    std::shared_ptr<const Problem> problem =
+        deps_.problems->Build(spec.maps().object(), spec.maps().params());
+    job = deps_.jobs->Create(spec, deadline);
+    deps_.pool->Submit([this, job, problem] { RunMapsJob(job, problem); });
+  } else {
+    throw std::invalid_argument("a job needs a study or a maps request");
+  }
+  return job;
+}
+
+void PlannerService::RunStudyJob(Job& job, const ExperimentSpec& study) const {
+  if (!job.MarkRunning(StudyPlans(study))) return;  // cancelled while queued
+  const CallControl& control = *job.control();
+  const double limit = config_.limits.max_experiment_seconds;
+  const StopCondition stop(std::min(control.deadline(), SecondsFromNow(limit)), control.cancelled());
+  try {
+    auto events = RunStudy(study, config_.map_threads, stop, [&job](double f) { job.Progress(f); },
+                           [&job](const TrialRecord& record) { job.Append(TrialEvent(record)); });
+    if (!events) {
+      std::ostringstream why;
+      why << "the experiment ran longer than the server's limit of " << limit << " s";
+      job.Finish(StoppedStatus(control, why.str()));
+      return;
+    }
+    for (v1::ExperimentEvent& event : *events) {
+      v1::JobEvent kept;
+      *kept.mutable_study() = std::move(event);
+      job.Append(std::move(kept));
+    }
+    job.Finish(Status::OK);
+  } catch (...) {
+    job.Finish(CurrentExceptionStatus());
+  }
+}
+
+void PlannerService::RunMapsJob(const std::shared_ptr<Job>& job,
+                                const std::shared_ptr<const Problem>& problem) {
+  if (!job->MarkRunning(0)) return;
+  FetchMaps(problem, job->control(), [job](double f) { job->Progress(f); },
+            [job, problem](const Status& status, const MapOutcome& outcome) {
+              if (status.ok()) {
+                v1::JobEvent event;
+                *event.mutable_maps()->mutable_summary() = Summarize(*problem, outcome);
+                job->Append(std::move(event));
+              }
+              job->Finish(status);
+            });
+}
+
+grpc::ServerUnaryReactor* PlannerService::StartJob(grpc::CallbackServerContext* context,
+                                                   const v1::StartJobRequest* request,
+                                                   v1::JobInfo* reply) {
+  return RunUnary(context, reply, "StartJob", [this, spec = request->spec()](v1::JobInfo& answer) {
+    answer = LaunchJob(spec, StopCondition::Clock::time_point::max())->Info();
+    return Status::OK;
+  });
+}
+
+grpc::ServerUnaryReactor* PlannerService::ListJobs(grpc::CallbackServerContext* context,
+                                                   const v1::ListJobsRequest*,
+                                                   v1::ListJobsReply* reply) {
+  // Not on the worker pool (nor CancelJob, GetServerLoad): these must answer while
+  // every worker runs a job.
+  auto call = UnaryCall<v1::ListJobsReply>::Start(context, reply, "ListJobs", deps_.recorder);
+  if (const std::optional<Status> denied = Admit(*context)) {
+    call->Finish(*denied);
+    return call.get();
+  }
+  v1::ListJobsReply jobs;
+  for (const v1::JobInfo& info : deps_.jobs->List()) *jobs.add_jobs() = info;
+  call->Finish(Status::OK, jobs);
+  return call.get();
+}
+
+grpc::ServerWriteReactor<v1::JobEvent>* PlannerService::WatchJob(
+    grpc::CallbackServerContext* context, const v1::JobRequest* request) {
+  auto call = StreamCall<v1::JobEvent>::Start(context, "WatchJob", deps_.recorder);
+  if (const std::optional<Status> denied = Admit(*context)) {
+    call->Fail(*denied);
+    return call.get();
+  }
+  // Not on the worker pool: watching is queueing only, and must not wait behind jobs.
+  try {
+    deps_.jobs->Find(request->job_id())->Watch(StreamWatcher(call));
+  } catch (...) {
+    call->Fail(CurrentExceptionStatus());
+  }
+  return call.get();
+}
+
+grpc::ServerUnaryReactor* PlannerService::CancelJob(grpc::CallbackServerContext* context,
+                                                    const v1::JobRequest* request,
+                                                    v1::JobInfo* reply) {
+  auto call = UnaryCall<v1::JobInfo>::Start(context, reply, "CancelJob", deps_.recorder);
+  if (const std::optional<Status> denied = Admit(*context)) {
+    call->Finish(*denied);
+    return call.get();
+  }
+  try {
+    const std::shared_ptr<Job> job = deps_.jobs->Find(request->job_id());
+    job->Cancel("cancelled by CancelJob");
+    call->Finish(Status::OK, job->Info());
+  } catch (...) {
+    call->Finish(CurrentExceptionStatus());
+  }
+  return call.get();
+}
+
+grpc::ServerUnaryReactor* PlannerService::GetServerLoad(grpc::CallbackServerContext* context,
+                                                        const v1::ServerLoadRequest*,
+                                                        v1::ServerLoad* reply) {
+  auto call = UnaryCall<v1::ServerLoad>::Start(context, reply, "GetServerLoad", deps_.recorder);
+  if (const std::optional<Status> denied = Admit(*context)) {
+    call->Finish(*denied);
+    return call.get();
+  }
+  v1::ServerLoad load;
+  load.set_workers(deps_.pool->workers());
+  load.set_workers_busy(deps_.pool->busy());
+  load.set_queued(static_cast<int>(deps_.pool->queued()));
+  load.set_queue_capacity(deps_.pool->capacity());
+  load.set_jobs_running(deps_.jobs->active());
+  load.set_jobs_kept(deps_.jobs->kept());
+  load.set_replica(deps_.jobs->replica());
+  call->Finish(Status::OK, load);
   return call.get();
 }
 

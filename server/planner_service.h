@@ -4,7 +4,9 @@
 #include <string>
 
 #include "microdex/v1/microdex.grpc.pb.h"
+#include "planner/experiment/experiment_spec.h"
 #include "server/calls.h"
+#include "server/job_registry.h"
 #include "server/map_cache.h"
 #include "server/problem.h"
 #include "server/server_config.h"
@@ -14,12 +16,13 @@
 namespace microdex::server {
 
 /// What the service runs on: the worker pool, the map cache, the problem builder and
-/// the call recorder (metrics), all owned by the caller and outliving the service.
+/// the call recorder (metrics) and the job registry, all owned by the caller and outliving the service.
 struct ServiceDeps {
   WorkerPool* pool;
   MapCache* cache;
   ProblemBuilder* problems;
   CallRecorder recorder;
+  JobRegistry* jobs;  ///< the jobs of this replica (RunExperiment runs as one)
 };
 
 /// microdex.v1.Planner over the planner library, on gRPC's callback API. Handlers
@@ -54,6 +57,19 @@ class PlannerService final : public v1::Planner::CallbackService {
   grpc::ServerUnaryReactor* GetServerInfo(grpc::CallbackServerContext* context,
                                           const v1::ServerInfoRequest* request,
                                           v1::ServerInfo* reply) override;
+  // Jobs.
+  grpc::ServerUnaryReactor* StartJob(grpc::CallbackServerContext* context,
+                                     const v1::StartJobRequest* request, v1::JobInfo* reply) override;
+  grpc::ServerUnaryReactor* ListJobs(grpc::CallbackServerContext* context,
+                                     const v1::ListJobsRequest* request,
+                                     v1::ListJobsReply* reply) override;
+  grpc::ServerWriteReactor<v1::JobEvent>* WatchJob(grpc::CallbackServerContext* context,
+                                                   const v1::JobRequest* request) override;
+  grpc::ServerUnaryReactor* CancelJob(grpc::CallbackServerContext* context,
+                                      const v1::JobRequest* request, v1::JobInfo* reply) override;
+  grpc::ServerUnaryReactor* GetServerLoad(grpc::CallbackServerContext* context,
+                                          const v1::ServerLoadRequest* request,
+                                          v1::ServerLoad* reply) override;
 
   /// Plans `request` as Plan does (problem, cached maps, search), on the worker pool;
   /// `progress` (may be null) receives the maps' progress, `done` the reply or the
@@ -75,8 +91,12 @@ class PlannerService final : public v1::Planner::CallbackService {
   void FetchMaps(const std::shared_ptr<const Problem>& problem,
                  const std::shared_ptr<CallControl>& control,
                  std::function<void(double)> progress, MapsDone done);
-  // Runs the study of `request` on this worker and answers `call`.
-  void Experiment(const v1::ExperimentRequest& request, StreamCall<v1::ExperimentEvent>& call) const;
+  // Validates `spec` (throwing as the direct call would fail), registers its job and
+  // queues its work; the job is cancelled at `deadline`.
+  std::shared_ptr<Job> LaunchJob(const v1::JobSpec& spec, StopCondition::Clock::time_point deadline);
+  // The work of a study job and of a maps job, on a worker.
+  void RunStudyJob(Job& job, const ExperimentSpec& study) const;
+  void RunMapsJob(const std::shared_ptr<Job>& job, const std::shared_ptr<const Problem>& problem);
   v1::PlanReply Search(const v1::PlanRequest& request, const Problem& problem,
                        const MapOutcome& maps, const CallControl& control) const;
 

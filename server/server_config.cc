@@ -86,6 +86,16 @@ const std::vector<Option>& Options() {
        }},
       {"device-domain", "N", "join this DDS domain and serve the Device service (CYCLONEDDS_URI: config)",
        [](ServerConfig& c, const std::string& v) { c.device_domain = ParseIntegerFlag("device-domain", v); }},
+      {"jobs-dir", "DIR", "finished jobs, kept apart from the map cache (default: <cache-dir>/jobs)",
+       [](ServerConfig& c, const std::string& v) { c.jobs_dir = v; }},
+      {"jobs-keep", "N", "the newest finished jobs kept (default 100)",
+       [](ServerConfig& c, const std::string& v) { c.jobs_keep = ParseIntegerFlag("jobs-keep", v); }},
+      {"jobs-max-age-hours", "X", "finished jobs older than this are deleted (default 168)",
+       [](ServerConfig& c, const std::string& v) {
+         c.jobs_max_age_hours = ParseNumberFlag("jobs-max-age-hours", v);
+       }},
+      {"replica", "NAME", "this replica's name in job ids (default: its gRPC address)",
+       [](ServerConfig& c, const std::string& v) { c.replica = v; }},
       {"test-write-pause-ms", "N", "fault-injection tests only: pause inside each cache write",
        [](ServerConfig& c, const std::string& v) { c.test_write_pause_ms = ParseIntegerFlag("test-write-pause-ms", v); }},
   };
@@ -202,6 +212,11 @@ void ValidateServerConfig(const ServerConfig& config) {
   positive("max_map_mb", static_cast<double>(config.limits.max_map_bytes));
   positive("max_experiment_plans", static_cast<double>(config.limits.max_experiment_plans));
   positive("max_experiment_seconds", config.limits.max_experiment_seconds);
+  positive("jobs_keep", config.jobs_keep);
+  positive("jobs_max_age_hours", config.jobs_max_age_hours);
+  if (config.replica.find('@') != std::string::npos) {
+    throw std::invalid_argument("replica must not contain '@', got '" + config.replica + "'");
+  }
   if (config.device_domain < -1 || config.device_domain > 230) {
     throw std::invalid_argument("device_domain must be a DDS domain id in 0..230, got " +
                                 std::to_string(config.device_domain));

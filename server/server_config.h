@@ -45,6 +45,10 @@ struct ServerConfig {
   int test_write_pause_ms = 0;  ///< fault-injection tests only: pause inside cache writes
   int device_domain = -1;  ///< DDS domain of the device (serve microdex.v1.Device); -1: none
   ServerLimits limits;
+  std::string jobs_dir;  ///< finished jobs on disk; "" : <cache_dir>/jobs (the cache never evicts it)
+  int jobs_keep = 100;   ///< the newest finished jobs kept
+  double jobs_max_age_hours = 24 * 7;  ///< finished jobs older than this are deleted
+  std::string replica;   ///< this replica's name in job ids; "" : the gRPC address it listens on
 };
 
 /// Parses the server's arguments (without the program name).

@@ -131,8 +131,7 @@ RemoteMaps RemoteClient::ComputeMaps(const v1::ObjectRef& object, const ModelPar
   return result;
 }
 
-RemoteExperiment RemoteClient::RunExperiment(const ExperimentSpec& spec,
-                                             const std::function<void(double)>& progress) const {
+v1::ExperimentRequest ExperimentRequestMessage(const ExperimentSpec& spec) {
   v1::ExperimentRequest message;
   for (const ExperimentObject& object : spec.objects) {
     v1::StudyObject* study = message.add_objects();
@@ -147,10 +146,15 @@ RemoteExperiment RemoteClient::RunExperiment(const ExperimentSpec& spec,
   message.set_max_expansions(spec.max_expansions);
   message.set_shard_index(spec.shard.index);
   message.set_shard_count(spec.shard.count);
+  return message;
+}
+
+RemoteExperiment RemoteClient::RunExperiment(const ExperimentSpec& spec,
+                                             const std::function<void(double)>& progress) const {
   grpc::ClientContext context;
   Prepare(context);
   std::unique_ptr<grpc::ClientReader<v1::ExperimentEvent>> reader =
-      stub_->RunExperiment(&context, message);
+      stub_->RunExperiment(&context, ExperimentRequestMessage(spec));
   RemoteExperiment result;
   v1::ExperimentEvent event;
   while (reader->Read(&event)) {

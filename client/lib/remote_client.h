@@ -103,6 +103,10 @@ class RemoteClient {
 v1::PlanRequest PlanRequestMessage(const v1::ObjectRef& object, const ModelParams& params,
                                    const PlanRequest& request);
 
+/// The ExperimentRequest message of `spec` (every object inline with every parameter,
+/// so that the server runs exactly `spec`).
+v1::ExperimentRequest ExperimentRequestMessage(const ExperimentSpec& spec);
+
 /// A call that failed with a code other than INVALID_ARGUMENT.
 class RemoteError : public std::runtime_error {
  public:

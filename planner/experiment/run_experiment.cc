@@ -121,6 +121,7 @@ ExperimentRun RunExperiment(const ExperimentSpec& spec, const ExperimentOptions&
           const Task& task = tasks[i];
           double seconds = 0;
           run.records[i] = RunTrial(spec, run.objects[task.object], task, options.stop, seconds);
+          if (options.on_record) options.on_record(run.records[i]);
           {
             std::lock_guard lock(seconds_mutex);
             plan_seconds += seconds;

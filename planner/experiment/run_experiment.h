@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -18,6 +19,9 @@ struct ExperimentOptions {
   int threads = 1;
   StopCondition stop;
   ProgressFn progress;
+  /// Receives each record as its plan finishes (in any order, from the planning
+  /// threads, possibly concurrently): for live views of a running study.
+  std::function<void(const TrialRecord&)> on_record;
 };
 
 /// Wall-clock times of a run, in seconds: reported, never compared.

@@ -10,7 +10,7 @@ target_compile_definitions(microdex_server_process PRIVATE
   MICRODEX_SERVER_BIN="$<TARGET_FILE:microdex-server>")
 
 add_executable(integration_tests service_test.cc remote_client_test.cc experiment_rpc_test.cc
-  map_image_test.cc)
+  map_image_test.cc jobs_test.cc)
 target_link_libraries(integration_tests PRIVATE microdex_server_process GTest::gtest_main)
 add_dependencies(integration_tests microdex-server)
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
