@@ -4,6 +4,8 @@
 #include <string>
 #include <string_view>
 
+#include "planner/experiment/experiment_spec.h"
+
 namespace microdex::cli {
 
 /// Exit statuses of `microdex`: success, a failure while working (I/O, a planner
@@ -33,6 +35,11 @@ int RunPlanCommand(std::span<const std::string> args);
 /// `microdex experiment`: Monte-Carlo studies of sticky against non-sticky fingers and
 /// the merge of their shards (client/experiment_command.cc).
 int RunExperimentCommand(std::span<const std::string> args);
+
+/// The study that `microdex experiment ARGS` would run (its flags, parsed and checked
+/// exactly as the command does), for other front ends (the dashboard).
+/// @throws std::invalid_argument (UsageError) naming the bad flag or value.
+ExperimentSpec ExperimentSpecFromArgs(std::span<const std::string> args);
 
 /// `microdex contour`: an object file from an image of the object
 /// (client/contour_command.cc).

@@ -367,6 +367,13 @@ ExperimentReport RunRemotely(const ExperimentFlags& options, const ExperimentSpe
 
 }  // namespace
 
+ExperimentSpec ExperimentSpecFromArgs(std::span<const std::string> args) {
+  ExperimentFlags options;
+  const std::vector<std::string> positional = MakeParser(options).Parse(args);
+  if (!positional.empty()) throw UsageError("unexpected argument '" + positional[0] + "'");
+  return MakeSpec(options);
+}
+
 int RunExperimentCommand(std::span<const std::string> args) {
   if (!args.empty() && args[0] == "merge") return RunMerge(args.subspan(1));
   ExperimentFlags options;

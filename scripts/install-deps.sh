@@ -3,7 +3,8 @@
 set -euo pipefail
 packages=(cmake g++ make pkg-config libgtest-dev libgmock-dev libbenchmark-dev libglpk-dev
           nlohmann-json3-dev libpng-dev zlib1g-dev libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler prometheus-cpp-dev libssl-dev openssl python3-grpcio python3-protobuf
-          cyclonedds-dev cyclonedds-tools libopencv-dev redis-server libhiredis-dev)
+          cyclonedds-dev cyclonedds-tools libopencv-dev redis-server libhiredis-dev
+          libcpp-httplib-dev chromium chromium-driver python3-selenium)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

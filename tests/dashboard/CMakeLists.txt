@@ -1,0 +1,6 @@
+# The dashboard in a real headless Chromium (Selenium), against the real device,
+# server and dashboard started by scripts/lab.sh; screenshots into the build tree.
+add_test(NAME dashboard_browser
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_browser_test.py
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
+set_tests_properties(dashboard_browser PROPERTIES TIMEOUT 900)

@@ -1,0 +1,279 @@
+#!/usr/bin/python3
+"""The dashboard in a real browser: scripts/lab.sh starts the real microdex-device
+(simulated stage over Cyclone DDS on loopback, a domain of this test's own), the real
+microdex-server (requiring a bearer token) and the real microdex-dashboard; headless
+Chromium sessions (Selenium, chromium-driver) use the pages, and the real `microdex`
+CLI gives the numbers they must show. Screenshots of every page go to SHOTS_DIR.
+
+    dashboard_browser_test.py REPO BUILD_DIR SHOTS_DIR
+"""
+
+import os
+import re
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+from selenium import webdriver
+from selenium.webdriver.chrome.service import Service
+from selenium.common.exceptions import StaleElementReferenceException
+from selenium.webdriver.common.by import By
+from selenium.webdriver.support.ui import Select, WebDriverWait
+
+REPO, BUILD, SHOTS = sys.argv[1:4]
+CLI = os.path.join(BUILD, "client", "microdex")
+TOKEN = "lab-token-" + str(os.getpid())
+LONG = 240  # seconds: generous, for a loaded 2-core machine
+
+# The study both the page and the CLI run.
+STUDY = {"rotations": "45,90", "trials": "4", "seed": "7"}
+
+
+def browser():
+    options = webdriver.ChromeOptions()
+    options.binary_location = "/usr/bin/chromium"
+    for argument in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+                     "--window-size=1400,1100", "--no-proxy-server", "--disable-extensions",
+                     "--disable-background-networking", "--disable-component-update",
+                     "--disable-sync", "--no-first-run", "--disable-default-apps"):
+        options.add_argument(argument)
+    return webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=options)
+
+
+def wait(driver, condition, timeout=LONG):
+    return WebDriverWait(driver, timeout, poll_frequency=0.1).until(lambda d: condition(d))
+
+
+def open_job_from_list(driver, job_id):
+    """Clicks the job's row in the list of jobs (refreshing it); whether it is open.
+    The list is redrawn as jobs change, so a row found may be gone when clicked."""
+    try:
+        driver.find_element(By.ID, "jobs-refresh").click()
+        rows = driver.find_elements(By.CSS_SELECTOR, "#jobs-table tr[data-id='%s']" % job_id)
+        if rows:
+            rows[0].click()
+    except StaleElementReferenceException:
+        return False
+    return driver.find_element(By.ID, "job-id").text == job_id
+
+
+def squeeze(text):
+    return re.sub(r"\s+", "", text)
+
+
+def page_rows(driver, table_id):
+    """The rows of a table on the page, each as its cells' text joined without spaces."""
+    rows = driver.find_elements(By.CSS_SELECTOR, "#%s tr" % table_id)
+    return [squeeze("".join(c.text for c in row.find_elements(By.TAG_NAME, "td"))) for row in rows
+            if row.find_elements(By.TAG_NAME, "td")]
+
+
+def cli_tables(stdout):
+    """The results and paired rows that `microdex experiment` printed, squeezed."""
+    lines = stdout.splitlines()
+    results, paired = [], []
+    section = None
+    for line in lines:
+        if line.startswith("object") and "condition" in line:
+            section = results
+            continue
+        if line.startswith("paired over"):
+            section = None
+            continue
+        if line.startswith("object") and "pairs" in line:
+            section = paired
+            continue
+        if not line.strip() or line.startswith("wall time"):
+            section = None
+            continue
+        if section is not None:
+            section.append(squeeze(line))
+    return results, paired
+
+
+class DashboardTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.tokens = os.path.join(cls.tmp.name, "tokens")
+        with open(cls.tokens, "w") as f:
+            f.write(TOKEN + "\n")
+        ready = os.path.join(cls.tmp.name, "lab.ready")
+        domain = 1 + os.getpid() % 230
+        env = dict(os.environ, MICRODEX_LAB_READY_FILE=ready)
+        cls.lab_log = open(os.path.join(cls.tmp.name, "lab.out"), "w")
+        cls.lab = subprocess.Popen(
+            ["bash", os.path.join(REPO, "scripts", "lab.sh"), "--build", BUILD, "--dir",
+             os.path.join(cls.tmp.name, "lab"), "--http-port", "0", "--tokens-file", cls.tokens,
+             "--domain", str(domain)], stdout=cls.lab_log, stderr=subprocess.STDOUT, env=env)
+        deadline = time.time() + LONG
+        while not os.path.exists(ready):
+            if cls.lab.poll() is not None or time.time() > deadline:
+                raise RuntimeError("the lab did not start: " + open(cls.lab_log.name).read())
+            time.sleep(0.1)
+        with open(ready) as f:
+            fields = dict(item.split("=", 1) for item in f.read().split())
+        cls.url, cls.server = fields["url"], fields["server"]
+        cls.drivers = []
+        os.makedirs(SHOTS, exist_ok=True)
+
+    @classmethod
+    def tearDownClass(cls):
+        for driver in cls.drivers:
+            driver.quit()
+        cls.lab.send_signal(signal.SIGTERM)
+        cls.lab.wait(timeout=60)
+        cls.lab_log.close()
+        cls.tmp.cleanup()
+
+    def open(self, page):
+        driver = browser()
+        self.drivers.append(driver)
+        driver.get(self.url + "#" + page)
+        wait(driver, lambda d: d.execute_script("return document.body.dataset.page") == page)
+        return driver
+
+    def set_token(self, driver):
+        driver.find_element(By.ID, "token").send_keys(TOKEN)
+        driver.find_element(By.CSS_SELECTOR, "#token-form button").click()
+        wait(driver, lambda d: "token set" in d.find_element(By.ID, "token-state").text)
+
+    def cli(self, *args, check=True):
+        run = subprocess.run([CLI, *args], capture_output=True, text=True, timeout=LONG, cwd=self.tmp.name)
+        if check:
+            self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
+        return run
+
+    def shot(self, driver, name):
+        driver.save_screenshot(os.path.join(SHOTS, name + ".png"))
+
+    def fill_study(self, driver):
+        Select(driver.find_element(By.ID, "study-object")).select_by_value("builtin:polygon")
+        for field, value in (("study-rotations", STUDY["rotations"]), ("study-trials", STUDY["trials"]),
+                             ("study-seed", STUDY["seed"])):
+            element = driver.find_element(By.ID, field)
+            element.clear()
+            element.send_keys(value)
+
+    def test_1_control_actions_without_a_token_are_refused(self):
+        driver = self.open("studies")
+        self.fill_study(driver)
+        driver.find_element(By.ID, "study-start").click()
+        error = wait(driver, lambda d: d.find_element(By.ID, "study-error").text)
+        self.assertIn("missing bearer token", error)
+        driver.get(self.url + "#stage")
+        driver.find_element(By.ID, "estop-release").click()
+        error = wait(driver, lambda d: d.find_element(By.ID, "stage-error").text)
+        self.assertIn("bearer token", error)
+
+    def test_2_two_viewers_follow_a_study_and_a_third_opens_it_later(self):
+        first = self.open("studies")
+        second = self.open("studies")
+        self.set_token(first)
+        self.fill_study(first)
+        first.find_element(By.ID, "study-start").click()
+        job_id = wait(first, lambda d: d.find_element(By.ID, "job-id").text)
+        # The second viewer opens the running job from the list of jobs.
+        wait(second, lambda d: open_job_from_list(d, job_id))
+        self.shot(first, "studies-running")
+        for driver in (first, second):
+            wait(driver, lambda d: d.execute_script("return document.body.dataset.jobEnded") == job_id)
+            self.assertEqual(driver.find_element(By.ID, "job-state").text, "succeeded")
+        # Both saw the study move: progress while it ran, and every trial as it finished.
+        for driver in (first, second):
+            fractions = driver.execute_script("return window.microdexJob.fractions")
+            self.assertGreaterEqual(len(set(f for f in fractions if f < 1)), 2, fractions)
+            trials = driver.execute_script("return [...window.microdexJob.live.values()].reduce((a, c) => a + c.n, 0)")
+            self.assertEqual(trials, 2 * 2 * 4)
+        self.shot(first, "studies")
+
+        cli = self.cli("experiment", "--server", self.server, "--token-file", self.tokens,
+                       "--object", "builtin:polygon", "--rotations", STUDY["rotations"],
+                       "--trials", STUDY["trials"], "--seed", STUDY["seed"], "--no-images",
+                       "--out", os.path.join(self.tmp.name, "cli-study"))
+        results, paired = cli_tables(cli.stdout)
+        self.assertEqual(len(results), 4, cli.stdout)
+        for driver in (first, second):
+            self.assertEqual(page_rows(driver, "results-table"), results)
+            self.assertEqual(page_rows(driver, "paired-table"), paired)
+
+        third = self.open("studies")
+        wait(third, lambda d: open_job_from_list(d, job_id))
+        wait(third, lambda d: d.execute_script("return document.body.dataset.jobEnded") == job_id)
+        self.assertEqual(page_rows(third, "results-table"), results)
+        self.assertEqual(page_rows(third, "paired-table"), paired)
+
+    def test_3_plan_page_shows_the_clis_cost_and_an_upload_error(self):
+        driver = self.open("plan")
+        Select(driver.find_element(By.ID, "plan-object")).select_by_value("builtin:polygon")
+        driver.find_element(By.ID, "plan-rotate").send_keys("90")
+        driver.find_element(By.ID, "plan-go").click()
+        cost = wait(driver, lambda d: d.find_element(By.ID, "plan-summary").get_attribute("data-cost"))
+        cli = self.cli("plan", "--server", self.server, "--token-file", self.tokens,
+                       "--object", "builtin:polygon", "--rotate", "90", "--no-files")
+        self.assertIn("cost      %s um" % cost, cli.stdout)
+        wait(driver, lambda d: d.find_element(By.CSS_SELECTOR, "#plan-storyboard svg"))
+        self.shot(driver, "plan")
+
+        bad = os.path.join(self.tmp.name, "bad-object.json")
+        with open(bad, "w") as f:
+            f.write('{"name": "bad", "points_um": [[0, 0], [1')
+        cli = self.cli("plan", "--object", bad, "--no-files", check=False)
+        self.assertEqual(cli.returncode, 2, cli.stderr)
+        cli_error = cli.stderr.strip().removeprefix("microdex: error: ")
+        Select(driver.find_element(By.ID, "plan-object")).select_by_value("upload")
+        driver.find_element(By.ID, "plan-upload").send_keys(bad)
+        driver.find_element(By.ID, "plan-go").click()
+        page_error = wait(driver, lambda d: d.find_element(By.ID, "plan-error").text)
+        # The same message, but for where each process had the file.
+        strip_path = lambda text: re.sub(r"'[^']*bad-object\.json'", "'bad-object.json'", text)
+        self.assertEqual(strip_path(page_error), strip_path(cli_error))
+        self.shot(driver, "plan-upload-error")
+
+    def test_4_maps_and_server_pages(self):
+        driver = self.open("maps")
+        Select(driver.find_element(By.ID, "maps-object")).select_by_value("builtin:polygon")
+        driver.find_element(By.ID, "maps-go").click()
+        wait(driver, lambda d: d.find_element(By.ID, "maps-m2").get_attribute("naturalWidth") not in (None, "0"))
+        wait(driver, lambda d: d.find_element(By.ID, "maps-d3").get_attribute("naturalWidth") not in (None, "0"))
+        self.assertIn("|M_k|", driver.find_element(By.ID, "maps-summary").text)
+        self.shot(driver, "maps")
+        driver.get(self.url + "#server")
+        wait(driver, lambda d: "SERVING" in d.find_element(By.ID, "server-info").text)
+        wait(driver, lambda d: "workers busy" in d.find_element(By.ID, "server-load").text)
+        self.assertIn("bearer tokens required", driver.find_element(By.ID, "server-info").text)
+        self.shot(driver, "server")
+
+    def test_5_stage_shows_the_pose_and_its_emergency_stop_halts_the_stage(self):
+        driver = self.open("stage")
+        self.set_token(driver)
+        wait(driver, lambda d: d.find_element(By.ID, "stage-state").get_attribute("data-theta"))
+        # The daemon's simulated object is the built-in arbitrary one: execute its plan.
+        Select(driver.find_element(By.ID, "exec-object")).select_by_value("builtin:arbitrary")
+        driver.find_element(By.ID, "exec-speed").send_keys("5")  # slow: it is stopped long before its end
+        driver.find_element(By.ID, "exec-go").click()
+        # The pose turns (by far more than the tracker's noise) while it executes.
+        def turned(d):
+            rotation = d.find_element(By.ID, "stage-state").get_attribute("data-rotation")
+            return rotation and abs(float(rotation)) > 2
+        wait(driver, turned)
+        self.assertEqual(driver.find_element(By.ID, "stage-state").get_attribute("data-result"), "")
+        self.shot(driver, "stage")
+        driver.find_element(By.ID, "estop").click()
+        result = wait(driver, lambda d: d.find_element(By.ID, "stage-state").get_attribute("data-result"))
+        self.assertIn("emergency stop", result)
+        # Checked through the server: the stop is latched at the device, so an execution
+        # that the CLI asks for is refused until a viewer releases it.
+        latched = self.cli("execute", "--server", self.server, "--token-file", self.tokens, check=False)
+        self.assertNotEqual(latched.returncode, 0, latched.stdout)
+        self.assertIn("emergency stop", latched.stdout + latched.stderr)
+        self.shot(driver, "stage-stopped")
+        driver.find_element(By.ID, "estop-release").click()
+        wait(driver, lambda d: "released" in d.find_element(By.ID, "stage-state").text)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1], verbosity=2)
