@@ -3,7 +3,7 @@
 Events cost microdex-server, and how late events reach them.
 
 Starts the real microdex-server and microdex-dashboard on 127.0.0.1, warms the map
-cache, then runs the same-sized study (different seeds) alternately with no viewer
+cache, then runs the same study (the same work each time) alternately with no viewer
 (the job list polled once a second) and with VIEWERS SSE viewers on the dashboard, ROUNDS times each. Reports the
 server's CPU time (utime + stime from /proc) per study in both settings, its relative
 increase, and the latency server -> viewer of live events (now - the server's
@@ -117,8 +117,8 @@ def main():
             run_study(port, server.pid, 1000, 0, [])  # warms the map cache
             alone, watched, latencies = [], [], []
             for r in range(ROUNDS):
-                alone.append(run_study(port, server.pid, 1 + 2 * r, 0, [])[0])
-                watched.append(run_study(port, server.pid, 2 + 2 * r, VIEWERS, latencies)[0])
+                alone.append(run_study(port, server.pid, 1, 0, [])[0])
+                watched.append(run_study(port, server.pid, 1, VIEWERS, latencies)[0])
             a, w = statistics.median(alone), statistics.median(watched)
             latencies.sort()
             p99 = latencies[min(len(latencies) - 1, int(0.99 * len(latencies)))] if latencies else float("nan")
