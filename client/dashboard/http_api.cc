@@ -350,8 +350,9 @@ void HttpApi::Execute(const httplib::Request& request, httplib::Response& respon
       }
       execute.set_finger_speed_um_per_s(speed.get<double>());
     }
+    // The contour as the planner has it (normalized), the frame of the plan's fingers.
     json outline = json::array();
-    for (const Vec2& p : call.setup.shape.points_um) outline.push_back({p.x, p.y});
+    for (const Vec2& p : Contour::Make(call.setup.shape).points()) outline.push_back({p.x, p.y});
     const std::shared_ptr<EventTopic> topic = upstreams_.Device();
     topic->Publish(Envelope("execution_start", json{{"object", call.setup.name}, {"outline", outline}}.dump()));
     // The execution outlives this request: its events reach every viewer through the

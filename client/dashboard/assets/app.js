@@ -493,14 +493,9 @@ function drawStage() {
   if (!p) return;
   const theta = (p.theta_deg * Math.PI) / 180;
   const outline = stage.outline || [];
-  const cx = outline.reduce((a, q) => a + q[0], 0) / Math.max(1, outline.length);
-  const cy = outline.reduce((a, q) => a + q[1], 0) / Math.max(1, outline.length);
-  // Object-frame points about the outline's centroid, turned by the tracked angle
-  // (y up, as in the figures).
-  const place = (x, y) => {
-    const dx = x - cx, dy = y - cy;
-    return [dx * Math.cos(theta) - dy * Math.sin(theta), -(dx * Math.sin(theta) + dy * Math.cos(theta))];
-  };
+  // Object-frame points (origin at the object's centroid) turned by the tracked angle,
+  // y up as in the figures.
+  const place = (x, y) => [x * Math.cos(theta) - y * Math.sin(theta), -(x * Math.sin(theta) + y * Math.cos(theta))];
   if (outline.length) {
     svg('polygon', { points: outline.map((q) => place(q[0], q[1]).join(',')).join(' '), fill: '#cfe3ff', stroke: '#1c7ed6', 'stroke-width': 1.5 }, view);
   } else {
