@@ -1,6 +1,7 @@
 #include "client/dashboard/http_api.h"
 
 #include <chrono>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -51,17 +52,26 @@ int HttpStatusOf(grpc::StatusCode code) {
   }
 }
 
+// `message` with the dashboard's upload directories taken out of file paths, so that an
+// upload is named as the viewer named it.
+std::string WithoutUploadDirs(std::string message, const std::filesystem::path& upload_root) {
+  static const std::regex kUploadDir("form-[0-9]+/(object|config)/");
+  const std::string root = upload_root.string() + "/";
+  for (size_t at; (at = message.find(root)) != std::string::npos;) message.erase(at, root.size());
+  return std::regex_replace(message, kUploadDir, "");
+}
+
 // Answers with the exception being handled: bad input 400 with the CLI's message, a
 // server's refusal with its code.
-void SendCurrentError(httplib::Response& response) {
+void SendCurrentError(httplib::Response& response, const std::filesystem::path& upload_root) {
   try {
     throw;
   } catch (const client::RemoteError& e) {
     SendError(response, HttpStatusOf(e.code()), e.what());
   } catch (const std::invalid_argument& e) {
-    SendError(response, 400, e.what());
+    SendError(response, 400, WithoutUploadDirs(e.what(), upload_root));
   } catch (const std::exception& e) {
-    SendError(response, 500, e.what());
+    SendError(response, 500, WithoutUploadDirs(e.what(), upload_root));
   }
 }
 
@@ -222,7 +232,7 @@ void HttpApi::StartStudy(const httplib::Request& request, httplib::Response& res
     client::ThrowIfFailed(server_.stub().StartJob(&context, start, &info));
     SendJson(response, ToJson(info));
   } catch (...) {
-    SendCurrentError(response);
+    SendCurrentError(response, upload_root_);
   }
 }
 
@@ -265,7 +275,7 @@ void HttpApi::Report(const httplib::Request& request, httplib::Response& respons
     response.set_header("Content-Disposition", "attachment; filename=\"" + format + "\"");
     response.set_content(csv, "text/csv");
   } catch (...) {
-    SendCurrentError(response);
+    SendCurrentError(response, upload_root_);
   }
 }
 
@@ -302,7 +312,7 @@ void HttpApi::PlanPage(const httplib::Request& request, httplib::Response& respo
     out["plan"] = PlanToJson(plan);
     SendJson(response, out.dump());
   } catch (...) {
-    SendCurrentError(response);
+    SendCurrentError(response, upload_root_);
   }
 }
 
@@ -330,7 +340,7 @@ void HttpApi::Maps(const httplib::Request& request, httplib::Response& response)
     }
     SendJson(response, out.dump());
   } catch (...) {
-    SendCurrentError(response);
+    SendCurrentError(response, upload_root_);
   }
 }
 
@@ -351,8 +361,9 @@ void HttpApi::Execute(const httplib::Request& request, httplib::Response& respon
       execute.set_finger_speed_um_per_s(speed.get<double>());
     }
     // The contour as the planner has it (normalized), the frame of the plan's fingers.
+    const Contour contour = Contour::Make(call.setup.shape);
     json outline = json::array();
-    for (const Vec2& p : Contour::Make(call.setup.shape).points()) outline.push_back({p.x, p.y});
+    for (const Vec2& p : contour.points()) outline.push_back({p.x, p.y});
     const std::shared_ptr<EventTopic> topic = upstreams_.Device();
     topic->Publish(Envelope("execution_start", json{{"object", call.setup.name}, {"outline", outline}}.dump()));
     // The execution outlives this request: its events reach every viewer through the
@@ -370,7 +381,7 @@ void HttpApi::Execute(const httplib::Request& request, httplib::Response& respon
     }).detach();
     SendJson(response, json{{"started", true}}.dump());
   } catch (...) {
-    SendCurrentError(response);
+    SendCurrentError(response, upload_root_);
   }
 }
 

@@ -228,7 +228,10 @@ class DashboardTest(unittest.TestCase):
         driver.find_element(By.ID, "plan-upload").send_keys(bad)
         driver.find_element(By.ID, "plan-go").click()
         page_error = wait(driver, lambda d: d.find_element(By.ID, "plan-error").text)
-        # The same message, but for where each process had the file.
+        # The same message, but for where each process had the file; the page names
+        # the upload as the viewer named it.
+        self.assertIn("'bad-object.json'", page_error)
+        self.assertEqual(driver.find_element(By.ID, "plan-summary").get_attribute("data-cost"), "")
         strip_path = lambda text: re.sub(r"'[^']*bad-object\.json'", "'bad-object.json'", text)
         self.assertEqual(strip_path(page_error), strip_path(cli_error))
         self.shot(driver, "plan-upload-error")

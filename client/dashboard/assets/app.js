@@ -395,6 +395,10 @@ $('plan-form').addEventListener('submit', async (e) => {
     download($('plan-dl-csv'), 'trajectory.csv', answer.trajectory_csv || '', 'text/csv');
   } catch (error) {
     $('plan-summary').innerHTML = '';
+    $('plan-summary').dataset.cost = '';
+    $('plan-storyboard').innerHTML = '';
+    $('plan-animation').srcdoc = '';
+    $('plan-downloads').hidden = true;
     showError('plan-error', error);
   }
 });
