@@ -391,6 +391,13 @@ ExperimentReport RunRemotely(const ExperimentFlags& options, const ExperimentSpe
 
 }  // namespace
 
+ExperimentSpec ExperimentSpecFromArgs(std::span<const std::string> args) {
+  ExperimentFlags options;
+  const std::vector<std::string> positional = MakeParser(options).Parse(args);
+  if (!positional.empty()) throw UsageError("unexpected argument '" + positional[0] + "'");
+  return MakeSpec(options);
+}
+
 int RunExperimentCommand(std::span<const std::string> all_args) {
   if (!all_args.empty() && all_args[0] == "merge") return RunMerge(all_args.subspan(1));
   std::vector<std::string> args(all_args.begin(), all_args.end());

@@ -27,6 +27,7 @@
 #include "server/device_bridge_service.h"
 #include "server/disk_store.h"
 #include "server/health_check.h"
+#include "server/job_registry.h"
 #include "server/map_cache.h"
 #include "planner/experiment/experiment_spec.h"
 #include "planner/io/check_config.h"
@@ -125,10 +126,13 @@ int Serve(const ServerConfig& config) {
   MapCache cache({config.cache_memory_bytes, config.limits.max_map_seconds}, store);
   ProblemBuilder problems(config.limits, disk);
   ServerMetrics metrics(config.metrics, cache, *pool);
+  JobRegistry jobs(config.jobs_dir.empty() ? cache_dir / "jobs" : std::filesystem::path(config.jobs_dir),
+                   {config.jobs_keep, config.jobs_max_age_hours});
   const ServiceDeps deps{pool.get(), &cache, &problems,
                          [&metrics](const std::string& method, grpc::StatusCode code, double s) {
                            metrics.RecordRequest(method, StatusCodeName(code), s);
-                         }};
+                         },
+                         &jobs};
   PlannerService service(config, std::move(auth), deps);
   // With --device-domain: the DDS bridge to microdex-device and the Device service.
   std::unique_ptr<DeviceBridge> bridge;
@@ -174,10 +178,11 @@ int Serve(const ServerConfig& config) {
     }
   };
   set_serving(false);  // starting
+  const std::string host = config.listen.substr(0, config.listen.rfind(':'));
+  jobs.SetReplica(!config.replica.empty() ? config.replica : host + ":" + std::to_string(port));
   problems.PreloadBuiltins();
   if (!config.ready_file.empty()) WriteReadyFile(config.ready_file, port, metrics.port(), health_port);
   set_serving(true);
-  const std::string host = config.listen.substr(0, config.listen.rfind(':'));
   std::cout << "microdex-server: serving on " << host << ":" << port << " (" << workers
             << " workers, cache " << cache_dir.string() << ", "
             << disk->List().size() << " entries on disk, " << disk->removed_temporaries()
@@ -187,6 +192,8 @@ int Serve(const ServerConfig& config) {
   if (metrics.port() != 0) std::cout << ", metrics on port " << metrics.port();
   if (health_port != 0) std::cout << ", health only on port " << health_port;
   if (bridge != nullptr) std::cout << ", device on DDS domain " << bridge->domain_id();
+  std::cout << ", " << jobs.loaded() << " jobs kept";
+  for (const std::string& path : jobs.discarded()) std::cout << ", discarded corrupt job file " << path;
   std::cout << std::endl;
 
   sigset_t signals;
@@ -198,6 +205,7 @@ int Serve(const ServerConfig& config) {
   std::cout << "microdex-server: draining (signal " << received << ")" << std::endl;
   set_serving(false);
   server->Shutdown(std::chrono::system_clock::now() + kDrainGrace);
+  jobs.Shutdown();  // jobs still running stop and are kept as interrupted
   cache.Shutdown();
   pool.reset();  // runs what is queued (every call is finished by now), joins the workers
   server->Wait();

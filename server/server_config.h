@@ -54,6 +54,10 @@ struct ServerConfig {
   /// endpoint has no authentication and no TLS, so this is an explicit choice.
   bool expose_metrics = false;
   ServerLimits limits;
+  std::string jobs_dir;  ///< finished jobs on disk; "" : <cache_dir>/jobs (the cache never evicts it)
+  int jobs_keep = 100;   ///< the newest finished jobs kept
+  double jobs_max_age_hours = 24 * 7;  ///< finished jobs older than this are deleted
+  std::string replica;   ///< this replica's name in job ids; "" : the gRPC address it listens on
 };
 
 /// Parses the server's arguments (without the program name).

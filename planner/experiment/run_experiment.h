@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -21,6 +22,9 @@ struct ExperimentOptions {
   std::uint64_t max_search_bytes = kDefaultMaxSearchBytes;
   StopCondition stop;
   ProgressFn progress;
+  /// Receives each record as its plan finishes (in any order, from the planning
+  /// threads, possibly concurrently): for live views of a running study.
+  std::function<void(const TrialRecord&)> on_record;
 };
 
 /// Wall-clock times of a run, in seconds: reported, never compared.
