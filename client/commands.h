@@ -50,4 +50,8 @@ int RunExecuteCommand(std::span<const std::string> args);
 /// microdex-server (client/watch_command.cc).
 int RunWatchCommand(std::span<const std::string> args);
 
+/// `microdex device home|reset`: command goals to the device behind microdex-server
+/// (client/device_command.cc).
+int RunDeviceCommand(std::span<const std::string> args);
+
 }  // namespace microdex::cli

@@ -12,13 +12,14 @@
 #include "client/lib/remote_client.h"
 #include "client/object_setup.h"
 #include "planner/io/builtin_objects.h"
+#include "planner/io/config_file.h"
 #include "planner/search/start_spec.h"
 
 namespace microdex::cli {
 namespace {
 
 struct ExecuteOptions {
-  std::string object = "builtin:arbitrary";
+  std::optional<std::string> object;
   std::optional<std::string> config;
   std::optional<double> step_um;
   std::optional<double> rotation_deg;
@@ -34,8 +35,8 @@ struct ExecuteOptions {
 FlagParser MakeParser(ExecuteOptions& o) {
   FlagParser p;
   p.AddString("server", &o.server, "ADDR", "microdex-server started with --device-domain (required)");
-  p.AddString("object", &o.object, "SPEC", "builtin:NAME or an object file [builtin:arbitrary]");
-  p.AddString("config", &o.config, "FILE", "configuration JSON over the object's defaults");
+  p.AddString("object", &o.object, "SPEC", "builtin:NAME or an object file [the device's object and hand]");
+  p.AddString("config", &o.config, "FILE", "configuration JSON over the object's defaults [the device's]");
   p.AddDouble("step-um", &o.step_um, "X", "sampling step in um (overrides the config)");
   p.AddDouble("rotate", &o.rotation_deg, "DEG", "rotation, CCW positive (as plan) [the built-in's, else 90]");
   p.AddString("start", &o.start, "SPEC", "best | random | random:SEED | finger:sample,... [best]");
@@ -49,15 +50,42 @@ FlagParser MakeParser(ExecuteOptions& o) {
   return p;
 }
 
-v1::ExecuteRequest MakeRequest(const ExecuteOptions& o) {
-  const ObjectSetup setup = LoadObjectSetup(o.object, o.config, o.step_um);
+// The default rotation of a built-in object's name (the device reports names), else 90.
+double DefaultRotationOf(const std::string& name) {
+  try {
+    return BuiltinDefaultRotationDeg(name);
+  } catch (const std::invalid_argument&) {
+    return 90.0;
+  }
+}
+
+v1::ExecuteRequest MakeRequest(const ExecuteOptions& o, const client::RemoteClient& remote) {
+  v1::ObjectRef object;
+  ModelParams params;
+  double default_rotation_deg = 90.0;
+  if (o.object) {
+    const ObjectSetup setup = LoadObjectSetup(*o.object, o.config, o.step_um);
+    object = client::ObjectRefFor(*o.object);
+    params = setup.params;
+    if (o.object->starts_with(kBuiltinPrefix)) {
+      default_rotation_deg = BuiltinDefaultRotationDeg(o.object->substr(kBuiltinPrefix.size()));
+    }
+  } else {
+    // What the device holds: its object and its parameters (hand, radius), the
+    // configuration file and the step over them.
+    const v1::DeviceInfoReply device = remote.DeviceInfo();
+    *object.mutable_shape() = device.object();
+    params = ApplyConfigJson(device.config_json(), ModelParams{});
+    if (o.config) params = ApplyConfigFile(*o.config, params);
+    if (o.step_um) params.step_um = *o.step_um;
+    ValidateParams(params);
+    default_rotation_deg = DefaultRotationOf(device.object_name());
+  }
   PlanRequest plan;
-  plan.rotate_deg = o.rotation_deg.value_or(
-      o.object.starts_with(kBuiltinPrefix) ? BuiltinDefaultRotationDeg(o.object.substr(kBuiltinPrefix.size()))
-                                           : 90.0);
+  plan.rotate_deg = o.rotation_deg.value_or(default_rotation_deg);
   plan.start = ParseStartSpec(o.start);
   v1::ExecuteRequest request;
-  *request.mutable_plan() = client::PlanRequestMessage(client::ObjectRefFor(o.object), setup.params, plan);
+  *request.mutable_plan() = client::PlanRequestMessage(object, params, plan);
   if (o.mode != "open" && o.mode != "closed") {
     throw UsageError("--mode must be 'open' or 'closed', got '" + o.mode + "'");
   }
@@ -109,12 +137,12 @@ int RunExecuteCommand(std::span<const std::string> args) {
   }
   if (!positional.empty()) throw UsageError("unexpected argument '" + positional[0] + "'");
   if (!o.server) throw UsageError("--server ADDR is required");
-  const v1::ExecuteRequest request = MakeRequest(o);
   const client::RemoteClient remote(
       client::MakeConnectOptions(*o.server, o.token_file.value_or(""), o.ca_file.value_or("")));
   if (!remote.WaitUntilServing(std::chrono::seconds(10))) {
     throw std::runtime_error("microdex-server at " + *o.server + " is not serving: " + remote.HealthStatus());
   }
+  const v1::ExecuteRequest request = MakeRequest(o, remote);
   const bool json = o.json;
   const v1::ExecuteResult result = remote.Execute(request, [json](const v1::ExecuteEvent& event) {
     if (json || !event.has_goal()) return;

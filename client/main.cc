@@ -29,6 +29,8 @@ constexpr Command kCommands[] = {
      RunExecuteCommand},
     {"watch", "stream the device's tracked pose and goal updates through the server",
      RunWatchCommand},
+    {"device", "send the server's device home or reset its simulated scene (object, pose, hand)",
+     RunDeviceCommand},
 };
 
 std::string Usage() {

@@ -1,14 +1,14 @@
 # microdex-server: the gRPC service over the planner (ARCHITECTURE.md). The library
 # holds everything but main(), so that tests link the same code.
 add_library(microdex_server_core STATIC
-  calls.cc device_bridge.cc device_bridge_execution.cc device_bridge_service.cc
+  calls.cc device_bridge.cc device_bridge_command.cc device_bridge_execution.cc device_bridge_service.cc
   disk_store.cc experiment_call.cc map_cache.cc map_key.cc map_store.cc planner_service.cc
-  precompute.cc problem.cc redis_store.cc server_config.cc server_metrics.cc sha256.cc token_auth.cc worker_pool.cc)
+  precompute.cc problem.cc redis_store.cc server_config.cc server_metrics.cc token_auth.cc worker_pool.cc)
 add_library(microdex::server_core ALIAS microdex_server_core)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET hiredis)
 target_link_libraries(microdex_server_core
-  PUBLIC microdex::planner microdex::proto_convert microdex::device_dds gRPC::grpc++
+  PUBLIC microdex::planner microdex::identity microdex::proto_convert microdex::device_dds gRPC::grpc++
   PRIVATE prometheus-cpp::pull OpenSSL::Crypto PkgConfig::HIREDIS)
 target_compile_definitions(microdex_server_core PRIVATE MICRODEX_VERSION="${PROJECT_VERSION}")
 target_compile_options(microdex_server_core PRIVATE -Wall -Wextra)

@@ -19,6 +19,7 @@ DeviceBridge::DeviceBridge(int domain_id)
     : executor_(ExecutorName()),
       participant_(domain_id),
       goals_(participant_.MakeWriter(dds::kGoalTopic)),
+      commands_(participant_.MakeWriter(dds::kCommandTopic)),
       cancels_(participant_.MakeWriter(dds::kCancelTopic)),
       estops_(participant_.MakeWriter(dds::kEmergencyStopTopic)),
       heartbeats_(participant_.MakeWriter(dds::kHeartbeatTopic)),
@@ -26,12 +27,14 @@ DeviceBridge::DeviceBridge(int domain_id)
       feedback_(participant_.MakeReader(dds::kFeedbackTopic)),
       poses_(participant_.MakeReader(dds::kObjectPoseTopic)),
       latest_pose_(participant_.MakeReader(dds::kLatestPoseTopic)),
-      stage_(participant_.MakeReader(dds::kStageStateTopic)) {
+      stage_(participant_.MakeReader(dds::kStageStateTopic)),
+      info_(participant_.MakeReader(dds::kDeviceInfoTopic)) {
   waitset_.Attach(status_);
   waitset_.Attach(feedback_);
   waitset_.Attach(poses_);
   waitset_.Attach(latest_pose_);
   waitset_.Attach(stage_);
+  waitset_.Attach(info_);
   receive_thread_ = std::thread([this] { ReceiveLoop(); });
   heartbeat_thread_ = std::thread([this] { HeartbeatLoop(); });
 }
@@ -68,6 +71,11 @@ std::optional<dds::StageState> DeviceBridge::LatestStage() const {
   return latest_stage_value_;
 }
 
+std::optional<dds::DeviceInfo> DeviceBridge::LatestInfo() const {
+  std::lock_guard lock(mutex_);
+  return latest_info_value_;
+}
+
 bool DeviceBridge::WaitForDevice(std::chrono::milliseconds timeout) const {
   const auto end = std::chrono::steady_clock::now() + timeout;
   auto left = [&end] {
@@ -84,6 +92,11 @@ bool DeviceBridge::WaitForDevice(std::chrono::milliseconds timeout) const {
 void DeviceBridge::SendGoal(dds::TrajectoryGoal goal) const {
   goal.executor = executor_;
   goals_.Write(goal);
+}
+
+void DeviceBridge::SendCommand(dds::DeviceCommand command) const {
+  command.executor = executor_;
+  commands_.Write(command);
 }
 
 void DeviceBridge::Cancel(const std::string& goal_id) const { cancels_.Write({goal_id}); }
@@ -126,6 +139,10 @@ void DeviceBridge::ReceiveLoop() {
     for (dds::StageState& state : stage_.Take()) {
       std::lock_guard lock(mutex_);
       latest_stage_value_ = std::move(state);
+    }
+    for (dds::DeviceInfo& info : info_.Take()) {
+      std::lock_guard lock(mutex_);
+      latest_info_value_ = std::move(info);
     }
     std::vector<dds::ObjectPose> poses = latest_pose_.Take();
     for (dds::ObjectPose& pose : poses_.Take()) poses.push_back(pose);

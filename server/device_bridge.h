@@ -46,12 +46,16 @@ class DeviceBridge {
 
   std::optional<dds::ObjectPose> LatestPose() const;
   std::optional<dds::StageState> LatestStage() const;
+  /// The device's latest info (from the transient-local topic: known at once).
+  std::optional<dds::DeviceInfo> LatestInfo() const;
   /// Waits until a device is there: its goal and status endpoints matched and a stage
   /// state received; false at `timeout`.
   bool WaitForDevice(std::chrono::milliseconds timeout) const;
 
   /// Sends `goal` (its executor set to this bridge's).
   void SendGoal(dds::TrajectoryGoal goal) const;
+  /// Sends a command goal (its executor set to this bridge's).
+  void SendCommand(dds::DeviceCommand command) const;
   void Cancel(const std::string& goal_id) const;
   void EmergencyStop(const dds::EmergencyStop& stop) const;
 
@@ -77,6 +81,7 @@ class DeviceBridge {
   const std::string executor_;
   dds::Participant participant_;
   dds::Writer<dds::TrajectoryGoal> goals_;
+  dds::Writer<dds::DeviceCommand> commands_;
   dds::Writer<dds::CancelGoal> cancels_;
   dds::Writer<dds::EmergencyStop> estops_;
   dds::Writer<dds::ExecutorHeartbeat> heartbeats_;
@@ -85,6 +90,7 @@ class DeviceBridge {
   dds::Reader<dds::ObjectPose> poses_;
   dds::Reader<dds::ObjectPose> latest_pose_;
   dds::Reader<dds::StageState> stage_;
+  dds::Reader<dds::DeviceInfo> info_;
   dds::WaitSet waitset_;
 
   mutable std::mutex mutex_;
@@ -94,6 +100,7 @@ class DeviceBridge {
   std::uint64_t next_id_ = 1;
   std::optional<dds::ObjectPose> latest_pose_value_;
   std::optional<dds::StageState> latest_stage_value_;
+  std::optional<dds::DeviceInfo> latest_info_value_;
   std::atomic<bool> stopping_{false};
   std::thread receive_thread_;
   std::thread heartbeat_thread_;

@@ -2,13 +2,14 @@
 
 #include <atomic>
 #include <cmath>
-#include <deque>
 #include <numbers>
 
 #include "device/core/trajectory.h"
+#include "identity/content_id.h"
 #include "planner/trajectory/closed_loop.h"
 #include "planner/trajectory/finger_trajectory.h"
 #include "planner/trajectory/plan_geometry.h"
+#include "server/device_event_queue.h"
 
 namespace microdex::server {
 namespace {
@@ -20,44 +21,10 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kDefaultSpeedUmPerS = 100.0;
 // How long the fingers hold still at the start grasp before the plan runs.
 constexpr double kSettleS = 0.1;
-// How long the device may take to show up, to answer a goal, to report a fresh
-// frame or stage state, and beyond a goal's duration to finish it.
-constexpr milliseconds kDeviceWait(5000);
-constexpr milliseconds kAnswerWait(3000);
-constexpr milliseconds kFreshWait(3000);
+// How long beyond a goal's duration the device may take to finish it.
 constexpr double kFinishGraceS = 10.0;
 
 std::atomic<std::uint64_t> goal_counter{0};
-
-// The device's events for one execution, queued by the bridge's thread.
-class EventQueue {
- public:
-  explicit EventQueue(DeviceBridge& bridge) : bridge_(bridge) {
-    id_ = bridge_.Subscribe([this](const DeviceEvent& event) {
-      {
-        std::lock_guard lock(mutex_);
-        events_.push_back(event);
-      }
-      ready_.notify_one();
-    });
-  }
-  ~EventQueue() { bridge_.Unsubscribe(id_); }
-
-  std::optional<DeviceEvent> Next(milliseconds timeout) {
-    std::unique_lock lock(mutex_);
-    if (!ready_.wait_for(lock, timeout, [this] { return !events_.empty(); })) return std::nullopt;
-    DeviceEvent event = std::move(events_.front());
-    events_.pop_front();
-    return event;
-  }
-
- private:
-  DeviceBridge& bridge_;
-  std::uint64_t id_;
-  std::mutex mutex_;
-  std::condition_variable ready_;
-  std::deque<DeviceEvent> events_;
-};
 
 // The object's rotation, unwrapped over successive tracked poses (each frame turns
 // the object by far less than half a turn).
@@ -112,20 +79,12 @@ v1::GoalState ToProto(dds::GoalState state) {
 device::Trajectory WithApproach(const std::vector<Vec2>& from, std::span<const TrajectoryFrame> frames,
                                 double speed_um_per_s) {
   const device::Trajectory planned = device::ToStageTrajectory(frames);
-  device::Trajectory trajectory;
-  device::Waypoint start{0.0, {}};
-  device::Waypoint arrive{0.0, {}};
-  double distance = 0;
-  for (size_t f = 0; f < from.size(); ++f) {
-    start.fingers.push_back({from[f], false});
-    arrive.fingers.push_back({planned.front().fingers[f].position_um, false});
-    distance = std::max(distance, Norm(planned.front().fingers[f].position_um - from[f]));
-  }
-  arrive.t_s = std::max(distance / speed_um_per_s, kSettleS);
-  trajectory.push_back(start);
-  trajectory.push_back(arrive);
+  std::vector<Vec2> grasp;
+  for (const device::FingerTarget& f : planned.front().fingers) grasp.push_back(f.position_um);
+  device::Trajectory trajectory = device::FreeMove(from, grasp, speed_um_per_s, kSettleS);
+  const double arrive_s = trajectory.back().t_s;
   for (device::Waypoint w : planned) {
-    w.t_s += arrive.t_s + kSettleS;
+    w.t_s += arrive_s + kSettleS;
     trajectory.push_back(std::move(w));
   }
   return trajectory;
@@ -141,15 +100,17 @@ struct GoalOutcome {
 class Execution {
  public:
   Execution(DeviceBridge& bridge, const CallControl& control, const ExecutionSink& sink,
-            double link_timeout_ms)
+            double link_timeout_ms, const dds::DeviceInfo& device)
       : bridge_(bridge), control_(control), sink_(sink), link_timeout_ms_(link_timeout_ms),
-        events_(bridge) {}
+        object_id_(device.object_id), hand_digest_(device.hand_digest), events_(bridge) {}
 
   // Sends `trajectory` as one goal and waits for its end, reporting as it goes.
   GoalOutcome Run(device::Trajectory trajectory, int step, RotationTracker& rotation) {
     dds::TrajectoryGoal goal;
     goal.goal_id = bridge_.executor() + "-" + std::to_string(++goal_counter);
     goal.link_timeout_ms = link_timeout_ms_;
+    goal.object_id = object_id_;
+    goal.hand_digest = hand_digest_;
     const double duration_s = trajectory.back().t_s;
     goal.trajectory = std::move(trajectory);
     const std::string id = goal.goal_id;
@@ -234,11 +195,37 @@ class Execution {
   const CallControl& control_;
   const ExecutionSink& sink_;
   const double link_timeout_ms_;
-  EventQueue events_;
+  const std::string object_id_;
+  const std::string hand_digest_;
+  DeviceEventQueue events_;
   int goals_ = 0;
 };
 
+// The device's info, waiting for it a moment after the device shows up.
+std::optional<dds::DeviceInfo> FreshInfo(const DeviceBridge& bridge) {
+  const Clock::time_point end = Clock::now() + kFreshWait;
+  while (!bridge.LatestInfo()) {
+    if (Clock::now() >= end) throw DeviceUnavailable("the device published no device info");
+    std::this_thread::sleep_for(milliseconds(10));
+  }
+  return bridge.LatestInfo();
+}
+
 }  // namespace
+
+std::optional<std::string> IdentityMismatch(const Problem& problem, const dds::DeviceInfo& info) {
+  if (problem.object_id() != info.object_id) {
+    return "the plan is for object '" + problem.object_name() + "' (id " + problem.object_id() +
+           "), the device '" + info.device_id + "' holds '" + info.object_name + "' (id " + info.object_id + ")";
+  }
+  const std::string hand = HandDigest(problem.hand());
+  if (hand != info.hand_digest) {
+    return "the plan is for hand " + hand + " (" + std::to_string(problem.hand().fingers()) +
+           " fingers), the device '" + info.device_id + "' has hand " + info.hand_digest + " (" +
+           std::to_string(info.bases.size()) + " fingers)";
+  }
+  return std::nullopt;
+}
 
 v1::TrackedPose PoseToProto(const dds::ObjectPose& pose) {
   v1::TrackedPose out;
@@ -286,6 +273,8 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
   if (!bridge.WaitForDevice(kDeviceWait)) {
     throw DeviceUnavailable("no microdex-device answers in DDS domain " + std::to_string(bridge.domain_id()));
   }
+  const std::optional<dds::DeviceInfo> device = FreshInfo(bridge);
+  if (std::optional<std::string> mismatch = IdentityMismatch(problem, *device)) throw DeviceMismatch(*mismatch);
   Plan plan = found;
   FillPlanGeometry(plan, problem.sampled(), problem.hand());
   const std::vector<TrajectoryFrame> frames =
@@ -294,10 +283,8 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
   const int steps = static_cast<int>(plan.steps.size());
 
   const Clock::time_point started = Clock::now();
-  // Five beats per link timeout (the device's default, 500 ms, when none is given).
-  const milliseconds beat(static_cast<int>(link_timeout_ms > 0 ? std::max(10.0, link_timeout_ms / 5) : 100));
-  const DeviceBridge::Lease lease(bridge, beat);
-  Execution execution(bridge, control, sink, link_timeout_ms);
+  const DeviceBridge::Lease lease(bridge, HeartbeatPeriod(link_timeout_ms));
+  Execution execution(bridge, control, sink, link_timeout_ms, *device);
   const std::optional<dds::ObjectPose> first_pose = bridge.LatestPose();
   if (!first_pose) throw DeviceUnavailable("the device has published no tracked pose");
   RotationTracker rotation(*first_pose);

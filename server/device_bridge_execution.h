@@ -1,7 +1,9 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "microdex/v1/device.pb.h"
 #include "planner/search/plan.h"
@@ -16,6 +18,16 @@ class DeviceUnavailable : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// The device holds another object or hand than the plan's (FAILED_PRECONDITION).
+class DeviceMismatch : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Why the device behind `info` must not execute a plan of `problem`: the reason
+/// naming both objects (names and ids) or both hands, or nullopt when they match.
+std::optional<std::string> IdentityMismatch(const Problem& problem, const dds::DeviceInfo& info);
 
 /// Where an execution reports as it goes: `send` in order (goal updates), `latest`
 /// newest only (feedback and tracked poses).
@@ -34,8 +46,11 @@ struct ExecutionSink {
 /// Heartbeats go out while it runs; the client's cancellation (`control`) cancels the
 /// goal. The tracked rotation is unwrapped over the pose stream, from the pose at
 /// the start.
+/// Before any motion the device's info must match the problem's object and hand,
+/// and every goal names them (the daemon checks them too).
 /// @throws std::invalid_argument for a bad finger speed or link timeout;
-/// DeviceUnavailable when no device answers.
+/// DeviceUnavailable when no device answers; DeviceMismatch when it holds another
+/// object or hand.
 v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& plan, const Problem& problem,
                                const v1::ExecuteRequest& request, const CallControl& control,
                                const ExecutionSink& sink);

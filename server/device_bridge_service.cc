@@ -1,6 +1,9 @@
 #include "server/device_bridge_service.h"
 
+#include "planner/io/object_file.h"
 #include "proto/convert.h"
+#include "server/device_event_queue.h"
+#include "server/device_bridge_command.h"
 #include "server/device_bridge_execution.h"
 
 namespace microdex::server {
@@ -21,11 +24,38 @@ Status ExecutionFailure() {
     throw;
   } catch (const DeviceUnavailable& e) {
     return Status(StatusCode::UNAVAILABLE, e.what());
+  } catch (const DeviceMismatch& e) {
+    return Status(StatusCode::FAILED_PRECONDITION, e.what());
   } catch (const std::invalid_argument& e) {
     return Status(StatusCode::INVALID_ARGUMENT, e.what());
   } catch (const std::exception& e) {
     return Status(StatusCode::INTERNAL, e.what());
   }
+}
+
+v1::DeviceInfoReply InfoToProto(const dds::DeviceInfo& info) {
+  v1::DeviceInfoReply out;
+  out.set_device_id(info.device_id);
+  out.set_stage_driver(info.stage_driver);
+  out.set_software_version(info.software_version);
+  out.set_object_name(info.object_name);
+  out.set_object_id(info.object_id);
+  *out.mutable_object() = ShapeToProto(ParseObjectJson(info.object_json));
+  out.set_config_json(info.config_json);
+  out.set_hand_digest(info.hand_digest);
+  out.set_finger_radius_um(info.finger_radius_um);
+  for (const FingerBase& b : info.bases) {
+    v1::FingerBase& base = *out.add_bases();
+    base.mutable_home_um()->set_x_um(b.home_um.x);
+    base.mutable_home_um()->set_y_um(b.home_um.y);
+    base.mutable_region_min_um()->set_x_um(b.region_min_um.x);
+    base.mutable_region_min_um()->set_y_um(b.region_min_um.y);
+    base.mutable_region_max_um()->set_x_um(b.region_max_um.x);
+    base.mutable_region_max_um()->set_y_um(b.region_max_um.y);
+  }
+  out.set_calibration_rms_px(info.calibration_rms_px);
+  out.set_calibrated_at_ns(info.calibrated_at_ns);
+  return out;
 }
 
 }  // namespace
@@ -119,6 +149,58 @@ grpc::ServerUnaryReactor* DeviceService::EmergencyStop(grpc::CallbackServerConte
                }
                bridge_.EmergencyStop({"microdex-server", request.reason(), request.release()});
                call->Finish(Status::OK);
+             })) {
+    call->Finish(QueueFull(*deps_.pool));
+  }
+  return call.get();
+}
+
+grpc::ServerUnaryReactor* DeviceService::Home(grpc::CallbackServerContext* context,
+                                              const v1::HomeRequest* request, v1::CommandReply* reply) {
+  return Command(context, "Home", reply, [request = *request] { return HomeCommand(request); });
+}
+
+grpc::ServerUnaryReactor* DeviceService::ResetScene(grpc::CallbackServerContext* context,
+                                                    const v1::ResetSceneRequest* request,
+                                                    v1::CommandReply* reply) {
+  return Command(context, "ResetScene", reply, [request = *request] { return ResetSceneCommand(request); });
+}
+
+grpc::ServerUnaryReactor* DeviceService::Info(grpc::CallbackServerContext* context,
+                                              const v1::DeviceInfoRequest*, v1::DeviceInfoReply* reply) {
+  auto call = UnaryCall<v1::DeviceInfoReply>::Start(context, reply, "Info", deps_.recorder);
+  if (const std::optional<Status> denied = planner_.Admit(*context)) {
+    call->Finish(*denied);
+  } else if (!deps_.pool->TrySubmit([this, call] {
+               try {
+                 if (!bridge_.WaitForDevice(kDeviceWait) || !bridge_.LatestInfo()) {
+                   throw DeviceUnavailable("no microdex-device answers in DDS domain " +
+                                           std::to_string(bridge_.domain_id()));
+                 }
+                 call->Finish(Status::OK, InfoToProto(*bridge_.LatestInfo()));
+               } catch (...) {
+                 call->Finish(ExecutionFailure());
+               }
+             })) {
+    call->Finish(QueueFull(*deps_.pool));
+  }
+  return call.get();
+}
+
+grpc::ServerUnaryReactor* DeviceService::Command(grpc::CallbackServerContext* context, const char* method,
+                                                 v1::CommandReply* reply,
+                                                 std::function<dds::DeviceCommand()> make) {
+  auto call = UnaryCall<v1::CommandReply>::Start(context, reply, method, deps_.recorder);
+  if (const std::optional<Status> denied = planner_.Admit(*context)) {
+    call->Finish(*denied);
+  } else if (!deps_.pool->TrySubmit([this, call, make = std::move(make)] {
+               try {
+                 v1::CommandReply answer;
+                 *answer.mutable_goal() = RunCommand(bridge_, make(), *call->control());
+                 call->Finish(Status::OK, answer);
+               } catch (...) {
+                 call->Finish(ExecutionFailure());
+               }
              })) {
     call->Finish(QueueFull(*deps_.pool));
   }

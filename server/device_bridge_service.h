@@ -10,7 +10,8 @@ namespace microdex::server {
 /// item 5), on gRPC's callback API. Execute plans through the planner service (same
 /// problems, same map cache), then runs the execution on the worker pool, never in a
 /// reaction; Watch streams the tracked pose (the latest first) and every goal status
-/// to any number of clients until they cancel; EmergencyStop sends one.
+/// to any number of clients until they cancel; EmergencyStop sends one; Home and
+/// ResetScene send a command goal and answer with its final update.
 class DeviceService final : public v1::Device::CallbackService {
  public:
   /// `planner`, `bridge` and the dependencies outlive the service.
@@ -23,8 +24,17 @@ class DeviceService final : public v1::Device::CallbackService {
   grpc::ServerUnaryReactor* EmergencyStop(grpc::CallbackServerContext* context,
                                           const v1::EmergencyStopRequest* request,
                                           v1::EmergencyStopReply* reply) override;
+  grpc::ServerUnaryReactor* Home(grpc::CallbackServerContext* context, const v1::HomeRequest* request,
+                                 v1::CommandReply* reply) override;
+  grpc::ServerUnaryReactor* ResetScene(grpc::CallbackServerContext* context,
+                                       const v1::ResetSceneRequest* request, v1::CommandReply* reply) override;
+  grpc::ServerUnaryReactor* Info(grpc::CallbackServerContext* context, const v1::DeviceInfoRequest* request,
+                                 v1::DeviceInfoReply* reply) override;
 
  private:
+  /// Runs the command that `make` builds (on the worker pool) and answers `reply`.
+  grpc::ServerUnaryReactor* Command(grpc::CallbackServerContext* context, const char* method,
+                                    v1::CommandReply* reply, std::function<dds::DeviceCommand()> make);
   void Run(const v1::ExecuteRequest& request, const v1::PlanReply& plan,
            const std::shared_ptr<StreamCall<v1::ExecuteEvent>>& call);
 

@@ -9,12 +9,6 @@
 namespace microdex::server {
 namespace {
 
-void AppendInt(std::string& out, std::int64_t value) {
-  for (int byte = 0; byte < 8; ++byte) {
-    out.push_back(static_cast<char>((static_cast<std::uint64_t>(value) >> (8 * byte)) & 0xff));
-  }
-}
-
 // A double as exact hexadecimal text; -0 and +0 encode alike.
 void AppendField(std::string& out, std::string_view name, double value) {
   char text[64];
@@ -29,21 +23,6 @@ void AppendWrench(std::string& out, std::string_view name, const Vec3& w) {
 }
 
 }  // namespace
-
-std::string CanonicalObjectBytes(const Contour& contour) {
-  std::string out = contour.kind() == ContourKind::kPolygon ? "polygon" : "curve";
-  const std::vector<Vec2>& points = contour.canonical_points();
-  AppendInt(out, static_cast<std::int64_t>(points.size()));
-  for (Vec2 p : points) {
-    AppendInt(out, std::llround(p.x * 1000.0));
-    AppendInt(out, std::llround(p.y * 1000.0));
-  }
-  return out;
-}
-
-std::string ObjectId(const Contour& contour) {
-  return Sha256Hex("microdex-object\n" + CanonicalObjectBytes(contour));
-}
 
 std::string MapKey(const Contour& contour, const ModelParams& params, int max_k) {
   std::string text = "microdex-maps\n";

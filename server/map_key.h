@@ -3,19 +3,17 @@
 #include <string>
 #include <string_view>
 
+#include "identity/content_id.h"
 #include "planner/geometry/contour.h"
 #include "planner/model_version.h"
 #include "planner/params.h"
 
 namespace microdex::server {
 
-/// The canonical encoding of an object's geometry: its kind and its canonical points
-/// (Contour::canonical_points, MODEL.md section 1) as integers of 0.001 um. The name is
-/// not part of it.
-std::string CanonicalObjectBytes(const Contour& contour);
-
-/// The content id of an object: the hex SHA-256 of `CanonicalObjectBytes`.
-std::string ObjectId(const Contour& contour);
+// The object's canonical bytes and content id, shared with the device
+// (identity/content_id.h).
+using microdex::CanonicalObjectBytes;
+using microdex::ObjectId;
 
 /// The cache key of the full maps up to `max_k` of `contour` under `params`: the hex
 /// SHA-256 of the canonical object, every parameter that changes a map (MODEL.md

@@ -1,11 +1,10 @@
 #pragma once
 
-#include <string>
-#include <string_view>
+#include "identity/sha256.h"
 
 namespace microdex::server {
 
-/// The SHA-256 digest of `bytes` as 64 lowercase hex digits (OpenSSL).
-std::string Sha256Hex(std::string_view bytes);
+/// The server's name for the shared digest (identity/sha256.h).
+using microdex::Sha256Hex;
 
 }  // namespace microdex::server

@@ -228,6 +228,30 @@ void RemoteClient::EmergencyStop(const std::string& reason, bool release) const 
   ThrowIfFailed(device_stub_->EmergencyStop(&context, request, &reply));
 }
 
+v1::GoalUpdate RemoteClient::Home(const v1::HomeRequest& request) const {
+  grpc::ClientContext context;
+  Prepare(context, std::chrono::seconds(120));
+  v1::CommandReply reply;
+  ThrowIfFailed(device_stub_->Home(&context, request, &reply));
+  return reply.goal();
+}
+
+v1::GoalUpdate RemoteClient::ResetScene(const v1::ResetSceneRequest& request) const {
+  grpc::ClientContext context;
+  Prepare(context, std::chrono::seconds(120));
+  v1::CommandReply reply;
+  ThrowIfFailed(device_stub_->ResetScene(&context, request, &reply));
+  return reply.goal();
+}
+
+v1::DeviceInfoReply RemoteClient::DeviceInfo() const {
+  grpc::ClientContext context;
+  Prepare(context, std::chrono::seconds(10));
+  v1::DeviceInfoReply reply;
+  ThrowIfFailed(device_stub_->Info(&context, v1::DeviceInfoRequest(), &reply));
+  return reply;
+}
+
 ConnectOptions MakeConnectOptions(const std::string& address, const std::string& token_file,
                                   const std::string& ca_file) {
   ConnectOptions options;

@@ -82,6 +82,14 @@ class RemoteClient {
   void Watch(const std::function<bool(const v1::WatchEvent&)>& on_event) const;
   /// Sends an emergency stop (or with `release`, clears one) to the device.
   void EmergencyStop(const std::string& reason, bool release) const;
+  /// Sends the device's fingers home (microdex.v1.Device/Home); the command's final
+  /// update (succeeded, or why not).
+  v1::GoalUpdate Home(const v1::HomeRequest& request) const;
+  /// Sets up a new scene on the device's simulated stage (microdex.v1.Device/ResetScene);
+  /// the command's final update.
+  v1::GoalUpdate ResetScene(const v1::ResetSceneRequest& request) const;
+  /// Who the device is and what it holds (microdex.v1.Device/Info).
+  v1::DeviceInfoReply DeviceInfo() const;
 
   /// The stub, for calls the helpers above do not cover; `Prepare` sets up a context.
   v1::Planner::Stub& stub() const { return *stub_; }

@@ -25,6 +25,10 @@ class SimulatedWorld : public StageDriver {
   /// centres and engaged flags.
   void Update(double dt_s) override;
 
+  /// Puts `object` on the stage in place of the current one (an operator changing
+  /// or re-placing the part); it takes contacts from the next `Update`.
+  void ReplaceObject(SimulatedObject object) { object_ = std::move(object); }
+
   const SimulatedStage& stage() const { return stage_; }
   const SimulatedObject& object() const { return object_; }
   /// The object's true pose (world frame).

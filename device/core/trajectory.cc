@@ -1,5 +1,7 @@
 #include "device/core/trajectory.h"
 
+#include <algorithm>
+
 namespace microdex::device {
 
 Trajectory ToStageTrajectory(std::span<const TrajectoryFrame> frames) {
@@ -19,6 +21,19 @@ Trajectory ToStageTrajectory(std::span<const TrajectoryFrame> frames) {
     }
   }
   return trajectory;
+}
+
+Trajectory FreeMove(std::span<const Vec2> from, std::span<const Vec2> to, double speed_um_per_s,
+                    double min_duration_s) {
+  Waypoint start{0.0, {}}, arrive{0.0, {}};
+  double distance = 0;
+  for (std::size_t f = 0; f < from.size() && f < to.size(); ++f) {
+    start.fingers.push_back({from[f], false});
+    arrive.fingers.push_back({to[f], false});
+    distance = std::max(distance, Norm(to[f] - from[f]));
+  }
+  arrive.t_s = std::max(distance / speed_um_per_s, min_duration_s);
+  return {start, arrive};
 }
 
 }  // namespace microdex::device

@@ -32,4 +32,10 @@ using Trajectory = std::vector<Waypoint>;
 /// makes them differ in reality).
 Trajectory ToStageTrajectory(std::span<const TrajectoryFrame> frames);
 
+/// A straight move of the free (disengaged) fingers from `from` to `to` (one point
+/// per finger each), no finger faster than `speed_um_per_s` (positive), lasting at
+/// least `min_duration_s`: two waypoints, at 0 and at the end.
+Trajectory FreeMove(std::span<const Vec2> from, std::span<const Vec2> to, double speed_um_per_s,
+                    double min_duration_s);
+
 }  // namespace microdex::device

@@ -70,6 +70,11 @@ const std::vector<Flag>& Flags() {
        [](DaemonConfig& c, const std::string& v) { c.errors.seed = static_cast<std::uint64_t>(ParseIntegerFlag("seed", v)); }},
       {"ready-file", "FILE", "written once serving: 'domain=N'",
        [](DaemonConfig& c, const std::string& v) { c.ready_file = v; }},
+      {"device-id", "NAME", "the device's name in its device info [microdex-device]",
+       [](DaemonConfig& c, const std::string& v) {
+         if (v.empty()) throw std::invalid_argument("--device-id must not be empty");
+         c.device_id = v;
+       }},
   };
   return flags;
 }

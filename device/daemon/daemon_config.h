@@ -22,13 +22,14 @@ struct DaemonConfig {
   double start_tolerance_um = 5;      ///< how far a goal may start from the fingers
   SimulationErrors errors;            ///< the simulation's error sources (defaults: issue 6)
   std::string ready_file;             ///< written once serving: "domain=N"
+  std::string device_id = "microdex-device";  ///< the name in the device info
 };
 
 /// Parses the daemon's arguments (without the program name): `--domain N --stage sim
 /// [--rate-hz X] [--camera-hz X] [--link-timeout-ms X] [--feedback-hz X] [--object
 /// SPEC] [--config FILE] [--max-speed-um-s X] [--start-tolerance-um X]
 /// [--radius-scale X] [--calibration-scale-error X] [--calibration-rotation-deg X]
-/// [--repeatability X] [--no-errors] [--seed N] [--ready-file FILE]`.
+/// [--repeatability X] [--no-errors] [--seed N] [--ready-file FILE] [--device-id NAME]`.
 /// @throws std::invalid_argument naming an unknown flag or a bad value.
 DaemonConfig ParseDaemonArgs(std::span<const std::string> args);
 

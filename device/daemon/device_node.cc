@@ -3,8 +3,13 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <numbers>
 
 #include "device/core/trajectory_check.h"
+#include "device/daemon/scene_request.h"
+#include "identity/content_id.h"
+#include "planner/io/config_file.h"
+#include "planner/io/object_file.h"
 
 namespace microdex::device {
 namespace {
@@ -23,15 +28,17 @@ std::string Format(const char* format, double value) {
 
 void Log(const std::string& line) { std::cout << "microdex-device: " << line << std::endl; }
 
+// The shortest Home move (one already at home still runs this long, and succeeds).
+constexpr double kMinHomeS = 0.1;
+
 }  // namespace
 
 DeviceNode::DeviceNode(const DaemonConfig& config, SimulatedLab lab)
     : config_(config),
       lab_(std::move(lab)),
-      world_(*lab_.world),
-      camera_(lab_, world_, config.errors.seed),
       participant_(config.domain_id),
       goals_(participant_.MakeReader(dds::kGoalTopic)),
+      commands_(participant_.MakeReader(dds::kCommandTopic)),
       cancels_(participant_.MakeReader(dds::kCancelTopic)),
       estops_(participant_.MakeReader(dds::kEmergencyStopTopic)),
       heartbeats_(participant_.MakeReader(dds::kHeartbeatTopic)),
@@ -39,17 +46,21 @@ DeviceNode::DeviceNode(const DaemonConfig& config, SimulatedLab lab)
       feedback_(participant_.MakeWriter(dds::kFeedbackTopic)),
       stage_state_(participant_.MakeWriter(dds::kStageStateTopic)),
       pose_(participant_.MakeWriter(dds::kObjectPoseTopic)),
-      latest_pose_(participant_.MakeWriter(dds::kLatestPoseTopic)) {
-  Log("camera calibrated: RMS reprojection " + Format("%.3f", camera_.reprojection_px()) +
-      " px over " + std::to_string(camera_.inliers()) + " of " + std::to_string(camera_.points()) +
+      latest_pose_(participant_.MakeWriter(dds::kLatestPoseTopic)),
+      info_(participant_.MakeWriter(dds::kDeviceInfoTopic)),
+      camera_(std::make_unique<SceneCamera>(lab_, world(), config.errors.seed)),
+      calibrated_at_ns_(dds::NowNs()) {
+  Log("camera calibrated: RMS reprojection " + Format("%.3f", camera_->reprojection_px()) +
+      " px over " + std::to_string(camera_->inliers()) + " of " + std::to_string(camera_->points()) +
       " finger positions");
   waitset_.Attach(goals_);
+  waitset_.Attach(commands_);
   waitset_.Attach(cancels_);
   waitset_.Attach(estops_);
   waitset_.Attach(heartbeats_);
-  scene_ = Snapshot(lab_);
-  scene_stamp_ns_ = dds::NowNs();
-  PublishPose(camera_.Capture(scene_), scene_stamp_ns_);
+  PublishInfo();
+  TakeSnapshot();
+  CaptureLatestScene();
   next_publish_ = Clock::now();
   PublishPeriodic();
   receive_thread_ = std::thread([this] { ReceiveLoop(); });
@@ -67,7 +78,7 @@ DeviceNode::~DeviceNode() {
   receive_thread_.join();
   control_thread_.join();
   camera_thread_.join();
-  world_.Stop();
+  world().Stop();
 }
 
 void DeviceNode::ReceiveLoop() {
@@ -79,6 +90,7 @@ void DeviceNode::ReceiveLoop() {
     for (dds::EmergencyStop& stop : estops_.Take()) inbox_.emplace_back(std::move(stop));
     for (dds::CancelGoal& cancel : cancels_.Take()) inbox_.emplace_back(std::move(cancel));
     for (dds::TrajectoryGoal& goal : goals_.Take()) inbox_.emplace_back(std::move(goal));
+    for (dds::DeviceCommand& command : commands_.Take()) inbox_.emplace_back(std::move(command));
   }
 }
 
@@ -97,20 +109,16 @@ void DeviceNode::ControlLoop() {
     }
     CheckLink();
     if (active_) {
-      follower_.Tick(dt_s, world_);
+      follower_.Tick(dt_s, world());
       if (follower_.succeeded()) Finish(dds::GoalState::kSucceeded, "");
       if (follower_.aborted()) {
         fault_reason_ = "follower stopped: " + follower_.reason();
         Finish(dds::GoalState::kAborted, fault_reason_);
       }
     } else {
-      world_.Update(dt_s);
+      world().Update(dt_s);
     }
-    {
-      std::lock_guard lock(scene_mutex_);
-      scene_ = Snapshot(lab_);
-      scene_stamp_ns_ = dds::NowNs();
-    }
+    TakeSnapshot();
     PublishPeriodic();
     next += period;
     const Clock::time_point now = Clock::now();
@@ -129,29 +137,50 @@ void DeviceNode::CameraLoop() {
     }
     next += period;
     if (next < Clock::now()) next = Clock::now();
-    SceneSnapshot scene;
-    std::int64_t captured_ns = 0;
-    {
-      std::lock_guard lock(scene_mutex_);
-      scene = scene_;
-      captured_ns = scene_stamp_ns_;
-    }
-    PublishPose(camera_.Capture(scene), captured_ns);
+    // The camera first, then the scene: a scene taken before a reset never meets the
+    // tracker restarted by it.
+    std::lock_guard camera_lock(camera_mutex_);
+    CaptureLatestScene();
   }
 }
 
-std::optional<std::string> DeviceNode::Refusal(const dds::TrajectoryGoal& goal) const {
-  if (goal.goal_id.empty()) return "the goal has no id";
-  if (!std::isfinite(goal.link_timeout_ms) || goal.link_timeout_ms < 0) {
+void DeviceNode::CaptureLatestScene() {
+  SceneSnapshot scene;
+  std::int64_t captured_ns = 0;
+  {
+    std::lock_guard lock(scene_mutex_);
+    scene = scene_;
+    captured_ns = scene_stamp_ns_;
+  }
+  PublishPose(camera_->Capture(scene), captured_ns);
+}
+
+void DeviceNode::TakeSnapshot() {
+  SceneSnapshot scene = Snapshot(lab_);
+  std::lock_guard lock(scene_mutex_);
+  scene_ = std::move(scene);
+  scene_stamp_ns_ = dds::NowNs();
+}
+
+std::optional<std::string> DeviceNode::BusyRefusal(const std::string& goal_id,
+                                                    double link_timeout_ms) const {
+  if (goal_id.empty()) return "the goal has no id";
+  if (!std::isfinite(link_timeout_ms) || link_timeout_ms < 0) {
     return "link_timeout_ms must be 0 (the daemon's default) or positive, got " +
-           Format("%g", goal.link_timeout_ms);
+           Format("%g", link_timeout_ms);
   }
   if (estop_reason_) return "emergency stop latched (" + *estop_reason_ + "); release it first";
   if (active_) return "goal '" + active_->goal_id + "' is executing";
-  if (std::optional<std::string> reason = CheckTrajectory(goal.trajectory, world_.Limits())) {
+  return std::nullopt;
+}
+
+std::optional<std::string> DeviceNode::Refusal(const dds::TrajectoryGoal& goal) const {
+  if (std::optional<std::string> reason = BusyRefusal(goal.goal_id, goal.link_timeout_ms)) return reason;
+  if (std::optional<std::string> reason = IdentityRefusal(goal)) return reason;
+  if (std::optional<std::string> reason = CheckTrajectory(goal.trajectory, world().Limits())) {
     return reason;
   }
-  const std::vector<Vec2> now = world_.Read();
+  const std::vector<Vec2> now = world().Read();
   const std::vector<FingerTarget>& first = goal.trajectory.front().fingers;
   for (size_t f = 0; f < now.size(); ++f) {
     const double distance = Norm(first[f].position_um - now[f]);
@@ -164,28 +193,147 @@ std::optional<std::string> DeviceNode::Refusal(const dds::TrajectoryGoal& goal) 
   return std::nullopt;
 }
 
+std::optional<std::string> DeviceNode::IdentityRefusal(const dds::TrajectoryGoal& goal) const {
+  if (goal.object_id.empty() && goal.hand_digest.empty()) {
+    for (const Waypoint& w : goal.trajectory) {
+      for (const FingerTarget& f : w.fingers) {
+        if (f.engaged) return "the goal engages the object but names no object_id and hand_digest";
+      }
+    }
+    return std::nullopt;  // a free motion
+  }
+  if (goal.object_id != object_id_) {
+    return "the goal was planned for object id " + goal.object_id + ", the stage holds '" + lab_.contour.name() +
+           "' (id " + object_id_ + ")";
+  }
+  if (goal.hand_digest != hand_digest_) {
+    return "the goal was planned for hand " + goal.hand_digest + ", the stage's hand is " + hand_digest_;
+  }
+  return std::nullopt;
+}
+
+void DeviceNode::PublishInfo() {
+  object_id_ = ObjectId(lab_.contour);
+  hand_digest_ = HandDigest(lab_.hand);
+  dds::DeviceInfo info;
+  info.device_id = config_.device_id;
+  info.stage_driver = config_.stage;
+  info.software_version = MICRODEX_VERSION;
+  info.object_name = lab_.contour.name();
+  info.object_id = object_id_;
+  info.object_json = ObjectToJson(lab_.shape);
+  info.config_json = ParamsToJson(lab_.params).dump();
+  info.hand_digest = hand_digest_;
+  info.finger_radius_um = lab_.params.radius_um;
+  info.bases = lab_.hand.bases();
+  info.calibration_rms_px = camera_->reprojection_px();
+  info.calibrated_at_ns = calibrated_at_ns_;
+  info.stamp_ns = dds::NowNs();
+  info_.Write(info);
+}
+
 void DeviceNode::Handle(dds::TrajectoryGoal goal) {
   if (std::optional<std::string> reason = Refusal(goal)) {
     Log("goal '" + goal.goal_id + "' rejected: " + *reason);
     PublishStatus(goal.goal_id, dds::GoalState::kRejected, *reason, 0);
     return;
   }
-  PublishStatus(goal.goal_id, dds::GoalState::kAccepted, "", 0);
-  const double link_timeout_ms =
-      goal.link_timeout_ms > 0 ? goal.link_timeout_ms : config_.link_timeout_ms;
-  active_ = ActiveGoal{goal.goal_id, goal.executor, Clock::now(), link_timeout_ms,
-                       goal.trajectory.back().t_s, static_cast<int>(goal.trajectory.size())};
+  StartGoal(goal.goal_id, goal.executor, goal.link_timeout_ms, std::move(goal.trajectory));
+}
+
+void DeviceNode::StartGoal(const std::string& goal_id, const std::string& executor,
+                           double link_timeout_ms, Trajectory trajectory) {
+  PublishStatus(goal_id, dds::GoalState::kAccepted, "", 0);
+  active_ = ActiveGoal{goal_id, executor, Clock::now(),
+                       link_timeout_ms > 0 ? link_timeout_ms : config_.link_timeout_ms,
+                       trajectory.back().t_s, static_cast<int>(trajectory.size())};
   fault_reason_.clear();
-  Log("goal '" + goal.goal_id + "' from '" + goal.executor + "': " +
-      std::to_string(goal.trajectory.size()) + " waypoints, " +
-      Format("%.3f", active_->duration_s) + " s");
-  follower_.Start(std::move(goal.trajectory));
-  PublishStatus(active_->goal_id, dds::GoalState::kExecuting, "", 0);
+  Log("goal '" + goal_id + "' from '" + executor + "': " + std::to_string(trajectory.size()) +
+      " waypoints, " + Format("%.3f", active_->duration_s) + " s");
+  follower_.Start(std::move(trajectory));
+  PublishStatus(goal_id, dds::GoalState::kExecuting, "", 0);
+}
+
+std::vector<Vec2> DeviceNode::Homes() const {
+  std::vector<Vec2> homes;
+  for (int f = 0; f < lab_.hand.fingers(); ++f) homes.push_back(lab_.hand.HomeWorld(f));
+  return homes;
+}
+
+void DeviceNode::Handle(const dds::DeviceCommand& command) {
+  const std::string what = std::string(dds::ToString(command.kind));
+  std::optional<std::string> refusal = BusyRefusal(command.goal_id, command.link_timeout_ms);
+  if (!refusal && command.kind == dds::CommandKind::kHome) {
+    // Half the speed limit: the checked limit is never grazed.
+    Trajectory home = FreeMove(world().Read(), Homes(), config_.max_speed_um_per_s / 2, kMinHomeS);
+    refusal = CheckTrajectory(home, world().Limits());
+    if (!refusal) {
+      Log(what + " '" + command.goal_id + "' accepted");
+      StartGoal(command.goal_id, command.executor, command.link_timeout_ms, std::move(home));
+      return;
+    }
+  }
+  if (!refusal) {
+    PublishStatus(command.goal_id, dds::GoalState::kAccepted, "", 0);
+    refusal = ResetScene(command);
+  }
+  if (refusal) {
+    Log(what + " '" + command.goal_id + "' rejected: " + *refusal);
+    PublishStatus(command.goal_id, dds::GoalState::kRejected, *refusal, 0);
+    return;
+  }
+  fault_reason_.clear();
+  Log(what + " '" + command.goal_id + "' succeeded");
+  PublishStatus(command.goal_id, dds::GoalState::kSucceeded, "", 1);
+  next_publish_ = Clock::now();  // the new stage state at once
+}
+
+std::optional<std::string> DeviceNode::ResetScene(const dds::DeviceCommand& command) {
+  const std::vector<Vec2> now = world().Read();
+  const std::vector<Vec2> homes = Homes();
+  for (size_t f = 0; f < now.size(); ++f) {
+    const double distance = Norm(now[f] - homes[f]);
+    if (distance > config_.start_tolerance_um) {
+      return "finger " + std::to_string(f) + " is " + Format("%.3f", distance) +
+             " um from its home (at most " + Format("%.3f", config_.start_tolerance_um) +
+             " um): send Home first";
+    }
+  }
+  SceneRequest request;
+  try {
+    request = ResolveSceneRequest(command, lab_, config_);
+  } catch (const std::invalid_argument& e) {
+    return std::string(e.what());
+  }
+  std::lock_guard camera_lock(camera_mutex_);
+  if (request.lab) {
+    std::unique_ptr<SceneCamera> camera;
+    try {
+      camera = std::make_unique<SceneCamera>(*request.lab, *request.lab->world, config_.errors.seed);
+    } catch (const std::runtime_error& e) {
+      return "the camera does not calibrate on the new hand: " + std::string(e.what());
+    }
+    lab_ = std::move(*request.lab);
+    camera_ = std::move(camera);
+    calibrated_at_ns_ = dds::NowNs();
+    PublishInfo();
+    Log("new lab: " + lab_.contour.name() + ", " + std::to_string(lab_.hand.fingers()) +
+        " fingers, camera RMS reprojection " + Format("%.3f", camera_->reprojection_px()) + " px");
+  } else {
+    PlaceObject(lab_, request.placement);
+    camera_->Restart(lab_);
+  }
+  Log("object placed at (" + Format("%.3f", request.placement.position_um.x) + ", " +
+      Format("%.3f", request.placement.position_um.y) + ") um, " +
+      Format("%.3f", request.placement.theta_rad * 180 / std::numbers::pi) + " deg");
+  TakeSnapshot();
+  CaptureLatestScene();
+  return std::nullopt;
 }
 
 void DeviceNode::Handle(const dds::CancelGoal& cancel) {
   if (!active_ || active_->goal_id != cancel.goal_id) return;
-  follower_.Cancel(world_);
+  follower_.Cancel(world());
   Finish(dds::GoalState::kCanceled, "cancelled by the executor");
 }
 
@@ -195,11 +343,11 @@ void DeviceNode::Handle(const dds::EmergencyStop& stop) {
     estop_reason_.reset();
     return;
   }
-  world_.Stop();
+  world().Stop();
   estop_reason_ = "emergency stop from '" + stop.source + "': " + stop.reason;
   Log(*estop_reason_);
   if (active_) {
-    follower_.Cancel(world_);
+    follower_.Cancel(world());
     Finish(dds::GoalState::kAborted, *estop_reason_);
   }
 }
@@ -214,7 +362,7 @@ void DeviceNode::CheckLink() {
   }
   const double silent_ms = std::chrono::duration<double, std::milli>(Clock::now() - last).count();
   if (silent_ms <= active_->link_timeout_ms) return;
-  follower_.Cancel(world_);
+  follower_.Cancel(world());
   fault_reason_ = "lost the executor link: no heartbeat from '" + active_->executor + "' for " +
                   Format("%.0f", silent_ms) + " ms (link timeout " +
                   Format("%.0f", active_->link_timeout_ms) + " ms)";
@@ -239,8 +387,8 @@ void DeviceNode::PublishPeriodic() {
   if (now < next_publish_) return;
   next_publish_ = now + Period(config_.feedback_hz);
   dds::StageState state;
-  const std::vector<Vec2> positions = world_.Read();
-  const std::vector<bool>& engaged = lab_.world->stage().Engaged();
+  const std::vector<Vec2> positions = world().Read();
+  const std::vector<bool>& engaged = world().stage().Engaged();
   for (size_t f = 0; f < positions.size(); ++f) {
     state.fingers.push_back({positions[f], f < engaged.size() && engaged[f]});
   }

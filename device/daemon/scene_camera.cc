@@ -66,14 +66,16 @@ SceneCamera::SceneCamera(const SimulatedLab& lab, StageDriver& driver, std::uint
   inliers_ = estimate.inliers;
   points_ = estimate.points;
 
-  vision::TrackerOptions options;
-  options.object_radius_um = ObjectRadiusUm(lab.contour);
-  options.finger_radius_um = lab.true_radius_um;
+  tracker_options_.object_radius_um = ObjectRadiusUm(lab.contour);
+  tracker_options_.finger_radius_um = lab.true_radius_um;
+  Restart(lab);
+}
+
+void SceneCamera::Restart(const SimulatedLab& lab) {
   const SceneSnapshot scene = Snapshot(lab);
   const cv::Mat first = camera_->Render(scene.object_world, scene.fingers_world_um, frame_seed_++);
-  tracker_ = std::make_unique<vision::PoseTracker>(
-      first, Pose2{lab.params.object_position_um, 0.0}, image_to_stage_, options,
-      scene.fingers_stage_um);
+  tracker_ = std::make_unique<vision::PoseTracker>(first, scene.object_world, image_to_stage_,
+                                                   tracker_options_, scene.fingers_stage_um);
 }
 
 vision::TrackResult SceneCamera::Capture(const SceneSnapshot& scene) {

@@ -29,10 +29,14 @@ struct SceneSnapshot {
 class SceneCamera {
  public:
   /// Calibrates through `driver` (simulated time, before the control loop runs) and
-  /// returns the fingers to where they were; then starts the tracker on a frame of
-  /// the object at its planned placement.
+  /// returns the fingers to where they were; then starts the tracker (Restart).
   /// @throws std::runtime_error when calibration fails (the message says why).
   SceneCamera(const SimulatedLab& lab, StageDriver& driver, std::uint64_t seed);
+
+  /// Starts the tracker afresh on a frame of the object where it lies now (its
+  /// placement: the pose the operator put it at, taken as known), as after a new
+  /// scene; the calibration stays.
+  void Restart(const SimulatedLab& lab);
 
   /// Renders `scene` and tracks the object in the frame.
   vision::TrackResult Capture(const SceneSnapshot& scene);
@@ -47,6 +51,7 @@ class SceneCamera {
  private:
   std::unique_ptr<vision::SyntheticCamera> camera_;
   std::unique_ptr<vision::PoseTracker> tracker_;
+  vision::TrackerOptions tracker_options_;
   cv::Matx33d image_to_stage_;
   double px_per_um_ = 0;
   double reprojection_px_ = 0;

@@ -1,14 +1,17 @@
 #include "device/daemon/simulated_lab.h"
 
+#include <cmath>
+#include <numbers>
+#include <random>
+
 #include "planner/io/config_file.h"
 #include "planner/io/object_file.h"
 
 namespace microdex::device {
 
-SimulatedLab MakeSimulatedLab(const DaemonConfig& config) {
-  Contour contour = Contour::Make(ResolveObject(config.object));
-  ModelParams params = DefaultParamsFor(config.object);
-  if (!config.config_file.empty()) params = ApplyConfigFile(config.config_file, params);
+SimulatedLab MakeSimulatedLab(ObjectShape shape, ModelParams defaults, ModelParams params,
+                              const Pose2& placement, const DaemonConfig& config) {
+  Contour contour = Contour::Make(shape);
   HandModel hand(params.hand, params.fingers, contour, params.radius_um, params.object_position_um);
   SimulatedStageConfig stage = DefaultSimulatedStage(hand, contour, params.radius_um);
   const SimulationErrors& errors = config.errors;
@@ -18,10 +21,34 @@ SimulatedLab MakeSimulatedLab(const DaemonConfig& config) {
   stage.calibration_rotation_deg = errors.calibration_rotation_deg;
   stage.seed = errors.seed;
   const double true_radius_um = params.radius_um * errors.finger_radius_scale;
-  SimulatedObject object(contour, true_radius_um,
-                         Pose2{params.object_position_um, 0.0});
+  SimulatedObject object(contour, true_radius_um, placement);
   auto world = std::make_unique<SimulatedWorld>(SimulatedStage(std::move(stage)), std::move(object));
-  return {std::move(contour), std::move(params), std::move(hand), true_radius_um, std::move(world)};
+  return {std::move(shape),  std::move(contour), std::move(defaults), std::move(params),
+          std::move(hand),   true_radius_um,     std::move(world)};
+}
+
+SimulatedLab MakeSimulatedLab(const DaemonConfig& config) {
+  ModelParams defaults = DefaultParamsFor(config.object);
+  ModelParams params = config.config_file.empty() ? defaults : ApplyConfigFile(config.config_file, defaults);
+  const Pose2 placement = PlannedPlacement(params);
+  return MakeSimulatedLab(ResolveObject(config.object), std::move(defaults), std::move(params), placement,
+                          config);
+}
+
+Pose2 PlannedPlacement(const ModelParams& params) { return {params.object_position_um, 0.0}; }
+
+Pose2 RandomPlacement(const ModelParams& params, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  // Uniform over the disk: the square root of a uniform radius fraction.
+  const double distance = params.radius_um * std::sqrt(unit(rng));
+  const double direction = 2 * std::numbers::pi * unit(rng);
+  const double rotation = std::numbers::pi * (2 * unit(rng) - 1);
+  return {params.object_position_um + distance * Vec2{std::cos(direction), std::sin(direction)}, rotation};
+}
+
+void PlaceObject(SimulatedLab& lab, const Pose2& placement) {
+  lab.world->ReplaceObject(SimulatedObject(lab.contour, lab.true_radius_um, placement));
 }
 
 }  // namespace microdex::device

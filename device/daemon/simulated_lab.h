@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
+
 #include "device/core/simulated_world.h"
 #include "device/daemon/daemon_config.h"
 #include "planner/geometry/contour.h"
@@ -13,19 +15,37 @@ namespace microdex::device {
 /// parameters and hand) and the simulated world that executes motions with the
 /// configured error sources (true finger radius, calibration, repeatability).
 struct SimulatedLab {
+  ObjectShape shape;      ///< the object as described (what a new lab for it starts from)
   Contour contour;
-  ModelParams params;
+  ModelParams defaults;   ///< the object's default parameters, before any configuration
+  ModelParams params;     ///< the defaults under the configuration: what plans use
   HandModel hand;
   double true_radius_um;  ///< the fingers' real radius (the planned one times the error)
   std::unique_ptr<SimulatedWorld> world;
 };
 
+/// The lab of `shape` under `params` (the configuration over `defaults`): the stage of DefaultSimulatedStage for its hand
+/// with the configured speed, repeatability (a fraction of the planned radius),
+/// calibration error and seed, the fingers at their homes; the object at world pose
+/// `placement`, held by fingers of the true radius.
+/// @throws std::invalid_argument naming a bad object, configuration or value.
+SimulatedLab MakeSimulatedLab(ObjectShape shape, ModelParams defaults, ModelParams params,
+                              const Pose2& placement, const DaemonConfig& config);
+
 /// The lab of `config`: the object of `config.object` under its defaults and
-/// `config.config_file`; the stage of DefaultSimulatedStage with the configured speed,
-/// repeatability (a fraction of the planned radius), calibration error and seed; the
-/// object at the planned placement (the object position, rotation 0), held by
-/// fingers of the true radius.
+/// `config.config_file`, at the planned placement (PlannedPlacement).
 /// @throws std::invalid_argument naming a bad object, configuration or value.
 SimulatedLab MakeSimulatedLab(const DaemonConfig& config);
+
+/// Where a lab puts the object of `params` when not told otherwise: its object
+/// position, rotation 0 (the plan's start).
+Pose2 PlannedPlacement(const ModelParams& params);
+
+/// A random placement of the object of `params` near the hand's centre, drawn from
+/// `seed`: within one finger radius of the object position, at any rotation.
+Pose2 RandomPlacement(const ModelParams& params, std::uint64_t seed);
+
+/// Replaces the object of `lab` by a fresh one (no contacts) at world pose `placement`.
+void PlaceObject(SimulatedLab& lab, const Pose2& placement);
 
 }  // namespace microdex::device

@@ -19,6 +19,10 @@ std::string_view ToString(GoalState state) {
   return "unknown";
 }
 
+std::string_view ToString(CommandKind kind) {
+  return kind == CommandKind::kHome ? "home" : "reset scene";
+}
+
 bool IsTerminal(GoalState state) {
   return state != GoalState::kAccepted && state != GoalState::kExecuting;
 }
@@ -115,6 +119,12 @@ const dds_topic_descriptor_t& Descriptor(std::type_identity<EmergencyStop>) {
 const dds_topic_descriptor_t& Descriptor(std::type_identity<ExecutorHeartbeat>) {
   return microdex_dds_ExecutorHeartbeat_desc;
 }
+const dds_topic_descriptor_t& Descriptor(std::type_identity<DeviceCommand>) {
+  return microdex_dds_DeviceCommand_desc;
+}
+const dds_topic_descriptor_t& Descriptor(std::type_identity<DeviceInfo>) {
+  return microdex_dds_DeviceInfo_desc;
+}
 
 dds_return_t WriteSample(dds_entity_t writer, const TrajectoryGoal& message) {
   std::vector<std::vector<microdex_dds_FingerPoint>> points;
@@ -132,6 +142,8 @@ dds_return_t WriteSample(dds_entity_t writer, const TrajectoryGoal& message) {
   sample.executor = Borrow(message.executor);
   sample.link_timeout_ms = message.link_timeout_ms;
   BorrowSequence(sample.waypoints, waypoints);
+  sample.object_id = Borrow(message.object_id);
+  sample.hand_digest = Borrow(message.hand_digest);
   return dds_write(writer, &sample);
 }
 
@@ -184,6 +196,50 @@ dds_return_t WriteSample(dds_entity_t writer, const ExecutorHeartbeat& message) 
   return dds_write(writer, &sample);
 }
 
+dds_return_t WriteSample(dds_entity_t writer, const DeviceCommand& message) {
+  microdex_dds_DeviceCommand sample{};
+  sample.goal_id = Borrow(message.goal_id);
+  sample.executor = Borrow(message.executor);
+  sample.link_timeout_ms = message.link_timeout_ms;
+  sample.kind = message.kind == CommandKind::kHome ? microdex_dds_COMMAND_HOME
+                                                   : microdex_dds_COMMAND_RESET_SCENE;
+  sample.has_pose = message.pose.has_value();
+  if (message.pose) {
+    sample.x_um = message.pose->position_um.x;
+    sample.y_um = message.pose->position_um.y;
+    sample.theta_rad = message.pose->theta_rad;
+  }
+  sample.has_seed = message.seed.has_value();
+  sample.seed = message.seed.value_or(0);
+  sample.object_spec = Borrow(message.object_spec);
+  sample.object_json = Borrow(message.object_json);
+  sample.config_json = Borrow(message.config_json);
+  return dds_write(writer, &sample);
+}
+
+dds_return_t WriteSample(dds_entity_t writer, const DeviceInfo& message) {
+  std::vector<microdex_dds_HandBase> bases;
+  for (const FingerBase& b : message.bases) {
+    bases.push_back({b.home_um.x, b.home_um.y, b.region_min_um.x, b.region_min_um.y, b.region_max_um.x,
+                     b.region_max_um.y});
+  }
+  microdex_dds_DeviceInfo sample{};
+  sample.device_id = Borrow(message.device_id);
+  sample.stage_driver = Borrow(message.stage_driver);
+  sample.software_version = Borrow(message.software_version);
+  sample.object_name = Borrow(message.object_name);
+  sample.object_id = Borrow(message.object_id);
+  sample.object_json = Borrow(message.object_json);
+  sample.config_json = Borrow(message.config_json);
+  sample.hand_digest = Borrow(message.hand_digest);
+  sample.finger_radius_um = message.finger_radius_um;
+  BorrowSequence(sample.bases, bases);
+  sample.calibration_rms_px = message.calibration_rms_px;
+  sample.calibrated_at_ns = message.calibrated_at_ns;
+  sample.stamp_ns = message.stamp_ns;
+  return dds_write(writer, &sample);
+}
+
 void FromSample(const void* sample, TrajectoryGoal& out) {
   const auto& wire = *static_cast<const microdex_dds_TrajectoryGoal*>(sample);
   out.goal_id = Text(wire.goal_id);
@@ -195,6 +251,8 @@ void FromSample(const void* sample, TrajectoryGoal& out) {
     const microdex_dds_Waypoint& w = wire.waypoints._buffer[i];
     out.trajectory.push_back({w.t_s, FromPoints(w.fingers)});
   }
+  out.object_id = Text(wire.object_id);
+  out.hand_digest = Text(wire.hand_digest);
 }
 
 void FromSample(const void* sample, CancelGoal& out) {
@@ -231,6 +289,44 @@ void FromSample(const void* sample, EmergencyStop& out) {
 void FromSample(const void* sample, ExecutorHeartbeat& out) {
   const auto& wire = *static_cast<const microdex_dds_ExecutorHeartbeat*>(sample);
   out = {Text(wire.executor), wire.stamp_ns};
+}
+
+void FromSample(const void* sample, DeviceCommand& out) {
+  const auto& wire = *static_cast<const microdex_dds_DeviceCommand*>(sample);
+  out.goal_id = Text(wire.goal_id);
+  out.executor = Text(wire.executor);
+  out.link_timeout_ms = wire.link_timeout_ms;
+  // Network input: an unknown kind is taken as the harmless one (home), whose
+  // trajectory the daemon still checks.
+  out.kind = wire.kind == microdex_dds_COMMAND_RESET_SCENE ? CommandKind::kResetScene : CommandKind::kHome;
+  out.pose.reset();
+  if (wire.has_pose) out.pose = Pose2{Vec2{wire.x_um, wire.y_um}, wire.theta_rad};
+  out.seed.reset();
+  if (wire.has_seed) out.seed = wire.seed;
+  out.object_spec = Text(wire.object_spec);
+  out.object_json = Text(wire.object_json);
+  out.config_json = Text(wire.config_json);
+}
+
+void FromSample(const void* sample, DeviceInfo& out) {
+  const auto& wire = *static_cast<const microdex_dds_DeviceInfo*>(sample);
+  out.device_id = Text(wire.device_id);
+  out.stage_driver = Text(wire.stage_driver);
+  out.software_version = Text(wire.software_version);
+  out.object_name = Text(wire.object_name);
+  out.object_id = Text(wire.object_id);
+  out.object_json = Text(wire.object_json);
+  out.config_json = Text(wire.config_json);
+  out.hand_digest = Text(wire.hand_digest);
+  out.finger_radius_um = wire.finger_radius_um;
+  out.bases.clear();
+  for (uint32_t i = 0; i < wire.bases._length; ++i) {
+    const microdex_dds_HandBase& b = wire.bases._buffer[i];
+    out.bases.push_back({Vec2{b.home_x_um, b.home_y_um}, Vec2{b.min_x_um, b.min_y_um}, Vec2{b.max_x_um, b.max_y_um}});
+  }
+  out.calibration_rms_px = wire.calibration_rms_px;
+  out.calibrated_at_ns = wire.calibrated_at_ns;
+  out.stamp_ns = wire.stamp_ns;
 }
 
 }  // namespace internal

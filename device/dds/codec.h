@@ -20,6 +20,8 @@ const dds_topic_descriptor_t& Descriptor(std::type_identity<StageState>);
 const dds_topic_descriptor_t& Descriptor(std::type_identity<ObjectPose>);
 const dds_topic_descriptor_t& Descriptor(std::type_identity<EmergencyStop>);
 const dds_topic_descriptor_t& Descriptor(std::type_identity<ExecutorHeartbeat>);
+const dds_topic_descriptor_t& Descriptor(std::type_identity<DeviceCommand>);
+const dds_topic_descriptor_t& Descriptor(std::type_identity<DeviceInfo>);
 
 /// dds_write of `message` on `writer`; its return code.
 dds_return_t WriteSample(dds_entity_t writer, const TrajectoryGoal& message);
@@ -30,6 +32,8 @@ dds_return_t WriteSample(dds_entity_t writer, const StageState& message);
 dds_return_t WriteSample(dds_entity_t writer, const ObjectPose& message);
 dds_return_t WriteSample(dds_entity_t writer, const EmergencyStop& message);
 dds_return_t WriteSample(dds_entity_t writer, const ExecutorHeartbeat& message);
+dds_return_t WriteSample(dds_entity_t writer, const DeviceCommand& message);
+dds_return_t WriteSample(dds_entity_t writer, const DeviceInfo& message);
 
 /// The message of a received C sample of the matching idlc type.
 void FromSample(const void* sample, TrajectoryGoal& out);
@@ -40,5 +44,7 @@ void FromSample(const void* sample, StageState& out);
 void FromSample(const void* sample, ObjectPose& out);
 void FromSample(const void* sample, EmergencyStop& out);
 void FromSample(const void* sample, ExecutorHeartbeat& out);
+void FromSample(const void* sample, DeviceCommand& out);
+void FromSample(const void* sample, DeviceInfo& out);
 
 }  // namespace microdex::dds::internal

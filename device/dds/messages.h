@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -8,6 +9,7 @@
 #include "device/core/trajectory.h"
 #include "planner/geometry/pose.h"
 #include "planner/geometry/vec.h"
+#include "planner/params.h"
 
 namespace microdex::dds {
 
@@ -21,6 +23,8 @@ struct TrajectoryGoal {
   std::string executor;  ///< whose heartbeat must stay alive during execution
   double link_timeout_ms = 0;  ///< halt when the executor is silent this long; 0: the daemon's
   device::Trajectory trajectory;
+  std::string object_id;    ///< the object it was planned for (empty: a free motion)
+  std::string hand_digest;  ///< the hand it was planned for (empty: a free motion)
 };
 
 /// Stop one goal (topic microdex_cancel).
@@ -83,6 +87,43 @@ struct EmergencyStop {
 /// The executor is alive (topic microdex_executor_heartbeat).
 struct ExecutorHeartbeat {
   std::string executor;
+  std::int64_t stamp_ns = 0;
+};
+
+/// What a command goal asks for (topic microdex_command).
+enum class CommandKind { kHome, kResetScene };
+
+/// "home" or "reset scene".
+std::string_view ToString(CommandKind kind);
+
+/// A command goal (topic microdex_command): fingers home, or (simulated stage) a new
+/// scene. Its status travels on the goal status topic like a trajectory goal's.
+struct DeviceCommand {
+  std::string goal_id;
+  std::string executor;        ///< whose heartbeat must stay alive during the command
+  double link_timeout_ms = 0;  ///< as TrajectoryGoal's
+  CommandKind kind = CommandKind::kHome;
+  std::optional<Pose2> pose;           ///< reset: where the object goes
+  std::optional<std::uint64_t> seed;   ///< reset: a random pose from this seed
+  std::string object_spec;             ///< reset: "builtin:NAME", or empty
+  std::string object_json;             ///< reset: an object JSON, or empty
+  std::string config_json;             ///< reset: a configuration JSON, or empty
+};
+
+/// Who the device is and what it holds (topic microdex_device_info).
+struct DeviceInfo {
+  std::string device_id;
+  std::string stage_driver;
+  std::string software_version;
+  std::string object_name;
+  std::string object_id;    ///< ObjectId of the object (identity/content_id.h)
+  std::string object_json;  ///< the object as an object JSON
+  std::string config_json;  ///< its parameters as a configuration JSON
+  std::string hand_digest;  ///< HandDigest of the hand
+  double finger_radius_um = 0;
+  std::vector<FingerBase> bases;  ///< homes and travel regions, stage frame
+  double calibration_rms_px = 0;
+  std::int64_t calibrated_at_ns = 0;
   std::int64_t stamp_ns = 0;
 };
 

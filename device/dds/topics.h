@@ -45,4 +45,11 @@ inline constexpr Topic<EmergencyStop> kEmergencyStopTopic{"microdex_estop", {tru
 inline constexpr Topic<ExecutorHeartbeat> kHeartbeatTopic{"microdex_executor_heartbeat",
                                                           {false, false, 1}};
 
+/// Command goals (home, reset scene): reliable, volatile, keep all, as goals.
+inline constexpr Topic<DeviceCommand> kCommandTopic{"microdex_command", {true, false, 0}};
+
+/// Device info: reliable, transient-local, the latest, so that a late executor knows
+/// at once what the device holds.
+inline constexpr Topic<DeviceInfo> kDeviceInfoTopic{"microdex_device_info", {true, true, 1}};
+
 }  // namespace microdex::dds

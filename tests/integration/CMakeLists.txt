@@ -56,3 +56,14 @@ target_compile_definitions(device_integration_tests PRIVATE
   MICRODEX_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
 add_dependencies(device_integration_tests microdex-device microdex-server microdex)
 gtest_discover_tests(device_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 240)
+
+# A day of executions on one daemon (Home and ResetScene between them) against fresh
+# daemons: its own executable for its longer timeout (some 25 executions).
+add_executable(device_day_tests device_day_test.cc device_process.cc)
+target_link_libraries(device_day_tests PRIVATE microdex_server_process microdex::device_dds
+  GTest::gtest_main)
+target_compile_definitions(device_day_tests PRIVATE
+  MICRODEX_DEVICE_BIN="$<TARGET_FILE:microdex-device>"
+  MICRODEX_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
+add_dependencies(device_day_tests microdex-device microdex-server)
+gtest_discover_tests(device_day_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

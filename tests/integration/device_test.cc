@@ -47,8 +47,9 @@ class Probe {
     ASSERT_TRUE(status_.WaitForWriters(1, 10s));
   }
 
-  void Send(const std::string& goal_id, device::Trajectory trajectory) {
-    goals_.Write({goal_id, "probe", 0.0, std::move(trajectory)});
+  void Send(const std::string& goal_id, device::Trajectory trajectory, const std::string& object_id = "",
+            const std::string& hand_digest = "") {
+    goals_.Write({goal_id, "probe", 0.0, std::move(trajectory), object_id, hand_digest});
   }
 
   // The first status of `goal_id` in `state` (or a terminal one), within `timeout`.
@@ -374,6 +375,145 @@ TEST_F(DeviceTest, LateWatcherGetsTheLatestPose) {
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0].frame, 0);
   EXPECT_TRUE(stream.Take().empty());  // the stream keeps nothing for late joiners
+}
+
+// Verifies the command goals' refusal rules, through the service and the CLI: Home
+// and ResetScene are refused while a goal executes, a reset while the fingers are
+// away from home and a reset with a bad object or pose, each with the reason and
+// without moving anything; once the goal is over, Home brings the fingers back to
+// where a fresh daemon has them and a reset then places the object, where the
+// tracker restarts.
+TEST_F(DeviceTest, CommandsFollowTheGoalRulesAndRefuseWithTheReason) {
+  DeviceProcess device(dir_.path(), domain_);
+  ServerProcess server(dir_.path() / "cache", ServerArgs());
+  Probe probe(domain_);
+  probe.WaitForDevice();
+  probe.StartBeating();
+  const client::RemoteClient remote(server.connect());
+  const std::vector<Vec2> home = probe.FreshPositions();
+  probe.Send("busy", Move(home, {0.0, 20.0}, 3.0));
+  ASSERT_TRUE(probe.WaitStatus("busy", dds::GoalState::kExecuting, 5s).has_value());
+  const v1::GoalUpdate home_while_busy = remote.Home(v1::HomeRequest());
+  EXPECT_EQ(home_while_busy.state(), v1::GOAL_STATE_REJECTED);
+  EXPECT_NE(home_while_busy.reason().find("goal 'busy' is executing"), std::string::npos)
+      << home_while_busy.reason();
+  EXPECT_EQ(remote.ResetScene(v1::ResetSceneRequest()).state(), v1::GOAL_STATE_REJECTED);
+  const std::optional<dds::GoalStatus> busy = probe.WaitStatus("busy", dds::GoalState::kSucceeded, 10s);
+  ASSERT_TRUE(busy.has_value());
+  ASSERT_EQ(busy->state, dds::GoalState::kSucceeded) << busy->reason;
+
+  const std::vector<Vec2> moved = probe.FreshPositions();
+  ASSERT_NEAR(MaxDistance(moved, home), 20.0, 0.5);
+  const v1::GoalUpdate away = remote.ResetScene(v1::ResetSceneRequest());
+  EXPECT_EQ(away.state(), v1::GOAL_STATE_REJECTED);
+  EXPECT_NE(away.reason().find("finger 0 is 20."), std::string::npos) << away.reason();
+  EXPECT_NE(away.reason().find("send Home first"), std::string::npos) << away.reason();
+  EXPECT_EQ(MaxDistance(probe.FreshPositions(), moved), 0.0);
+
+  const testing::CliRun homed = testing::RunCli(dir_.path(), {"device", "home", "--server", server.address()});
+  ASSERT_EQ(homed.exit_code, 0) << homed.out << homed.err << device.Log();
+  EXPECT_NE(homed.out.find("SUCCEEDED"), std::string::npos) << homed.out;
+  // The homes, where a fresh daemon starts, up to the landing error of the move
+  // (repeatability 0.3 % of the 5 um radius: sd 0.015 um per axis; 0.1 um is 6.7 sd).
+  const std::vector<Vec2> homed_at = probe.FreshPositions();
+  EXPECT_LT(MaxDistance(homed_at, home), 0.1);
+
+  const testing::CliRun unknown = testing::RunCli(
+      dir_.path(), {"device", "reset", "--server", server.address(), "--object", "builtin:nope"});
+  EXPECT_EQ(unknown.exit_code, 1) << unknown.out << unknown.err;
+  EXPECT_NE(unknown.out.find("REJECTED (unknown built-in object \"nope\""), std::string::npos) << unknown.out;
+  v1::ResetSceneRequest far;
+  far.mutable_pose()->set_x_um(1e6);
+  const v1::GoalUpdate out_of_view = remote.ResetScene(far);
+  EXPECT_EQ(out_of_view.state(), v1::GOAL_STATE_REJECTED);
+  EXPECT_NE(out_of_view.reason().find("lies in the camera's view"), std::string::npos) << out_of_view.reason();
+  v1::ResetSceneRequest bad_config;
+  bad_config.set_config_json(R"({"fingers": "three"})");
+  const v1::GoalUpdate refused_config = remote.ResetScene(bad_config);
+  EXPECT_EQ(refused_config.state(), v1::GOAL_STATE_REJECTED);
+  EXPECT_NE(refused_config.reason().find("fingers"), std::string::npos) << refused_config.reason();
+  const testing::CliRun bad_pose =
+      testing::RunCli(dir_.path(), {"device", "reset", "--server", server.address(), "--pose", "1,2"});
+  EXPECT_EQ(bad_pose.exit_code, 2) << bad_pose.out << bad_pose.err;
+  EXPECT_NE(bad_pose.err.find("--pose must be X,Y,DEG"), std::string::npos) << bad_pose.err;
+  EXPECT_EQ(MaxDistance(probe.FreshPositions(), homed_at), 0.0);  // nothing moved
+
+  const testing::CliRun placed = testing::RunCli(
+      dir_.path(), {"device", "reset", "--server", server.address(), "--pose", "1.5,-2,30"});
+  ASSERT_EQ(placed.exit_code, 0) << placed.out << placed.err << device.Log();
+  std::optional<v1::WatchEvent> first;
+  remote.Watch([&](const v1::WatchEvent& event) {
+    first = event;
+    return !event.has_pose();
+  });
+  ASSERT_TRUE(first.has_value() && first->has_pose());
+  EXPECT_NEAR(first->pose().x_um(), 1.5, 0.1);  // the tracker restarted at the placement
+  EXPECT_NEAR(first->pose().y_um(), -2.0, 0.1);
+  EXPECT_NEAR(first->pose().theta_deg(), 30.0, 0.1);
+}
+
+// Verifies the device's identity: its info names the object it holds by the id the
+// server gives the same shape when registered, and its hand; a plan for another
+// object or another hand is refused by the server with FAILED_PRECONDITION naming
+// both, before any goal is sent (the stage state stays exactly where it was); raw
+// goals for another object, or engaging the object without naming it, are refused
+// by the daemon itself; `microdex execute` without --object executes for the
+// device's object and hand (polygon, triangular, its 206 degrees).
+TEST_F(DeviceTest, PlansForAnotherObjectOrHandAreRefusedAndTheStageDoesNotMove) {
+  DeviceProcess device(dir_.path(), domain_, {"--object", "builtin:polygon", "--device-id", "lab-stage-1"});
+  ServerProcess server(dir_.path() / "cache", ServerArgs());
+  Probe probe(domain_);
+  probe.WaitForDevice();
+  probe.StartBeating();
+  const client::RemoteClient remote(server.connect());
+  const v1::DeviceInfoReply info = remote.DeviceInfo();
+  EXPECT_EQ(info.device_id(), "lab-stage-1");
+  EXPECT_EQ(info.object_name(), "polygon");
+  EXPECT_EQ(info.object_id(), remote.RegisterObject(BuiltinObject("polygon")));
+  EXPECT_EQ(info.bases_size(), 3);
+  EXPECT_GT(info.finger_radius_um(), 0.0);
+  const std::vector<Vec2> before = probe.FreshPositions();
+  probe.TakeStatuses();
+
+  const auto expect_refused = [&](const v1::ExecuteRequest& request, const std::vector<std::string>& named) {
+    try {
+      remote.Execute(request, nullptr);
+      ADD_FAILURE() << "the execution was not refused";
+    } catch (const client::RemoteError& e) {
+      EXPECT_EQ(e.code(), grpc::StatusCode::FAILED_PRECONDITION) << e.what();
+      for (const std::string& name : named) EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  };
+  expect_refused(Request(v1::EXECUTION_MODE_OPEN_LOOP, 150), {"'arbitrary'", "'polygon'", info.object_id()});
+  v1::ExecuteRequest other_hand = Request(v1::EXECUTION_MODE_OPEN_LOOP, 150);
+  other_hand.mutable_plan()->mutable_object()->set_builtin("polygon");
+  other_hand.mutable_plan()->mutable_params()->mutable_hand()->set_preset("rectangular");
+  expect_refused(other_hand, {"hand", info.hand_digest()});
+  EXPECT_TRUE(probe.TakeStatuses().empty());  // no goal reached the device
+  EXPECT_EQ(MaxDistance(probe.FreshPositions(), before), 0.0);
+
+  device::Trajectory engaging = Move(before, {0.0, 1.0}, 0.5);
+  engaging.back().fingers[0].engaged = true;
+  probe.Send("unnamed", engaging);
+  const std::optional<dds::GoalStatus> unnamed = probe.WaitStatus("unnamed", dds::GoalState::kRejected, 5s);
+  ASSERT_TRUE(unnamed.has_value());
+  EXPECT_NE(unnamed->reason.find("names no object_id"), std::string::npos) << unnamed->reason;
+  probe.Send("other-object", Move(before, {0.0, 1.0}, 0.5), "0123abcd", info.hand_digest());
+  const std::optional<dds::GoalStatus> other = probe.WaitStatus("other-object", dds::GoalState::kRejected, 5s);
+  ASSERT_TRUE(other.has_value());
+  EXPECT_NE(other->reason.find("planned for object id 0123abcd, the stage holds 'polygon'"), std::string::npos)
+      << other->reason;
+  EXPECT_EQ(MaxDistance(probe.FreshPositions(), before), 0.0);
+
+  const testing::CliRun run = testing::RunCli(
+      dir_.path(), {"execute", "--server", server.address(), "--speed-um-s", "150", "--json"});
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err << device.Log();
+  const nlohmann::json result = nlohmann::json::parse(run.out);
+  EXPECT_TRUE(result["completed"].get<bool>()) << run.out;
+  EXPECT_EQ(result["requested_deg"].get<double>(), BuiltinDefaultRotationDeg("polygon"));
+  const testing::CliRun shown = testing::RunCli(dir_.path(), {"device", "info", "--server", server.address()});
+  ASSERT_EQ(shown.exit_code, 0) << shown.err;
+  EXPECT_NE(shown.out.find("object    polygon, id " + info.object_id()), std::string::npos) << shown.out;
 }
 
 }  // namespace

@@ -40,5 +40,21 @@ TEST(ToStageTrajectory, ZeroTimeFrameReplacesTheWaypointAtItsTime) {
 
 TEST(ToStageTrajectory, NoFramesGiveNoWaypoints) { EXPECT_TRUE(ToStageTrajectory({}).empty()); }
 
+// Verifies that a free move lasts as long as its farthest finger needs at the speed
+// (3-4-5: 50 um at 100 um/s is 0.5 s) with every finger free, and never less than
+// the minimum duration (a move of nothing still takes it).
+TEST(FreeMove, FarthestFingerSetsTheDurationAndAllAreFree) {
+  const std::vector<Vec2> from = {{0, 0}, {10, 10}}, to = {{30, 40}, {10, 20}};
+  const Trajectory move = FreeMove(from, to, 100.0, 0.1);
+  ASSERT_EQ(move.size(), 2u);
+  EXPECT_DOUBLE_EQ(move[0].t_s, 0.0);
+  EXPECT_DOUBLE_EQ(move[1].t_s, 0.5);
+  EXPECT_EQ(move[1].fingers[0].position_um, (Vec2{30, 40}));
+  for (const Waypoint& w : move) {
+    for (const FingerTarget& f : w.fingers) EXPECT_FALSE(f.engaged);
+  }
+  EXPECT_DOUBLE_EQ(FreeMove(from, from, 100.0, 0.1)[1].t_s, 0.1);
+}
+
 }  // namespace
 }  // namespace microdex::device

@@ -1,10 +1,10 @@
-#include "server/sha256.h"
+#include "identity/sha256.h"
 
 #include <stdexcept>
 
 #include <openssl/evp.h>
 
-namespace microdex::server {
+namespace microdex {
 
 std::string Sha256Hex(std::string_view bytes) {
   unsigned char digest[EVP_MAX_MD_SIZE];
@@ -22,4 +22,4 @@ std::string Sha256Hex(std::string_view bytes) {
   return hex;
 }
 
-}  // namespace microdex::server
+}  // namespace microdex
