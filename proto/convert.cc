@@ -187,6 +187,14 @@ json ParamsToConfigJson(const v1::Params& m) {
   return config;
 }
 
+v1::FingerBase FingerBaseToProto(const FingerBase& base) {
+  v1::FingerBase message;
+  *message.mutable_home_um() = PointToProto(base.home_um);
+  *message.mutable_region_min_um() = PointToProto(base.region_min_um);
+  *message.mutable_region_max_um() = PointToProto(base.region_max_um);
+  return message;
+}
+
 v1::Params ParamsToProto(const ModelParams& p) {
   v1::Params m;
   m.set_fingers(p.fingers);
@@ -207,10 +215,7 @@ v1::Params ParamsToProto(const ModelParams& p) {
   m.set_cost_remove_um(p.cost_remove_um);
   if (p.hand.preset == "custom") {
     for (const FingerBase& base : p.hand.bases) {
-      v1::FingerBase* b = m.mutable_hand()->mutable_custom()->add_bases();
-      *b->mutable_home_um() = PointToProto(base.home_um);
-      *b->mutable_region_min_um() = PointToProto(base.region_min_um);
-      *b->mutable_region_max_um() = PointToProto(base.region_max_um);
+      *m.mutable_hand()->mutable_custom()->add_bases() = FingerBaseToProto(base);
     }
   } else {
     m.mutable_hand()->set_preset(p.hand.preset);

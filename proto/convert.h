@@ -20,6 +20,8 @@ v1::ObjectShape ShapeToProto(const ObjectShape& shape);
 /// for ApplyConfigJson: the server and the offline client then share one parser,
 /// one set of defaults and one set of error messages.
 nlohmann::json ParamsToConfigJson(const v1::Params& message);
+/// The message of one finger base (home and travel region).
+v1::FingerBase FingerBaseToProto(const FingerBase& base);
 /// Every field of `params` as a message; ApplyConfigJson(ParamsToConfigJson(it))
 /// over any base gives `params` back.
 v1::Params ParamsToProto(const ModelParams& params);

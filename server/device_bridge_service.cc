@@ -44,15 +44,7 @@ v1::DeviceInfoReply InfoToProto(const dds::DeviceInfo& info) {
   out.set_config_json(info.config_json);
   out.set_hand_digest(info.hand_digest);
   out.set_finger_radius_um(info.finger_radius_um);
-  for (const FingerBase& b : info.bases) {
-    v1::FingerBase& base = *out.add_bases();
-    base.mutable_home_um()->set_x_um(b.home_um.x);
-    base.mutable_home_um()->set_y_um(b.home_um.y);
-    base.mutable_region_min_um()->set_x_um(b.region_min_um.x);
-    base.mutable_region_min_um()->set_y_um(b.region_min_um.y);
-    base.mutable_region_max_um()->set_x_um(b.region_max_um.x);
-    base.mutable_region_max_um()->set_y_um(b.region_max_um.y);
-  }
+  for (const FingerBase& b : info.bases) *out.add_bases() = FingerBaseToProto(b);
   out.set_calibration_rms_px(info.calibration_rms_px);
   out.set_calibrated_at_ns(info.calibrated_at_ns);
   return out;
