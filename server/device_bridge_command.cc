@@ -4,7 +4,6 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
-#include <thread>
 
 #include "planner/io/object_file.h"
 #include "proto/convert.h"
@@ -28,17 +27,6 @@ double LinkTimeout(bool has, double value) {
     throw std::invalid_argument("link_timeout_ms must be positive, got " + std::to_string(value));
   }
   return has ? value : 0.0;
-}
-
-// Waits for a pose captured after `after_ns`.
-void WaitFreshPose(const DeviceBridge& bridge, std::int64_t after_ns) {
-  const Clock::time_point end = Clock::now() + kFreshWait;
-  while (Clock::now() < end) {
-    const std::optional<dds::ObjectPose> pose = bridge.LatestPose();
-    if (pose && pose->stamp_ns > after_ns) return;
-    std::this_thread::sleep_for(milliseconds(10));
-  }
-  throw DeviceUnavailable("the device published no tracked pose after the reset");
 }
 
 }  // namespace
@@ -105,7 +93,7 @@ v1::GoalUpdate RunCommand(DeviceBridge& bridge, dds::DeviceCommand command, cons
     if (status == nullptr || status->goal_id != id) continue;
     answered = true;
     if (!dds::IsTerminal(status->state)) continue;
-    if (reset && status->state == dds::GoalState::kSucceeded) WaitFreshPose(bridge, status->stamp_ns);
+    if (reset && status->state == dds::GoalState::kSucceeded) FreshPose(bridge, status->stamp_ns);
     return GoalToProto(*status);
   }
 }

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "device/core/trajectory.h"
@@ -201,6 +202,26 @@ class Execution {
   int goals_ = 0;
 };
 
+// How far the tracked object may lie from the plan's start: the calibration errors
+// offset the tracked start by about 1 um and 0.2 degrees; an object placed elsewhere
+// (a reset at another pose) would make the planned grasps miss it.
+constexpr double kStartToleranceUm = 2.0;
+constexpr double kStartToleranceDeg = 2.0;
+
+// Why the plan must not start from the tracked pose `tracked`, planned at `start`.
+std::optional<std::string> StartMismatch(const Pose2& tracked, const Pose2& start) {
+  const double distance = Norm(tracked.position_um - start.position_um);
+  const double turn_deg = std::abs(std::remainder(tracked.theta_rad - start.theta_rad, 2 * std::numbers::pi)) * kDegPerRad;
+  if (distance <= kStartToleranceUm && turn_deg <= kStartToleranceDeg) return std::nullopt;
+  char text[256];
+  std::snprintf(text, sizeof(text),
+                "the object lies at (%.3f, %.3f) um, %.2f deg, the plan starts it at (%.3f, %.3f) um, %.2f deg "
+                "(at most %.1f um and %.1f deg apart): reset the scene",
+                tracked.position_um.x, tracked.position_um.y, tracked.theta_rad * kDegPerRad, start.position_um.x,
+                start.position_um.y, start.theta_rad * kDegPerRad, kStartToleranceUm, kStartToleranceDeg);
+  return text;
+}
+
 // The device's info, waiting for it a moment after the device shows up.
 std::optional<dds::DeviceInfo> FreshInfo(const DeviceBridge& bridge) {
   const Clock::time_point end = Clock::now() + kFreshWait;
@@ -212,6 +233,16 @@ std::optional<dds::DeviceInfo> FreshInfo(const DeviceBridge& bridge) {
 }
 
 }  // namespace
+
+dds::ObjectPose FreshPose(const DeviceBridge& bridge, std::int64_t after_ns) {
+  const Clock::time_point end = Clock::now() + kFreshWait;
+  while (true) {
+    const std::optional<dds::ObjectPose> pose = bridge.LatestPose();
+    if (pose && pose->stamp_ns > after_ns) return *pose;
+    if (Clock::now() >= end) throw DeviceUnavailable("the device published no tracked pose");
+    std::this_thread::sleep_for(milliseconds(10));
+  }
+}
 
 std::optional<std::string> IdentityMismatch(const Problem& problem, const dds::DeviceInfo& info) {
   if (problem.object_id() != info.object_id) {
@@ -285,9 +316,15 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
   const Clock::time_point started = Clock::now();
   const DeviceBridge::Lease lease(bridge, HeartbeatPeriod(link_timeout_ms));
   Execution execution(bridge, control, sink, link_timeout_ms, *device);
-  const std::optional<dds::ObjectPose> first_pose = bridge.LatestPose();
-  if (!first_pose) throw DeviceUnavailable("the device has published no tracked pose");
-  RotationTracker rotation(*first_pose);
+  // A frame taken after the call began: the latest pose kept by the bridge may be a
+  // previous daemon's, or show the scene before a reset.
+  const dds::ObjectPose first_pose = FreshPose(bridge, dds::NowNs());
+  const Pose2 planned_start{problem.hand().object_position_um(),
+                            RotationRad(problem.sampled(), plan.steps.front().rotation_index)};
+  if (std::optional<std::string> away = StartMismatch(first_pose.pose_stage, planned_start)) {
+    throw DeviceMismatch(*away);
+  }
+  RotationTracker rotation(first_pose);
   const std::vector<Vec2> at_start = execution.FreshFingers(0);
 
   GoalOutcome outcome;

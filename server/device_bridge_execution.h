@@ -29,6 +29,11 @@ class DeviceMismatch : public std::runtime_error {
 /// naming both objects (names and ids) or both hands, or nullopt when they match.
 std::optional<std::string> IdentityMismatch(const Problem& problem, const dds::DeviceInfo& info);
 
+/// The latest tracked pose once one captured after `after_ns` has come (a pose the
+/// bridge kept may be a previous daemon's, or show the scene before a reset).
+/// @throws DeviceUnavailable when none comes within a few seconds.
+dds::ObjectPose FreshPose(const DeviceBridge& bridge, std::int64_t after_ns);
+
 /// Where an execution reports as it goes: `send` in order (goal updates), `latest`
 /// newest only (feedback and tracked poses).
 struct ExecutionSink {

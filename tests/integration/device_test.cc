@@ -450,6 +450,19 @@ TEST_F(DeviceTest, CommandsFollowTheGoalRulesAndRefuseWithTheReason) {
   EXPECT_NEAR(first->pose().x_um(), 1.5, 0.1);  // the tracker restarted at the placement
   EXPECT_NEAR(first->pose().y_um(), -2.0, 0.1);
   EXPECT_NEAR(first->pose().theta_deg(), 30.0, 0.1);
+  // Plans start the object at the configuration's placement: elsewhere, Execute is
+  // refused before any motion.
+  try {
+    remote.Execute(Request(v1::EXECUTION_MODE_OPEN_LOOP, 150), nullptr);
+    ADD_FAILURE() << "an execution from another placement was not refused";
+  } catch (const client::RemoteError& e) {
+    EXPECT_EQ(e.code(), grpc::StatusCode::FAILED_PRECONDITION) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the object lies at (1.5"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("um, 30.00 deg, the plan starts it at (0.000, 0.000) um, 0.00 deg"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(MaxDistance(probe.FreshPositions(), homed_at), 0.0);
 }
 
 // Verifies the device's identity: its info names the object it holds by the id the
