@@ -86,9 +86,6 @@ v1::ExecuteRequest MakeRequest(const ExecuteOptions& o, const client::RemoteClie
   plan.start = ParseStartSpec(o.start);
   v1::ExecuteRequest request;
   *request.mutable_plan() = client::PlanRequestMessage(object, params, plan);
-  if (o.mode != "open" && o.mode != "closed") {
-    throw UsageError("--mode must be 'open' or 'closed', got '" + o.mode + "'");
-  }
   request.set_mode(o.mode == "open" ? v1::EXECUTION_MODE_OPEN_LOOP : v1::EXECUTION_MODE_CLOSED_LOOP);
   if (o.speed_um_per_s) request.set_finger_speed_um_per_s(*o.speed_um_per_s);
   if (o.link_timeout_ms) request.set_link_timeout_ms(*o.link_timeout_ms);
@@ -137,6 +134,9 @@ int RunExecuteCommand(std::span<const std::string> args) {
   }
   if (!positional.empty()) throw UsageError("unexpected argument '" + positional[0] + "'");
   if (!o.server) throw UsageError("--server ADDR is required");
+  if (o.mode != "open" && o.mode != "closed") {
+    throw UsageError("--mode must be 'open' or 'closed', got '" + o.mode + "'");
+  }
   const client::RemoteClient remote(
       client::MakeConnectOptions(*o.server, o.token_file.value_or(""), o.ca_file.value_or("")));
   if (!remote.WaitUntilServing(std::chrono::seconds(10))) {
