@@ -13,6 +13,7 @@
 // Run: plan_bench [REPEATS]   (default 31 warm and 11 cold plans per case)
 
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -159,8 +160,9 @@ struct SearchTally {
 };
 
 // The resident memory a plan adds to a process of its own: a child process (forked,
-// so it shares the warm maps) resets its high-water mark, plans once and reports
-// VmHWM less the resident size before the plan, in MB; negative on failure.
+// so it shares the warm maps) returns its free heap to the system, resets its
+// high-water mark, plans once and reports VmHWM less the resident size before the
+// plan, in MB; negative on failure.
 double SinglePlanProcessPeakMb(const LazyMaps& maps, const HandModel& hand,
                                const PlanRequest& request) {
   int pipe_fds[2];
@@ -176,6 +178,7 @@ double SinglePlanProcessPeakMb(const LazyMaps& maps, const HandModel& hand,
       }
       return -1.0;
     };
+    malloc_trim(0);  // freed memory of the parent's plans would otherwise be reused unseen
     std::ofstream("/proc/self/clear_refs") << "5";
     const double before_kb = status_kb("VmRSS:");
     const Plan plan = PlanRotation(maps, hand, request);
