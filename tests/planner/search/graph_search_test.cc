@@ -14,6 +14,7 @@
 #include "planner/io/builtin_objects.h"
 #include "planner/maps/lazy_maps.h"
 #include "planner/search/hand_model.h"
+#include "planner/search/initial_grasp.h"
 #include "tests/planner/search/search_oracles.h"
 #include "tests/support/random_contacts.h"
 
@@ -301,6 +302,134 @@ TEST(RotationGridTest, HugeRotationIsRejectedWithItsValue) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("rotate_deg 1e+12 needs "), std::string::npos) << e.what();
   }
+}
+
+
+// Hands with travel regions on the small polygons (sticky and non-sticky), for the
+// random-start and heuristic tests.
+struct HandCase {
+  Config config;
+  const char* hand;
+};
+const HandCase kHandCases[] = {
+    {kStickyPolygon, "rectangular"}, {kStickyPolygon, "triangular"}, {kPolygon, "triangular"}};
+
+// Verifies A* against the brute force from random two-finger starts with hands whose
+// travel regions force gaiting (sticky and not, three fingers, 180 degrees): the
+// starts the paper's study draws, where the search needs its coverage bound most.
+TEST(GraphSearchTest, RandomStartsWithTravelRegionsEqualBruteForce) {
+  int with_gaiting = 0, without_path = 0;
+  for (const HandCase& hand_case : kHandCases) {
+    const SmallCase c = MakeCase(hand_case.config);
+    const SampledContour& sampled = c.model->sampled();
+    HandSpec spec;
+    spec.preset = hand_case.hand;
+    const HandModel hand(spec, 3, sampled.contour(), sampled.radius_um(), {});
+    const RotationGrid grid = GridFor(*c.model, 180.0);
+    const auto reaches = [&](int f, int j, int t) {
+      return hand.Reaches(f, sampled.sample(j).centre_um, t * grid.dtheta_rad);
+    };
+    for (std::uint64_t seed = 0; seed < 12; ++seed) {
+      const std::optional<GraphState> start = DrawRandomStart(*c.maps, hand, seed);
+      if (!start) continue;
+      test::BruteForceGraph brute(*c.model, 3, grid, reaches);
+      const test::BruteForceOptimum optimum = brute.Solve({*start});
+      with_gaiting += optimum.found && optimum.counts.gaiting() > 0;
+      without_path += !optimum.found;
+      SearchProblem problem = Problem(*c.model, 180.0, false);
+      problem.hooks.reaches = reaches;
+      problem.starts = {*start};
+      ExpectSameOptimum(SearchManipulationGraph(*c.maps, problem, StopCondition()), optimum,
+                        Describe(hand_case.config, 180.0) + " " + hand_case.hand + " seed " +
+                            std::to_string(seed));
+    }
+  }
+  EXPECT_GE(with_gaiting, 5);
+  EXPECT_GE(without_path + with_gaiting, 5);
+}
+
+// Counts of HeuristicChecks.
+struct HeuristicTally {
+  int finite_checked = 0;  // nodes with a path, checked for admissibility and consistency
+  int proven_dead = 0;     // nodes the heuristic proves dead (infinite)
+  int dead = 0;            // nodes without a path that it does not prove dead
+};
+
+// Holds the heuristic against exact costs-to-go from a backward Dijkstra over every
+// node reachable from every named initial grasp.
+void CheckHeuristic(const SmallCase& c, int fingers, double deg,
+                    const test::BruteForceGraph::Reaches& reaches, HeuristicTally& tally) {
+  const SampledContour& sampled = c.model->sampled();
+  const RotationGrid grid = GridFor(*c.model, deg);
+  test::BruteForceGraph brute(*c.model, fingers, grid, reaches);
+  std::vector<GraphState> starts;
+  for (int a = 0; a < sampled.size(); ++a) {
+    for (int b = 0; b < sampled.size(); ++b) {
+      for (int fa = 0; fa < fingers; ++fa) {
+        for (int fb = fa + 1; fb < fingers; ++fb) {
+          GraphState s;
+          s.sample[fa] = a;
+          s.sample[fb] = b;
+          if (a != b && brute.StartValid(s)) starts.push_back(s);
+        }
+      }
+    }
+  }
+  const test::BruteForceGraph::CostsToGoal graph = brute.SolveBackward(starts);
+  SearchProblem problem = Problem(*c.model, deg, false);
+  problem.fingers = fingers;
+  problem.hooks.reaches = reaches;
+  internal::SearchHeuristic heuristic(*c.maps, problem);
+  std::vector<double> h(graph.nodes.size());
+  for (std::size_t i = 0; i < graph.nodes.size(); ++i) h[i] = heuristic(graph.nodes[i]);
+  for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
+    const double exact = graph.cost_to_goal[i];
+    if (std::isinf(h[i])) {
+      ++tally.proven_dead;
+      EXPECT_TRUE(std::isinf(exact)) << "node " << i << " has a path of cost " << exact;
+      continue;
+    }
+    if (std::isinf(exact)) {
+      ++tally.dead;
+      continue;
+    }
+    ++tally.finite_checked;
+    EXPECT_LE(h[i], exact + 1e-9 * exact) << "node " << i;
+    for (const auto& [j, cost] : graph.edges[i]) {
+      EXPECT_LE(h[i], cost + h[j] + 1e-9 * (cost + h[j])) << "edge " << i << " -> " << j;
+    }
+  }
+}
+
+// Verifies the heuristic against exact costs-to-go: never above the cost to the goal,
+// consistent on every edge (h(n) <= c(n, n') + h(n')), and infinite only at nodes from
+// which no path reaches the goal; with travel regions (three fingers) and without any
+// gaiting step possible (two fingers), where dead ends abound.
+TEST(GraphSearchTest, HeuristicIsAdmissibleConsistentAndInfiniteOnlyAtDeadEnds) {
+  HeuristicTally tally;
+  for (const HandCase& hand_case : kHandCases) {
+    const SmallCase c = MakeCase(hand_case.config);
+    const SampledContour& sampled = c.model->sampled();
+    HandSpec spec;
+    spec.preset = hand_case.hand;
+    const HandModel hand(spec, 3, sampled.contour(), sampled.radius_um(), {});
+    for (double deg : {180.0, -135.0}) {
+      SCOPED_TRACE(Describe(hand_case.config, deg) + " " + hand_case.hand);
+      const double dtheta = GridFor(*c.model, deg).dtheta_rad;
+      CheckHeuristic(c, 3, deg, [&, dtheta](int f, int j, int t) {
+        return hand.Reaches(f, sampled.sample(j).centre_um, t * dtheta);
+      }, tally);
+    }
+  }
+  for (const Config& config : {kPolygon, kStickyPolygon}) {
+    SCOPED_TRACE(Describe(config, 360.0) + " two fingers");
+    CheckHeuristic(MakeCase(config, 8.0, /*fingers=*/2), 2, 360.0, {}, tally);
+  }
+  EXPECT_GT(tally.finite_checked, 1000);
+  EXPECT_GT(tally.proven_dead, 0);
+  RecordProperty("finite_checked", tally.finite_checked);
+  RecordProperty("proven_dead", tally.proven_dead);
+  RecordProperty("dead_not_proven", tally.dead);
 }
 
 }  // namespace
