@@ -3,8 +3,45 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <string_view>
 
 namespace microdex::cli {
+namespace {
+
+// Whether `text` is well-formed UTF-8 (no stray continuation bytes, no truncated or
+// over-long sequences, nothing past U+10FFFF).
+bool IsUtf8(std::string_view text) {
+  for (size_t i = 0; i < text.size();) {
+    const unsigned char lead = static_cast<unsigned char>(text[i]);
+    const int extra = lead < 0x80 ? 0 : lead >= 0xC2 && lead <= 0xDF ? 1 : lead >= 0xE0 && lead <= 0xEF ? 2
+                                  : lead >= 0xF0 && lead <= 0xF4 ? 3 : -1;
+    if (extra < 0 || text.size() - i <= static_cast<size_t>(extra)) return false;
+    for (int k = 1; k <= extra; ++k) {
+      if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return false;
+    }
+    i += static_cast<size_t>(extra) + 1;
+  }
+  return true;
+}
+
+// `text`, the value of `--flag`, when it is UTF-8: file and object names end up in the
+// JSON and figures, which hold only UTF-8, so a bad one fails now, not after the work.
+const std::string& RequireUtf8(const std::string& flag, const std::string& text) {
+  if (IsUtf8(text)) return text;
+  std::string shown;
+  for (const char c : text) {
+    const unsigned char byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte < 0x7F) {
+      shown += c;
+    } else {
+      static constexpr char kHex[] = "0123456789abcdef";
+      shown += std::string("\\x") + kHex[byte >> 4] + kHex[byte & 0xF];
+    }
+  }
+  throw UsageError("--" + flag + " expects UTF-8 text, got '" + shown + "'");
+}
+
+}  // namespace
 
 int ParseIntFlag(const std::string& flag, const std::string& text) {
   int value = 0;
@@ -28,14 +65,14 @@ double ParseDoubleFlag(const std::string& flag, const std::string& text) {
 
 void FlagParser::AddString(std::string name, std::string* out, std::string value_name,
                            std::string help) {
-  flags_.push_back({std::move(name), std::move(value_name), std::move(help),
-                    [out](const std::string& value) { *out = value; }});
+  flags_.push_back({name, std::move(value_name), std::move(help),
+                    [out, name](const std::string& value) { *out = RequireUtf8(name, value); }});
 }
 
 void FlagParser::AddString(std::string name, std::optional<std::string>* out,
                            std::string value_name, std::string help) {
-  flags_.push_back({std::move(name), std::move(value_name), std::move(help),
-                    [out](const std::string& value) { *out = value; }});
+  flags_.push_back({name, std::move(value_name), std::move(help),
+                    [out, name](const std::string& value) { *out = RequireUtf8(name, value); }});
 }
 
 void FlagParser::AddInt(std::string name, std::optional<int>* out, std::string value_name,

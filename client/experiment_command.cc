@@ -5,7 +5,6 @@
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -26,6 +25,7 @@
 #include "planner/experiment/experiment_report.h"
 #include "planner/experiment/run_experiment.h"
 #include "planner/experiment/study_figures.h"
+#include "planner/io/json_values.h"
 #include "planner/io/map_figures.h"
 
 namespace microdex::cli {
@@ -151,12 +151,6 @@ ExperimentSpec MakeSpec(const ExperimentFlags& o) {
   return spec;
 }
 
-void WriteText(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream file(path, std::ios::binary);
-  file << text;
-  if (!file) throw std::runtime_error("cannot write '" + path.string() + "'");
-}
-
 // Writes both forms of `figure` as `stem`.png and .svg, adding the paths to `written`.
 void WriteBoth(const Figure& figure, const std::filesystem::path& stem, std::vector<std::string>& written) {
   for (const char* extension : {".png", ".svg"}) {
@@ -179,8 +173,8 @@ void WriteMapFigures(const std::vector<v1::StudyFigure>& figures, const std::fil
                      std::vector<std::string>& written) {
   for (const v1::StudyFigure& figure : figures) {
     const std::string stem = (dir / (FileStem(figure.object()) + figure.suffix())).string();
-    WriteText(stem + ".png", figure.png());
-    WriteText(stem + ".svg", figure.svg());
+    internal::WriteFileText(stem + ".png", figure.png());
+    internal::WriteFileText(stem + ".svg", figure.svg());
     written.insert(written.end(), {stem + ".png", stem + ".svg"});
   }
 }
@@ -189,7 +183,7 @@ void WriteMapFigures(const std::vector<v1::StudyFigure>& figures, const std::fil
 void WriteReport(const ExperimentReport& report, const std::filesystem::path& dir, bool images,
                  std::vector<std::string>& written) {
   const auto text = [&](const std::string& name, const std::string& content) {
-    WriteText(dir / name, content);
+    internal::WriteFileText((dir / name).string(), content);
     written.push_back((dir / name).string());
   };
   text("experiment.json", ExperimentReportToJson(report).dump(2) + "\n");
@@ -290,15 +284,9 @@ int RunMerge(std::span<const std::string> args) {
   if (files.empty()) throw UsageError("merge needs the shard files (see 'microdex experiment merge --help')");
   std::vector<ExperimentReport> shards;
   for (const std::string& file : files) {
-    std::ifstream stream(file, std::ios::binary);
-    if (!stream) throw std::invalid_argument("cannot read shard file '" + file + "'");
-    nlohmann::json json;
-    try {
-      json = nlohmann::json::parse(stream);
-    } catch (const nlohmann::json::exception& e) {
-      throw std::invalid_argument("'" + file + "' is not valid JSON: " + e.what());
-    }
-    shards.push_back(ParseExperimentReport(json, "'" + file + "'"));
+    const std::optional<std::string> text = internal::ReadFileText(file);
+    if (!text) throw std::invalid_argument("cannot read shard file '" + file + "'");
+    shards.push_back(ParseExperimentReport(internal::ParseJson(*text, "'" + file + "'"), "'" + file + "'"));
   }
   const ExperimentReport merged = MergeExperimentReports(shards);
   std::filesystem::create_directories(options.out);
@@ -321,7 +309,7 @@ void WriteStudyFiles(const ExperimentFlags& options, const ExperimentSpec& spec,
   if (report.shard) {
     const std::string name = "experiment.shard-" + std::to_string(spec.shard.index) + "-of-" +
                              std::to_string(spec.shard.count) + ".json";
-    WriteText(dir / name, ExperimentReportToJson(report).dump(2) + "\n");
+    internal::WriteFileText((dir / name).string(), ExperimentReportToJson(report).dump(2) + "\n");
     written.push_back((dir / name).string());
   } else {
     WriteReport(report, dir, !options.no_images, written);
@@ -353,13 +341,8 @@ ExperimentReport RunRemotely(const ExperimentFlags& options, const ExperimentSpe
     ProgressBar bar("experiment");
     remote = ConnectToServer(options.remote)->RunExperiment(spec, [&bar](double f) { bar.Update(f); });
   }
-  nlohmann::json json;
-  try {
-    json = nlohmann::json::parse(remote.report_json);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(std::string("the server's Experiment JSON is not valid JSON: ") + e.what());
-  }
-  ExperimentReport report = ParseExperimentReport(json, "the server's Experiment JSON");
+  ExperimentReport report = ParseExperimentReport(
+      internal::ParseJson(remote.report_json, "the server's Experiment JSON"), "the server's Experiment JSON");
   WriteStudyFiles(options, spec, report, written);
   if (!report.shard && !options.no_images) WriteMapFigures(remote.figures, options.out, written);
   return report;

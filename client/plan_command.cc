@@ -3,7 +3,7 @@
 // animation and a timed finger trajectory.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -18,6 +18,7 @@
 #include "planner/contact/grasp_model.h"
 #include "planner/io/animation_html.h"
 #include "planner/io/builtin_objects.h"
+#include "planner/io/json_values.h"
 #include "planner/io/plan_json.h"
 #include "planner/io/storyboard.h"
 #include "planner/maps/lazy_maps.h"
@@ -154,12 +155,13 @@ std::vector<std::string> WriteFiles(const PlanOptions& o, const std::string& nam
   animation.title = name + ": " + Format("%.1f", plan.rotation_deg_reached) + " deg";
   if (o.speed_um_per_s) animation.trajectory.max_speed_um_per_s = *o.speed_um_per_s;
   if (html) {
-    std::ofstream(*html) << AnimationHtml(plan, sampled, hand, animation);
+    internal::WriteFileText(*html, AnimationHtml(plan, sampled, hand, animation));
     written.push_back(*html);
   }
   if (o.csv) {
-    std::ofstream file(*o.csv);
-    WriteTrajectoryCsv(BuildTrajectory(plan, sampled, hand, animation.trajectory), file);
+    std::ostringstream csv;
+    WriteTrajectoryCsv(BuildTrajectory(plan, sampled, hand, animation.trajectory), csv);
+    internal::WriteFileText(*o.csv, csv.str());
     written.push_back(*o.csv);
   }
   return written;

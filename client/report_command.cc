@@ -2,7 +2,7 @@
 // loop and closed loop, with the default error sources of issue 6, against the
 // paper's figures (1.79 % for 132 degrees, 3.3 % for 206).
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -17,6 +17,7 @@
 #include "device/core/stage_settle.h"
 #include "planner/contact/grasp_model.h"
 #include "planner/io/builtin_objects.h"
+#include "planner/io/json_values.h"
 #include "planner/maps/lazy_maps.h"
 #include "planner/search/planner.h"
 #include "planner/trajectory/plan_geometry.h"
@@ -292,9 +293,10 @@ int RunReportCommand(std::span<const std::string> args) {
   }
   if (o.out) {
     std::filesystem::create_directories(*o.out);
-    std::ofstream(std::filesystem::path(*o.out) / "report.json") << json.dump(2) << "\n";
-    std::ofstream text(std::filesystem::path(*o.out) / "report.txt");
+    internal::WriteFileText((std::filesystem::path(*o.out) / "report.json").string(), json.dump(2) + "\n");
+    std::ostringstream text;
     PrintTable(rows, errors, o.pose, text);
+    internal::WriteFileText((std::filesystem::path(*o.out) / "report.txt").string(), text.str());
   }
   return kExitOk;
 }

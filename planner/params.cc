@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <initializer_list>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -93,6 +94,13 @@ void ValidateParams(const ModelParams& params) {
   RequireNonNegative("mu", params.mu);
   RequireNonNegative("pull_off_uN", params.pull_off_uN);
   RequirePositive("step_um", params.step_um);
+  // docs/model.md section 6: a rotation step is step_um / radius_um radians.
+  const double steps_per_turn = 2 * std::numbers::pi * params.radius_um / params.step_um;
+  if (!(steps_per_turn <= kMaxRotationStepsPerTurn)) {
+    Fail("radius_um / step_um", "at most " + Format(std::floor(kMaxRotationStepsPerTurn / (2 * std::numbers::pi))) +
+             " (one turn in at most " + std::to_string(kMaxRotationStepsPerTurn) + " rotation steps)",
+         Format(params.radius_um) + " / " + Format(params.step_um));
+  }
   RequireNonNegative("gap_um", params.gap_um);
   if (!(params.corner_deg > 0 && params.corner_deg < 180)) {
     Fail("corner_deg", "in (0, 180)", Format(params.corner_deg));

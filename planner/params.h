@@ -49,9 +49,14 @@ struct ModelParams {
   Vec2 object_position_um;  ///< where the object frame origin sits in the world
 };
 
+/// The most rotation steps (of step_um / radius_um radians) one full turn may take.
+inline constexpr int kMaxRotationStepsPerTurn = 1'000'000;
+
 /// Checks every field of `params`.
 /// @throws std::invalid_argument naming the field and its bad value (negative radius
-/// or friction, non-positive cost or step, fewer than 2 or more than 5 fingers, ...).
+/// or friction, non-positive cost or step, fewer than 2 or more than 5 fingers, a
+/// radius so large against the step that a turn takes more than
+/// kMaxRotationStepsPerTurn steps, ...).
 void ValidateParams(const ModelParams& params);
 
 }  // namespace microdex

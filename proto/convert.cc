@@ -172,6 +172,10 @@ json ParamsToConfigJson(const v1::Params& m) {
   if (m.has_pull_off_un()) config["pull_off_uN"] = m.pull_off_un();
   if (m.adhesion() == v1::ADHESION_NOMINAL) config["adhesion"] = "nominal";
   if (m.adhesion() == v1::ADHESION_WORST_CASE) config["adhesion"] = "worst_case";
+  if (!v1::Adhesion_IsValid(m.adhesion())) {
+    throw std::invalid_argument("adhesion must be ADHESION_NOMINAL (1) or ADHESION_WORST_CASE (2), got " +
+                                std::to_string(m.adhesion()));
+  }
   if (m.has_step_um()) config["step_um"] = m.step_um();
   if (m.has_gap_um()) config["gap_um"] = m.gap_um();
   if (m.has_corner_deg()) config["corner_deg"] = m.corner_deg();

@@ -34,4 +34,12 @@ StopCondition::Clock::time_point SteadyDeadline(const grpc::CallbackServerContex
          std::chrono::duration_cast<StopCondition::Clock::duration>(left);
 }
 
+grpc::Status WithBoundedMessage(const grpc::Status& status) {
+  const std::string& message = status.error_message();
+  if (message.size() <= kMaxStatusMessageBytes) return status;
+  const std::string suffix = "... (" + std::to_string(message.size() - kMaxStatusMessageBytes + 64) + " bytes cut)";
+  return grpc::Status(status.error_code(),
+                      message.substr(0, kMaxStatusMessageBytes - 64) + suffix);
+}
+
 }  // namespace microdex::server

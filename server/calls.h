@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstddef>
 #include <deque>
 #include <functional>
 #include <memory>
@@ -44,6 +45,14 @@ class CallControl {
 /// The deadline of `context` on the steady clock (max() when none).
 StopCondition::Clock::time_point SteadyDeadline(const grpc::CallbackServerContext& context);
 
+/// The longest error message a call finishes with. The message travels in a header
+/// whose size gRPC clients limit (8 KiB by default, then the client sees
+/// RESOURCE_EXHAUSTED instead of the error), and it may echo a request's text.
+inline constexpr std::size_t kMaxStatusMessageBytes = 1024;
+
+/// `status` with its message cut to kMaxStatusMessageBytes ("... (N bytes cut)").
+grpc::Status WithBoundedMessage(const grpc::Status& status);
+
 /// A unary call's reactor. Owned by shared pointers (the tasks working for the call
 /// hold one), so that `Reply` is safe from any thread at any time: the first reply
 /// (or the client's cancellation) finishes the call, later ones do nothing.
@@ -71,7 +80,7 @@ class UnaryCall : public grpc::ServerUnaryReactor {
     }
     recorder_(method_, status.error_code(),
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
-    grpc::ServerUnaryReactor::Finish(status);
+    grpc::ServerUnaryReactor::Finish(WithBoundedMessage(status));
   }
 
   void OnCancel() override {
@@ -202,7 +211,7 @@ class StreamCall : public grpc::ServerWriteReactor<Event> {
     if (finish) {
       recorder_(method_, finish->error_code(),
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
-      grpc::ServerWriteReactor<Event>::Finish(*finish);
+      grpc::ServerWriteReactor<Event>::Finish(WithBoundedMessage(*finish));
     } else {
       this->StartWrite(&current_);
     }

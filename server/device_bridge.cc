@@ -60,7 +60,11 @@ void DeviceBridge::Unsubscribe(std::uint64_t id) {
 
 std::optional<dds::ObjectPose> DeviceBridge::LatestPose() const {
   std::lock_guard lock(mutex_);
-  return latest_pose_value_;
+  std::optional<dds::ObjectPose> pose = latest_pose_value_;
+  if (pose && std::chrono::steady_clock::now() - latest_pose_received_ > kStalePoseAfter) {
+    pose->tracking_ok = false;
+  }
+  return pose;
 }
 
 std::optional<dds::StageState> DeviceBridge::LatestStage() const {
@@ -138,6 +142,7 @@ void DeviceBridge::ReceiveLoop() {
           continue;
         }
         latest_pose_value_ = pose;
+        latest_pose_received_ = std::chrono::steady_clock::now();
       }
       Dispatch(pose);
     }

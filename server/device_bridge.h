@@ -19,6 +19,10 @@ namespace microdex::server {
 /// What the device publishes, as the bridge hands it on.
 using DeviceEvent = std::variant<dds::GoalStatus, dds::GoalFeedback, dds::ObjectPose>;
 
+/// How long a tracked pose stays current without a newer one (the device publishes
+/// one per camera frame, many a second).
+inline constexpr std::chrono::milliseconds kStalePoseAfter{2000};
+
 /// The server's side of DDS (the executor of ARCHITECTURE.md): joins the device's
 /// domain, sends goals, cancels and emergency stops, beats the executor heartbeat
 /// while an execution holds a lease, and hands what the device publishes (goal
@@ -44,6 +48,8 @@ class DeviceBridge {
   std::uint64_t Subscribe(Listener listener);
   void Unsubscribe(std::uint64_t id);
 
+  /// The last tracked pose received. One received more than kStalePoseAfter ago
+  /// comes marked not tracking (`tracking_ok` false): the device stopped publishing.
   std::optional<dds::ObjectPose> LatestPose() const;
   std::optional<dds::StageState> LatestStage() const;
   /// Waits until a device is there: its goal and status endpoints matched and a stage
@@ -93,6 +99,7 @@ class DeviceBridge {
   std::map<std::uint64_t, std::chrono::milliseconds> leases_;
   std::uint64_t next_id_ = 1;
   std::optional<dds::ObjectPose> latest_pose_value_;
+  std::chrono::steady_clock::time_point latest_pose_received_;
   std::optional<dds::StageState> latest_stage_value_;
   std::atomic<bool> stopping_{false};
   std::thread receive_thread_;

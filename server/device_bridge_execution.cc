@@ -1,6 +1,7 @@
 #include "server/device_bridge_execution.h"
 
 #include <atomic>
+#include <charconv>
 #include <cmath>
 #include <deque>
 #include <numbers>
@@ -18,6 +19,13 @@ using std::chrono::milliseconds;
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kDefaultSpeedUmPerS = 100.0;
+// The accepted finger speeds, link timeouts and execution lengths: outside them a
+// request is a mistake (a goal of 1e11 s, a heartbeat interval that overflows).
+constexpr double kMinSpeedUmPerS = 0.1;
+constexpr double kMaxSpeedUmPerS = 10000.0;
+constexpr double kMinLinkTimeoutMs = 10.0;
+constexpr double kMaxLinkTimeoutMs = 60000.0;
+constexpr double kMaxExecutionS = 3600.0;
 // How long the fingers hold still at the start grasp before the plan runs.
 constexpr double kSettleS = 0.1;
 // How long the device may take to show up, to answer a goal, to report a fresh
@@ -28,6 +36,12 @@ constexpr milliseconds kFreshWait(3000);
 constexpr double kFinishGraceS = 10.0;
 
 std::atomic<std::uint64_t> goal_counter{0};
+
+// `value` as the shortest text that reads back the same ("1e-09", not "0.000000").
+std::string Number(double value) {
+  char text[32];
+  return std::string(text, std::to_chars(text, text + sizeof text, value).ptr);
+}
 
 // The device's events for one execution, queued by the bridge's thread.
 class EventQueue {
@@ -267,13 +281,19 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
   TrajectoryOptions options;
   options.max_speed_um_per_s = request.has_finger_speed_um_per_s() ? request.finger_speed_um_per_s()
                                                                    : kDefaultSpeedUmPerS;
-  if (!(options.max_speed_um_per_s > 0) || !std::isfinite(options.max_speed_um_per_s)) {
-    throw std::invalid_argument("finger_speed_um_per_s must be positive, got " +
-                                std::to_string(options.max_speed_um_per_s));
+  if (!(options.max_speed_um_per_s >= kMinSpeedUmPerS && options.max_speed_um_per_s <= kMaxSpeedUmPerS)) {
+    throw std::invalid_argument("finger_speed_um_per_s must be in " + Number(kMinSpeedUmPerS) + ".." +
+                                Number(kMaxSpeedUmPerS) + ", got " + Number(options.max_speed_um_per_s));
   }
   const double link_timeout_ms = request.has_link_timeout_ms() ? request.link_timeout_ms() : 0.0;
-  if (!(link_timeout_ms >= 0) || !std::isfinite(link_timeout_ms)) {
-    throw std::invalid_argument("link_timeout_ms must be positive, got " + std::to_string(link_timeout_ms));
+  if (request.has_link_timeout_ms() &&
+      !(link_timeout_ms >= kMinLinkTimeoutMs && link_timeout_ms <= kMaxLinkTimeoutMs)) {
+    throw std::invalid_argument("link_timeout_ms must be in " + Number(kMinLinkTimeoutMs) + ".." +
+                                Number(kMaxLinkTimeoutMs) + ", got " + Number(link_timeout_ms));
+  }
+  if (request.mode() != v1::EXECUTION_MODE_OPEN_LOOP && request.mode() != v1::EXECUTION_MODE_CLOSED_LOOP) {
+    throw std::invalid_argument("mode must be open loop (0) or closed loop (1), got " +
+                                std::to_string(request.mode()));
   }
   v1::ExecuteResult result;
   result.set_plan_status(static_cast<v1::PlanStatus>(static_cast<int>(found.status)));
@@ -283,13 +303,23 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
     result.set_reason("no plan to execute: the plan's status is " + ToString(found.status));
     return result;
   }
-  if (!bridge.WaitForDevice(kDeviceWait)) {
-    throw DeviceUnavailable("no microdex-device answers in DDS domain " + std::to_string(bridge.domain_id()));
+  if (found.goal_index == 0) {
+    throw std::invalid_argument("the requested rotation of " + Number(found.rotation_deg_requested) +
+                                " deg rounds to 0 rotation steps of " + Number(found.rotation_step_deg) +
+                                " deg: nothing to execute");
   }
   Plan plan = found;
   FillPlanGeometry(plan, problem.sampled(), problem.hand());
   const std::vector<TrajectoryFrame> frames =
       BuildTrajectory(plan, problem.sampled(), problem.hand(), options);
+  if (!frames.empty() && frames.back().time_s > kMaxExecutionS) {
+    throw std::invalid_argument("the trajectory would take " + Number(frames.back().time_s) +
+                                " s at finger_speed_um_per_s " + Number(options.max_speed_um_per_s) +
+                                ", longer than " + Number(kMaxExecutionS) + " s: raise the speed");
+  }
+  if (!bridge.WaitForDevice(kDeviceWait)) {
+    throw DeviceUnavailable("no microdex-device answers in DDS domain " + std::to_string(bridge.domain_id()));
+  }
   const bool closed = request.mode() == v1::EXECUTION_MODE_CLOSED_LOOP;
   const int steps = static_cast<int>(plan.steps.size());
 
@@ -318,11 +348,20 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
       outcome = execution.Run(device::ToStageTrajectory(step_frames), k, rotation);
     }
   }
-  if (outcome.state == dds::GoalState::kSucceeded) execution.WaitFreshPose(outcome.stamp_ns, rotation);
+  // The final rotation is the one tracked after the goal ended, also when it was
+  // stopped (an emergency stop halts the object mid-roll).
+  bool stale = false;
+  try {
+    execution.WaitFreshPose(outcome.stamp_ns, rotation);
+  } catch (const DeviceUnavailable&) {
+    if (outcome.state == dds::GoalState::kSucceeded) throw;
+    stale = true;
+  }
   result.set_completed(outcome.state == dds::GoalState::kSucceeded);
   if (!result.completed()) {
     result.set_reason("goal " + std::string(dds::ToString(outcome.state)) +
-                      (outcome.reason.empty() ? "" : ": " + outcome.reason));
+                      (outcome.reason.empty() ? "" : ": " + outcome.reason) +
+                      (stale ? " (no tracked pose since: the final rotation is the last one tracked)" : ""));
   }
   result.set_tracked_final_deg(rotation.RotationDeg());
   const double tracked = result.tracked_final_deg();

@@ -60,8 +60,8 @@ bool IsContentKey(std::string_view key) {
   return true;
 }
 
-DiskStore::DiskStore(fs::path root, std::chrono::milliseconds write_pause)
-    : root_(std::move(root)), write_pause_(write_pause) {
+DiskStore::DiskStore(fs::path root, std::chrono::milliseconds write_pause, std::uint64_t budget_bytes)
+    : root_(std::move(root)), write_pause_(write_pause), budget_bytes_(budget_bytes) {
   std::error_code error;
   for (const char* sub : {"maps", "objects", "tmp"}) {
     fs::create_directories(root_ / sub, error);
@@ -114,16 +114,47 @@ DiskStore::LoadResult DiskStore::Load(std::string_view key) const {
   const fs::path path = MapPath(key);
   const std::optional<std::string> bytes = ReadFile(path);
   if (!bytes) return {};
-  LoadResult result = DecodeMapEntry(*bytes);
-  if (result.status == LoadStatus::kCorrupt) {
-    std::error_code error;
+  LoadResult result = DecodeMapEntry(key, *bytes);
+  std::error_code error;
+  if (result.status != LoadStatus::kLoaded) {
     fs::remove(path, error);
+  } else {
+    fs::last_write_time(path, fs::file_time_type::clock::now(), error);  // used now (LRU)
   }
   return result;
 }
 
 void DiskStore::Store(std::string_view key, const FullMaps& maps) const {
-  WriteAtomically(MapPath(key), SerializeMaps(maps));
+  const fs::path path = MapPath(key);
+  WriteAtomically(path, EncodeMapEntry(key, maps));
+  if (budget_bytes_ > 0) EvictOverBudget(path);
+}
+
+void DiskStore::EvictOverBudget(const fs::path& keep) const {
+  std::lock_guard lock(eviction_mutex_);
+  struct File {
+    fs::file_time_type used;
+    fs::path path;
+    std::uint64_t bytes;
+  };
+  std::vector<File> files;
+  std::uint64_t total = 0;
+  std::error_code error;
+  for (fs::recursive_directory_iterator it(root_ / "maps", error), end; it != end; it.increment(error)) {
+    if (error) break;
+    if (!it->is_regular_file(error) || it->path().extension() != ".maps") continue;
+    const std::uint64_t bytes = it->file_size(error);
+    if (error) continue;  // deleted meanwhile
+    files.push_back({it->last_write_time(error), it->path(), bytes});
+    total += bytes;
+  }
+  std::sort(files.begin(), files.end(), [](const File& a, const File& b) { return a.used < b.used; });
+  for (const File& file : files) {
+    if (total <= budget_bytes_) break;
+    if (file.path == keep) continue;
+    // An unlinked entry stays readable by whoever opened it; new readers miss it.
+    if (fs::remove(file.path, error)) total -= file.bytes;
+  }
 }
 
 bool DiskStore::Remove(std::string_view key) const {

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,17 +15,21 @@
 namespace microdex::server {
 
 /// The embedded on-disk content-addressed store under one directory: maps under
-/// `maps/<key[0..1]>/<key>.maps` (the bytes of SerializeMaps), registered objects
+/// `maps/<key[0..1]>/<key>.maps` (the bytes of EncodeMapEntry), registered objects
 /// under `objects/<id>.json`. Writes go to `tmp/`, are fsynced and renamed into place
 /// (then the directory is fsynced), so a crash leaves either the whole entry or none;
-/// reads verify the checksum and discard an entry that fails. Thread-safe.
+/// reads verify the key and checksum and discard an entry that fails. Thread-safe.
 class DiskStore final : public MapStore {
  public:
-  /// Creates the directories and deletes temporaries left by a crash.
-  /// `write_pause` (fault-injection tests only) sleeps halfway through each write.
+  /// Creates the directories and deletes temporaries left by a crash. After each
+  /// write, map entries beyond `budget_bytes` (0: no budget) are deleted, the least
+  /// recently used first (a read marks an entry used); the newest entry stays even
+  /// when it alone exceeds the budget. `write_pause` (fault-injection tests only)
+  /// sleeps halfway through each write.
   /// @throws std::runtime_error when the directories cannot be made.
   explicit DiskStore(std::filesystem::path root,
-                     std::chrono::milliseconds write_pause = std::chrono::milliseconds(0));
+                     std::chrono::milliseconds write_pause = std::chrono::milliseconds(0),
+                     std::uint64_t budget_bytes = 0);
 
   LoadResult Load(std::string_view key) const override;
   void Store(std::string_view key, const FullMaps& maps) const override;
@@ -44,9 +49,13 @@ class DiskStore final : public MapStore {
 
  private:
   void WriteAtomically(const std::filesystem::path& path, std::string_view bytes) const;
+  // Deletes the least recently used map entries but `keep` until the budget holds.
+  void EvictOverBudget(const std::filesystem::path& keep) const;
 
   std::filesystem::path root_;
   std::chrono::milliseconds write_pause_;
+  std::uint64_t budget_bytes_;
+  mutable std::mutex eviction_mutex_;  // one eviction at a time
   int removed_temporaries_ = 0;
 };
 

@@ -76,7 +76,7 @@ ExperimentSpec StudyFromProto(const v1::ExperimentRequest& request, ProblemBuild
     }
   }
   spec.max_expansions = ExpansionBudget(request, limits);
-  if (request.shard_count() > 1 || request.shard_index() != 0) {
+  if (request.shard_count() != 0 || request.shard_index() != 0) {  // 0/0: not sharded
     spec.shard = ParseShard(std::to_string(request.shard_index()) + "/" +
                             std::to_string(request.shard_count()));
   }

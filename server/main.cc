@@ -80,12 +80,18 @@ void WriteReadyFile(const std::string& path, int grpc_port, int metrics_port) {
 std::shared_ptr<const MapStore> MapStoreOf(const ServerConfig& config,
                                            std::shared_ptr<const DiskStore> disk) {
   if (config.redis.empty()) return disk;
-  std::string password;
-  if (!config.redis_password_file.empty()) {
+  RedisStore::Options options;
+  options.address = config.redis;
+  options.timeout = std::chrono::milliseconds(config.redis_timeout_ms);
+  if (config.redis_password_file != kNoRedisPassword) {
     std::istringstream text(ReadText(config.redis_password_file, "Redis password file"));
-    std::getline(text, password);
+    std::getline(text, options.password);
+    if (options.password.empty()) {
+      throw std::invalid_argument("the first line of Redis password file '" +
+                                  config.redis_password_file + "' is empty");
+    }
   }
-  return std::make_shared<const RedisStore>(config.redis, password);
+  return std::make_shared<const RedisStore>(std::move(options));
 }
 
 // Batch mode: the maps of the precompute list's shard into the store; the exit status.
@@ -94,7 +100,11 @@ int RunPrecompute(const ServerConfig& config) {
   const Shard shard = ParseShard(config.shard);
   auto disk = std::make_shared<const DiskStore>(
       config.cache_dir.empty() ? DefaultCacheDir() : std::filesystem::path(config.cache_dir));
-  MapCache cache({config.cache_memory_bytes, config.limits.max_map_seconds}, MapStoreOf(config, disk));
+  const std::shared_ptr<const MapStore> store = MapStoreOf(config, disk);
+  if (!store->available()) {
+    throw std::runtime_error("the map store is unavailable (see above); nothing to precompute into");
+  }
+  MapCache cache({config.cache_memory_bytes, config.limits.max_map_seconds}, store);
   ProblemBuilder problems(config.limits, disk);
   const int failed =
       Precompute(jobs, shard.index, shard.count, cache, problems, config.map_threads, std::cout);
@@ -108,13 +118,18 @@ int Serve(const ServerConfig& config) {
       config.cache_dir.empty() ? DefaultCacheDir() : std::filesystem::path(config.cache_dir);
   TokenAuth auth = config.tokens_file.empty() ? TokenAuth() : TokenAuth::FromFile(config.tokens_file);
   auto disk = std::make_shared<const DiskStore>(
-      cache_dir, std::chrono::milliseconds(config.test_write_pause_ms));
+      cache_dir, std::chrono::milliseconds(config.test_write_pause_ms), config.cache_disk_bytes);
   const std::shared_ptr<const MapStore> store = MapStoreOf(config, disk);
   const int workers = config.workers > 0
                           ? config.workers
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  auto pool = std::make_unique<WorkerPool>(workers, config.queue_capacity);
-  MapCache cache({config.cache_memory_bytes, config.limits.max_map_seconds}, store);
+  const int map_workers = config.map_workers > 0 ? config.map_workers : std::max(1, workers - 1);
+  auto pool = std::make_unique<WorkerPool>(workers, config.queue_capacity, map_workers);
+  MapCache::Options cache_options{config.cache_memory_bytes, config.limits.max_map_seconds};
+  cache_options.run_computation = [pool = pool.get()](std::function<void()> task) {
+    pool->SubmitBackground(std::move(task));
+  };
+  MapCache cache(cache_options, store);
   ProblemBuilder problems(config.limits, disk);
   ServerMetrics metrics(config.metrics, cache, *pool);
   const ServiceDeps deps{pool.get(), &cache, &problems,
@@ -137,7 +152,7 @@ int Serve(const ServerConfig& config) {
   builder.AddListeningPort(config.listen, Credentials(config), &port);
   builder.RegisterService(&service);
   if (device != nullptr) builder.RegisterService(device.get());
-  builder.SetMaxReceiveMessageSize(64 << 20);
+  builder.SetMaxReceiveMessageSize(config.limits.max_message_mb << 20);
   std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
   if (server == nullptr || port == 0) {
     std::cerr << "microdex-server: error: cannot listen on " << config.listen << "\n";
@@ -153,7 +168,7 @@ int Serve(const ServerConfig& config) {
   health->SetServingStatus(service_name, true);
   const std::string host = config.listen.substr(0, config.listen.rfind(':'));
   std::cout << "microdex-server: serving on " << host << ":" << port << " (" << workers
-            << " workers, cache " << cache_dir.string() << ", "
+            << " workers, " << map_workers << " of them for map computations, cache " << cache_dir.string() << ", "
             << disk->List().size() << " entries on disk, " << disk->removed_temporaries()
             << " stale temporaries removed";
   if (!config.redis.empty()) std::cout << ", shared map store in Redis at " << config.redis;

@@ -97,31 +97,24 @@ void MapCache::Get(const Ticket& ticket, const EntryInfo& info, const ComputeFn&
 
 void MapCache::RunFlight(const std::string& key, const EntryInfo& info, const ComputeFn& compute,
                          const std::shared_ptr<Flight>& flight) {
-  if (store_ != nullptr) {
-    MapStore::LoadResult loaded = store_->Load(key);
-    const bool shared = store_->tier() == "shared";
-    if (loaded.status == MapStore::LoadStatus::kLoaded && loaded.maps.samples == info.samples) {
-      {
-        std::lock_guard lock(mutex_);
-        ++(shared ? stats_.shared_hits : stats_.disk_hits);
-      }
-      Complete(key, info, flight,
-               Found(std::make_shared<const FullMaps>(std::move(loaded.maps)),
-                     shared ? MapSource::kShared : MapSource::kDisk));
-      return;
-    }
-    if (loaded.status != MapStore::LoadStatus::kMissing) {
-      std::cerr << "microdex-server: discarded cache entry " << key << ": "
-                << (loaded.error.empty() ? "wrong sample count" : loaded.error) << "\n";
-      std::lock_guard lock(mutex_);
-      ++stats_.corrupt_entries;
-      if (loaded.status == MapStore::LoadStatus::kLoaded) store_->Remove(key);
-    }
+  if (std::shared_ptr<const FullMaps> stored = LoadFromStore(key, info)) {
+    Complete(key, info, flight,
+             Found(std::move(stored), store_->tier() == "shared" ? MapSource::kShared : MapSource::kDisk));
+    return;
   }
   {
     std::lock_guard lock(mutex_);
     ++stats_.misses;
   }
+  if (options_.run_computation) {
+    options_.run_computation([this, key, info, compute, flight] { Compute(key, info, compute, flight); });
+  } else {
+    Compute(key, info, compute, flight);
+  }
+}
+
+void MapCache::Compute(const std::string& key, const EntryInfo& info, const ComputeFn& compute,
+                       const std::shared_ptr<Flight>& flight) {
   const auto start = StopCondition::Clock::now();
   const auto deadline =
       start + std::chrono::duration_cast<StopCondition::Clock::duration>(
@@ -146,21 +139,7 @@ void MapCache::RunFlight(const std::string& key, const EntryInfo& info, const Co
         std::chrono::duration<double>(StopCondition::Clock::now() - start).count();
     if (outcome.maps != nullptr) {
       Complete(key, info, flight, std::move(outcome));
-      if (store_ != nullptr) {
-        try {
-          std::shared_ptr<const FullMaps> stored;
-          {
-            std::lock_guard lock(mutex_);
-            if (auto it = memory_.find(key); it != memory_.end()) stored = it->second.maps;
-          }
-          if (stored != nullptr) store_->Store(key, *stored);
-        } catch (const std::exception& e) {
-          std::cerr << "microdex-server: cannot store cache entry " << key << ": " << e.what()
-                    << "\n";
-          std::lock_guard lock(mutex_);
-          ++stats_.disk_write_errors;
-        }
-      }
+      WriteToStore(key);
       return;
     }
     std::unique_lock lock(mutex_);
@@ -182,6 +161,61 @@ void MapCache::RunFlight(const std::string& key, const EntryInfo& info, const Co
     lock.unlock();
     Complete(key, info, flight, std::move(outcome));
     return;
+  }
+}
+
+std::shared_ptr<const FullMaps> MapCache::LoadFromStore(const std::string& key,
+                                                        const EntryInfo& info) {
+  if (store_ == nullptr) return nullptr;
+  MapStore::LoadResult loaded;
+  try {
+    loaded = store_->Load(key);
+  } catch (const std::exception& e) {
+    // An unreachable store logs when it goes down; the maps are computed without it.
+    if (dynamic_cast<const MapStore::Unavailable*>(&e) == nullptr) {
+      std::cerr << "microdex-server: cannot read cache entry " << key << ": " << e.what() << "\n";
+    }
+    std::lock_guard lock(mutex_);
+    ++stats_.store_read_errors;
+    return nullptr;
+  }
+  const bool shared = store_->tier() == "shared";
+  if (loaded.status == MapStore::LoadStatus::kLoaded && loaded.maps.samples == info.samples) {
+    std::lock_guard lock(mutex_);
+    ++(shared ? stats_.shared_hits : stats_.disk_hits);
+    return std::make_shared<const FullMaps>(std::move(loaded.maps));
+  }
+  if (loaded.status == MapStore::LoadStatus::kMissing) return nullptr;
+  std::cerr << "microdex-server: discarded cache entry " << key << ": "
+            << (loaded.error.empty() ? "wrong sample count" : loaded.error) << "\n";
+  if (loaded.status == MapStore::LoadStatus::kLoaded) {
+    try {
+      store_->Remove(key);
+    } catch (const std::exception&) {
+      // Unreachable now; the recomputed entry replaces it when the store is back.
+    }
+  }
+  std::lock_guard lock(mutex_);
+  ++(loaded.status == MapStore::LoadStatus::kOutdated ? stats_.outdated_entries : stats_.corrupt_entries);
+  return nullptr;
+}
+
+void MapCache::WriteToStore(const std::string& key) {
+  if (store_ == nullptr) return;
+  try {
+    std::shared_ptr<const FullMaps> stored;
+    {
+      std::lock_guard lock(mutex_);
+      if (auto it = memory_.find(key); it != memory_.end()) stored = it->second.maps;
+    }
+    if (stored != nullptr) store_->Store(key, *stored);
+  } catch (const MapStore::Unavailable&) {
+    std::lock_guard lock(mutex_);
+    ++stats_.disk_write_errors;  // logged by the store when it went down
+  } catch (const std::exception& e) {
+    std::cerr << "microdex-server: cannot store cache entry " << key << ": " << e.what() << "\n";
+    std::lock_guard lock(mutex_);
+    ++stats_.disk_write_errors;
   }
 }
 
@@ -303,9 +337,13 @@ int MapCache::Evict(std::string_view key, bool from_disk) {
 MapCache::StoreUsage MapCache::StoredUsage() const {
   StoreUsage usage;
   if (store_ == nullptr) return usage;
-  for (const MapStore::Entry& e : store_->List()) {
-    ++usage.entries;
-    usage.bytes += e.bytes;
+  try {
+    for (const MapStore::Entry& e : store_->List()) {
+      ++usage.entries;
+      usage.bytes += e.bytes;
+    }
+  } catch (const MapStore::Unavailable&) {
+    return {};
   }
   return usage;
 }

@@ -53,6 +53,9 @@ struct MapCacheStats {
   std::uint64_t computations = 0;     ///< computations started
   std::uint64_t stopped_computations = 0;  ///< computations stopped before completion
   std::uint64_t disk_write_errors = 0;  ///< store entries that could not be written
+  std::uint64_t outdated_entries = 0;   ///< store entries of an older format, replaced
+  /// Store reads that failed (the store unreachable): the maps were computed instead.
+  std::uint64_t store_read_errors = 0;
   std::uint64_t memory_bytes = 0;    ///< gauge
   std::uint64_t memory_entries = 0;  ///< gauge
 };
@@ -62,15 +65,20 @@ struct MapCacheStats {
 /// replicas), with identical
 /// concurrent requests coalesced into one load or computation. Keys are `MapKey`s.
 ///
-/// A computation runs on the thread of the request that started it (a worker) and
-/// goes on while any request waits for it: when every waiting request has cancelled,
-/// its stop condition fires and the worker is freed.
+/// A computation runs where `Options::run_computation` puts it (by default on the
+/// thread of the request that started it) and goes on while any request waits for it:
+/// when every waiting request has cancelled, its stop condition fires and its thread
+/// is freed.
 class MapCache {
  public:
   struct Options {
     std::uint64_t memory_budget_bytes = std::uint64_t{1} << 30;
     /// The longest one computation may run (the server's time limit).
     double max_compute_seconds = 600;
+    /// Where computations run: given a task, runs it (on a pool of its own, so that
+    /// requests answered from memory or the store never wait behind a computation);
+    /// empty: on the thread of the request that starts it.
+    std::function<void(std::function<void()>)> run_computation;
   };
   /// What a cached entry is about (for ListCache).
   struct EntryInfo {
@@ -94,10 +102,10 @@ class MapCache {
   static Ticket MakeTicket(std::string key, std::function<void(double)> progress,
                            std::function<void(MapOutcome)> done);
   /// Delivers the maps of the ticket's key to its `done` exactly once unless the
-  /// ticket is cancelled first: at once from memory, else by loading them from disk
-  /// or computing them with `compute` on this thread, or, when an identical load or
-  /// computation is under way, from that one (then `done` runs on its thread and this
-  /// returns at once).
+  /// ticket is cancelled first: at once from memory, else by loading them from the
+  /// store on this thread or computing them with `compute` (then `done` runs where the
+  /// computation ran), or, when an identical load or computation is under way, from
+  /// that one (then `done` runs on its thread and this returns at once).
   void Get(const Ticket& ticket, const EntryInfo& info, const ComputeFn& compute);
   /// The request behind `ticket` is gone: `done` will not be called; the last
   /// request waiting for a computation stops it.
@@ -113,9 +121,12 @@ class MapCache {
     bool on_disk = false;
   };
   /// The entries in memory and in the store, by key (`on_disk`: in the store).
+  /// @throws MapStore::Unavailable while the store cannot be reached.
   std::vector<ListedEntry> List() const;
   /// Evicts `key` (every entry when empty) from memory and, with `from_disk`, from
   /// the store; returns how many entries were removed.
+  /// @throws MapStore::Unavailable (after the memory eviction) while the store cannot
+  /// be reached.
   int Evict(std::string_view key, bool from_disk);
 
   MapCacheStats stats() const;
@@ -123,8 +134,11 @@ class MapCache {
     std::uint64_t entries = 0;
     std::uint64_t bytes = 0;
   };
-  /// The entries and bytes in the store (0 without one), counted now.
+  /// The entries and bytes in the store (0 without one, or while it is unavailable),
+  /// counted now.
   StoreUsage StoredUsage() const;
+  /// False while the store cannot be reached (requests go on without it).
+  bool store_available() const { return store_ == nullptr || store_->available(); }
   /// The store's tier ("disk", "shared"), or "" without a store.
   std::string_view store_tier() const { return store_ != nullptr ? store_->tier() : ""; }
   std::uint64_t memory_budget_bytes() const { return options_.memory_budget_bytes; }
@@ -141,6 +155,12 @@ class MapCache {
                     const EntryInfo& info);
   void RunFlight(const std::string& key, const EntryInfo& info, const ComputeFn& compute,
                  const std::shared_ptr<Flight>& flight);
+  void Compute(const std::string& key, const EntryInfo& info, const ComputeFn& compute,
+               const std::shared_ptr<Flight>& flight);
+  // The maps of `key` from the store, or null (missing, discarded or unreachable).
+  std::shared_ptr<const FullMaps> LoadFromStore(const std::string& key, const EntryInfo& info);
+  // Writes the maps of `key` held in memory to the store; failures are counted.
+  void WriteToStore(const std::string& key);
   void Complete(const std::string& key, const EntryInfo& info,
                 const std::shared_ptr<Flight>& flight, MapOutcome outcome);
   void Broadcast(const std::shared_ptr<Flight>& flight, double fraction);

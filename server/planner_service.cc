@@ -30,6 +30,8 @@ Status CurrentExceptionStatus() {
     return Status(StatusCode::RESOURCE_EXHAUSTED, e.what());
   } catch (const NotFoundError& e) {
     return Status(StatusCode::NOT_FOUND, e.what());
+  } catch (const MapStore::Unavailable& e) {
+    return Status(StatusCode::UNAVAILABLE, e.what());
   } catch (const std::invalid_argument& e) {
     return Status(StatusCode::INVALID_ARGUMENT, e.what());
   } catch (const std::exception& e) {
@@ -199,8 +201,9 @@ void PlannerService::StartPlan(const v1::PlanRequest& request,
                 }
                 done(result, reply);
               };
-              // A coalesced request is woken on the computing thread: plan elsewhere.
-              if (outcome.source == MapSource::kCoalesced) {
+              // A computed or coalesced request is woken on the computing (background)
+              // worker: plan on a request worker.
+              if (outcome.source == MapSource::kCoalesced || outcome.source == MapSource::kComputed) {
                 pool->Submit(std::move(search));
               } else {
                 search();

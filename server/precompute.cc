@@ -1,31 +1,22 @@
 #include "server/precompute.h"
 
-#include <fstream>
 #include <future>
-#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "planner/io/builtin_objects.h"
 #include "planner/io/config_file.h"
+#include "planner/io/json_values.h"
 #include "planner/io/object_file.h"
 #include "proto/convert.h"
 
 namespace microdex::server {
 
 std::vector<PrecomputeJob> ReadPrecomputeList(const std::string& path) {
-  std::ifstream file(path);
-  std::ostringstream text;
-  if (!file || !(text << file.rdbuf())) {
-    throw std::invalid_argument("cannot read precompute list '" + path + "'");
-  }
-  nlohmann::json list;
-  try {
-    list = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument("precompute list '" + path + "' is not valid JSON: " + e.what());
-  }
+  const std::optional<std::string> text = internal::ReadFileText(path);
+  if (!text) throw std::invalid_argument("cannot read precompute list '" + path + "'");
+  const nlohmann::json list = internal::ParseJson(*text, "precompute list '" + path + "'");
   if (!list.is_array()) {
     throw std::invalid_argument("precompute list '" + path + "' must be a JSON array");
   }
@@ -64,11 +55,12 @@ int Precompute(const std::vector<PrecomputeJob>& jobs, int shard_index, int shar
       const std::shared_ptr<const Problem> problem = problems.Build(job.ref, job.params);
       std::promise<MapOutcome> promise;
       std::future<MapOutcome> outcome = promise.get_future();
+      // Get computes on this thread and writes the store before it returns.
+      const std::uint64_t write_errors = cache.stats().disk_write_errors;
       cache.Get(MapCache::MakeTicket(problem->map_key(), nullptr,
                                      [&promise](MapOutcome o) { promise.set_value(std::move(o)); }),
                 {problem->object_name(), problem->sampled().size()},
                 MapsComputation(*problem, threads));
-      const std::uint64_t write_errors = cache.stats().disk_write_errors;
       const MapOutcome result = outcome.get();
       if (result.maps == nullptr) throw std::runtime_error(result.error);
       if (cache.stats().disk_write_errors != write_errors) {

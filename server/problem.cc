@@ -133,7 +133,18 @@ std::shared_ptr<const Contour> ProblemBuilder::Register(const ObjectShape& shape
   bool added = false;
   {
     std::lock_guard lock(mutex_);
-    added = registered_.emplace(id, contour).second;
+    if (registered_.count(id) == 0) {
+      const std::uint64_t points = contour->points().size();
+      if (static_cast<std::int64_t>(registered_.size()) >= limits_.max_registered_objects ||
+          registered_points_ + points > static_cast<std::uint64_t>(limits_.max_registered_points)) {
+        throw LimitError("the server holds " + std::to_string(registered_.size()) + " registered objects of " +
+                         std::to_string(registered_points_) + " points, its limit is " +
+                         std::to_string(limits_.max_registered_objects) + " objects of " +
+                         std::to_string(limits_.max_registered_points) + " points");
+      }
+      registered_points_ += points;
+      added = registered_.emplace(id, contour).second;
+    }
   }
   if (added && disk_ != nullptr) disk_->StoreObject(id, ObjectToJson(shape));
   return contour;

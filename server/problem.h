@@ -86,7 +86,8 @@ class ProblemBuilder {
   std::shared_ptr<const Problem> Build(const v1::ObjectRef& object, const v1::Params& params);
 
   /// Validates and keeps `shape`; returns its contour, whose `ObjectId` names it.
-  /// @throws std::invalid_argument or LimitError as Build does.
+  /// @throws std::invalid_argument or LimitError as Build does; LimitError when a new
+  /// object would pass the limits of registered objects or of their points.
   std::shared_ptr<const Contour> Register(const ObjectShape& shape);
 
   /// Validates the built-in objects once, so that the first requests are fast.
@@ -109,6 +110,7 @@ class ProblemBuilder {
   std::mutex mutex_;
   std::unordered_map<std::string, Resolved> builtins_;
   std::unordered_map<std::string, std::shared_ptr<const Contour>> registered_;
+  std::uint64_t registered_points_ = 0;  // of the contours in registered_
   std::list<std::string> lru_;  // problem keys, most recent first
   std::unordered_map<std::string,
                      std::pair<std::shared_ptr<const Problem>, std::list<std::string>::iterator>>

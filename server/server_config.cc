@@ -4,10 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -15,6 +13,7 @@
 
 #include "planner/experiment/experiment_spec.h"
 #include "planner/io/flag_value.h"
+#include "planner/io/json_values.h"
 
 namespace microdex::server {
 namespace {
@@ -36,8 +35,10 @@ const std::vector<Option>& Options() {
        [](ServerConfig& c, const std::string& v) { c.cache_dir = v; }},
       {"redis", "HOST:PORT", "share the map store of replicas in this Redis (default: the disk's)",
        [](ServerConfig& c, const std::string& v) { c.redis = v; }},
-      {"redis-password-file", "FILE", "Redis AUTH password, first line (needed off loopback)",
+      {"redis-password-file", "FILE", "Redis AUTH password, first line; 'none': no password (loopback only)",
        [](ServerConfig& c, const std::string& v) { c.redis_password_file = v; }},
+      {"redis-timeout-ms", "N", "longest wait for one Redis command before serving without it (default 2000)",
+       [](ServerConfig& c, const std::string& v) { c.redis_timeout_ms = ParseIntegerFlag("redis-timeout-ms", v); }},
       {"precompute", "FILE", "batch mode: compute the maps of this JSON list into the store, exit",
        [](ServerConfig& c, const std::string& v) { c.precompute = v; }},
       {"shard", "i/N", "with --precompute: only the jobs j with j mod N == i (default 0/1)",
@@ -46,10 +47,18 @@ const std::vector<Option>& Options() {
        [](ServerConfig& c, const std::string& v) {
          c.cache_memory_bytes = static_cast<std::uint64_t>(ParseIntegerFlag("cache-memory-mb", v)) << 20;
        }},
+      {"cache-disk-mb", "N", "byte budget of the on-disk map cache, MiB, least recently used out first (default 10240)",
+       [](ServerConfig& c, const std::string& v) {
+         const long long mb = ParseIntegerFlag("cache-disk-mb", v);
+         if (mb < 1) throw std::invalid_argument("--cache-disk-mb must be positive, got '" + v + "'");
+         c.cache_disk_bytes = static_cast<std::uint64_t>(mb) << 20;
+       }},
       {"workers", "N", "worker threads (default: one per core)",
        [](ServerConfig& c, const std::string& v) { c.workers = ParseIntegerFlag("workers", v); }},
       {"queue-capacity", "N", "requests waiting for a worker before RESOURCE_EXHAUSTED (default 64)",
        [](ServerConfig& c, const std::string& v) { c.queue_capacity = ParseIntegerFlag("queue-capacity", v); }},
+      {"map-workers", "N", "workers that may compute maps at once (default: all but one)",
+       [](ServerConfig& c, const std::string& v) { c.map_workers = ParseIntegerFlag("map-workers", v); }},
       {"map-threads", "N", "threads of one map computation (default 1)",
        [](ServerConfig& c, const std::string& v) { c.map_threads = ParseIntegerFlag("map-threads", v); }},
       {"tokens-file", "FILE", "accepted bearer tokens, one a line (default: no authentication)",
@@ -84,6 +93,16 @@ const std::vector<Option>& Options() {
        [](ServerConfig& c, const std::string& v) {
          c.limits.max_experiment_seconds = ParseNumberFlag("max-experiment-seconds", v);
        }},
+      {"max-message-mb", "N", "largest request message, MiB, read before the token is checked (default 16)",
+       [](ServerConfig& c, const std::string& v) { c.limits.max_message_mb = ParseIntegerFlag("max-message-mb", v); }},
+      {"max-registered-objects", "N", "most registered objects kept (default 1000)",
+       [](ServerConfig& c, const std::string& v) {
+         c.limits.max_registered_objects = ParseIntegerFlag("max-registered-objects", v);
+       }},
+      {"max-registered-points", "N", "most points of the registered objects together (default 10000000)",
+       [](ServerConfig& c, const std::string& v) {
+         c.limits.max_registered_points = ParseIntegerFlag("max-registered-points", v);
+       }},
       {"device-domain", "N", "join this DDS domain and serve the Device service (CYCLONEDDS_URI: config)",
        [](ServerConfig& c, const std::string& v) { c.device_domain = ParseIntegerFlag("device-domain", v); }},
       {"test-write-pause-ms", "N", "fault-injection tests only: pause inside each cache write",
@@ -100,17 +119,9 @@ const Option* FindOption(const std::string& name) {
 }
 
 void ApplyConfigFile(ServerConfig& config, const std::string& path) {
-  std::ifstream file(path);
-  std::ostringstream text;
-  if (!file || !(text << file.rdbuf())) {
-    throw std::invalid_argument("cannot read server config '" + path + "'");
-  }
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument("server config '" + path + "' is not valid JSON: " + e.what());
-  }
+  const std::optional<std::string> text = internal::ReadFileText(path);
+  if (!text) throw std::invalid_argument("cannot read server config '" + path + "'");
+  const nlohmann::json document = internal::ParseJson(*text, "server config '" + path + "'");
   if (!document.is_object()) {
     throw std::invalid_argument("server config '" + path + "' must be a JSON object");
   }
@@ -193,6 +204,9 @@ void ValidateServerConfig(const ServerConfig& config) {
   }
   positive("queue_capacity", config.queue_capacity);
   positive("map_threads", config.map_threads);
+  if (config.map_workers < 0) {
+    throw std::invalid_argument("map_workers must not be negative, got " + std::to_string(config.map_workers));
+  }
   positive("max_points", config.limits.max_points);
   positive("max_perimeter_um", config.limits.max_perimeter_um);
   positive("max_samples", config.limits.max_samples);
@@ -202,6 +216,12 @@ void ValidateServerConfig(const ServerConfig& config) {
   positive("max_map_mb", static_cast<double>(config.limits.max_map_bytes));
   positive("max_experiment_plans", static_cast<double>(config.limits.max_experiment_plans));
   positive("max_experiment_seconds", config.limits.max_experiment_seconds);
+  if (config.limits.max_message_mb < 1 || config.limits.max_message_mb > 1024) {
+    throw std::invalid_argument("max_message_mb must be in 1..1024, got " +
+                                std::to_string(config.limits.max_message_mb));
+  }
+  positive("max_registered_objects", static_cast<double>(config.limits.max_registered_objects));
+  positive("max_registered_points", static_cast<double>(config.limits.max_registered_points));
   if (config.device_domain < -1 || config.device_domain > 230) {
     throw std::invalid_argument("device_domain must be a DDS domain id in 0..230, got " +
                                 std::to_string(config.device_domain));
@@ -219,10 +239,20 @@ void ValidateServerConfig(const ServerConfig& config) {
   if (config.shard != "0/1" && config.precompute.empty()) {
     throw std::invalid_argument("--shard " + config.shard + " needs --precompute");
   }
+  if (!config.redis.empty() && config.redis_password_file.empty()) {
+    throw std::invalid_argument(
+        "--redis " + config.redis + " needs --redis-password-file (any process that reaches an "
+        "unprotected Redis can write maps that every replica serves); '--redis-password-file "
+        "none' runs without a password, on loopback only");
+  }
   if (!config.redis.empty() && !IsLoopbackAddress(config.redis) &&
-      config.redis_password_file.empty()) {
+      config.redis_password_file == kNoRedisPassword) {
     throw std::invalid_argument("refusing a non-loopback Redis '" + config.redis +
                                 "' without a password (--redis-password-file)");
+  }
+  if (config.redis_timeout_ms < 1 || config.redis_timeout_ms > 600000) {
+    throw std::invalid_argument("redis_timeout_ms must be in 1..600000, got " +
+                                std::to_string(config.redis_timeout_ms));
   }
   if (!config.metrics.empty() && !IsLoopbackAddress(config.metrics)) {
     throw std::invalid_argument("the metrics endpoint has no authentication and must be on "

@@ -19,7 +19,16 @@ struct ServerLimits {
   std::uint64_t max_map_bytes = std::uint64_t{1} << 30;  ///< the full maps of one problem
   std::uint64_t max_experiment_plans = 1000000;  ///< objects x amplitudes x trials x conditions
   double max_experiment_seconds = 3600;          ///< one experiment, maps and plans
+  /// The largest request message gRPC reads, MiB. gRPC reads the whole message before
+  /// a call's token is checked, so this also bounds what an unauthenticated client
+  /// can make the server read (100,000 points take about 2 MiB).
+  int max_message_mb = 16;
+  std::int64_t max_registered_objects = 1000;     ///< objects RegisterObject keeps
+  std::int64_t max_registered_points = 10000000;   ///< their points together
 };
+
+/// The `redis_password_file` that runs a Redis without a password (loopback only).
+inline constexpr std::string_view kNoRedisPassword = "none";
 
 /// Everything `microdex-server` is configured with: flags, or the same keys in a JSON
 /// file given by `--config` (flags given after it win).
@@ -30,14 +39,22 @@ struct ServerConfig {
   /// "HOST:PORT" of a Redis that replicas share as their map store (instead of the
   /// disk's); "" : the embedded disk store.
   std::string redis;
-  std::string redis_password_file;  ///< first line: Redis AUTH password; required off loopback
+  /// First line: the Redis AUTH password. Required with `redis`; kNoRedisPassword
+  /// opts out, on loopback only.
+  std::string redis_password_file;
+  int redis_timeout_ms = 2000;  ///< longest wait for one Redis command
   /// A precompute list (JSON): compute its maps into the store, then exit (batch mode).
   std::string precompute;
   std::string shard = "0/1";  ///< with `precompute`: compute only part i of N ("i/N")
   std::uint64_t cache_memory_bytes = std::uint64_t{1} << 30;
+  /// The on-disk map entries' byte budget (least recently used deleted first).
+  std::uint64_t cache_disk_bytes = std::uint64_t{10} << 30;
   int workers = 0;         ///< 0: one per core
   int queue_capacity = 64;
   int map_threads = 1;     ///< threads of one map computation
+  /// Workers that may compute maps at once; 0: all but one (at least one), so that
+  /// cached answers never wait behind computations.
+  int map_workers = 0;
   std::string tokens_file;    ///< one token a line; empty: no authentication
   std::string tls_cert_file;  ///< PEM; with tls_key_file, serve TLS
   std::string tls_key_file;

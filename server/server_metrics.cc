@@ -69,6 +69,12 @@ class ServerMetrics::StatsCollector : public prometheus::Collectable {
     counter("microdex_cache_disk_write_errors_total",
             "Store entries (disk or shared) that could not be written",
             static_cast<double>(s.disk_write_errors));
+    counter("microdex_cache_outdated_entries_total",
+            "Store entries of an older store format that were discarded and recomputed",
+            static_cast<double>(s.outdated_entries));
+    counter("microdex_cache_store_read_errors_total",
+            "Store reads that failed (store unreachable or stalled); the maps were computed instead",
+            static_cast<double>(s.store_read_errors));
     counter("microdex_map_computations_total", "Map computations started",
             static_cast<double>(s.computations));
     counter("microdex_map_computations_stopped_total",
@@ -89,6 +95,10 @@ class ServerMetrics::StatsCollector : public prometheus::Collectable {
                            "Map entries in the persistent store, by tier (disk, shared)",
                            MetricType::Gauge));
       AddValue(out.back(), static_cast<double>(usage.entries), {{"tier", tier}});
+      out.push_back(Family("microdex_cache_store_available",
+                           "1 while the persistent store can be reached, 0 while requests go on without it",
+                           MetricType::Gauge));
+      AddValue(out.back(), cache_.store_available() ? 1 : 0, {{"tier", tier}});
     }
     gauge("microdex_queue_depth", "Tasks waiting for a worker", static_cast<double>(pool_.queued()));
     gauge("microdex_workers_busy", "Workers running a task", pool_.busy());

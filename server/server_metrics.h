@@ -19,9 +19,10 @@ class WorkerPool;
 
 /// The service's Prometheus metrics, served over HTTP at /metrics: requests by
 /// method and status code, latency histograms by method, and, read at each scrape,
-/// the map cache's hits (by tier), misses, coalesced requests, corrupt entries,
-/// computations, bytes in memory and bytes and entries in its store (disk or shared,
-/// counted at each scrape), and the worker pool's queue depth and busy workers.
+/// the map cache's hits (by tier), misses, coalesced requests, corrupt and outdated
+/// entries, store read and write errors, computations, bytes in memory, and bytes and
+/// entries in its store (disk or shared, counted at each scrape) and whether it can be
+/// reached, and the worker pool's queue depth and busy workers.
 class ServerMetrics {
  public:
   /// Serves at `address` ("127.0.0.1:9464"; port 0 picks one), or nowhere when empty.

@@ -5,7 +5,8 @@
 
 namespace microdex::server {
 
-WorkerPool::WorkerPool(int workers, int capacity) : capacity_(capacity) {
+WorkerPool::WorkerPool(int workers, int capacity, int max_background)
+    : capacity_(capacity), max_background_(max_background > 0 ? max_background : workers) {
   if (workers < 1) throw std::invalid_argument("workers must be at least 1, got " + std::to_string(workers));
   if (capacity < 1) {
     throw std::invalid_argument("queue capacity must be at least 1, got " + std::to_string(capacity));
@@ -41,9 +42,17 @@ void WorkerPool::Submit(Task task) {
   ready_.notify_one();
 }
 
+void WorkerPool::SubmitBackground(Task task) {
+  {
+    std::lock_guard lock(mutex_);
+    background_.push_back(std::move(task));
+  }
+  ready_.notify_one();
+}
+
 std::size_t WorkerPool::queued() const {
   std::lock_guard lock(mutex_);
-  return tasks_.size();
+  return tasks_.size() + background_.size();
 }
 
 int WorkerPool::busy() const {
@@ -54,15 +63,28 @@ int WorkerPool::busy() const {
 void WorkerPool::Run() {
   std::unique_lock lock(mutex_);
   while (true) {
-    ready_.wait(lock, [this] { return stopping_ || !tasks_.empty(); });
-    if (tasks_.empty()) return;  // stopping, and nothing left to run
-    Task task = std::move(tasks_.front());
-    tasks_.pop_front();
+    const auto background_ready = [this] {
+      return !background_.empty() && background_busy_ < max_background_;
+    };
+    ready_.wait(lock, [&] {
+      return !tasks_.empty() || background_ready() || (stopping_ && background_.empty());
+    });
+    // Requests first; background tasks only on a free background slot.
+    std::deque<Task>& queue = !tasks_.empty() ? tasks_ : background_;
+    if (queue.empty()) return;  // stopping, and nothing left to run
+    const bool background = &queue == &background_;
+    Task task = std::move(queue.front());
+    queue.pop_front();
     ++busy_;
+    if (background) ++background_busy_;
     lock.unlock();
     task();
     lock.lock();
     --busy_;
+    if (background) {
+      --background_busy_;
+      ready_.notify_all();  // a worker may be waiting for this slot
+    }
   }
 }
 

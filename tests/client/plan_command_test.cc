@@ -52,6 +52,28 @@ TEST(PlanCommandTest, SummaryNamesStatusCostAndFiles) {
   EXPECT_THAT(result.out, HasSubstr("out/polygon_plan.png"));
 }
 
+// Verifies the finding "--csv and --html writes that fail are listed as written, exit
+// 0": a file in a missing directory is an error naming it, exit 1.
+TEST(PlanCommandTest, AFileThatCannotBeWrittenIsAnErrorNamingIt) {
+  for (const char* flag : {"--csv", "--html"}) {
+    const auto dir = TestDir();
+    const CliResult result =
+        RunCli(dir, std::string("plan --object builtin:polygon --rotate 90 --no-files ") + flag + " missing/file");
+    EXPECT_EQ(result.exit_code, 1) << flag << "\n" << result.out << result.err;
+    EXPECT_THAT(result.err, HasSubstr("cannot write 'missing/file'")) << flag;
+    EXPECT_THAT(result.out, ::testing::Not(HasSubstr("missing/file"))) << flag;
+  }
+}
+
+// Verifies the finding "non-UTF-8 file names fail only after the whole computation":
+// refused while the flags are read (exit 2, nothing planned), with the bytes shown.
+TEST(PlanCommandTest, RejectsAFileNameThatIsNotUtf8BeforePlanning) {
+  const CliResult result =
+      RunCli(TestDir(), "plan --object builtin:polygon --rotate 90 --no-files --svg \"$(printf 'a\\377.svg')\"");
+  ExpectBadInput(result, "--svg expects UTF-8 text, got 'a\\xff.svg'");
+  EXPECT_EQ(result.out, "");
+}
+
 TEST(PlanCommandTest, RejectsRotationThatIsNotANumber) {
   ExpectBadInput(RunCli(TestDir(), "plan --rotate abc --no-files"), "abc");
 }

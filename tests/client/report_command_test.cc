@@ -97,6 +97,16 @@ TEST(ReportCommandTest, ClosedLoopIsWithinHalfAPercentAndBeatsOpenLoop) {
   EXPECT_THAT(testing::ReadText(dir / "out" / "report.txt"), HasSubstr("closed loop"));
 }
 
+// Verifies the finding "report files that fail to write are not errors": exit 1,
+// naming the file.
+TEST(ReportCommandTest, AReportFileThatCannotBeWrittenIsAnError) {
+  const auto dir = TestDir();
+  std::filesystem::create_directories(dir / "out" / "report.json");  // a directory in its way
+  const CliResult result = RunCli(dir, "report --out out");
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  EXPECT_THAT(result.err, HasSubstr("cannot write 'out/report.json'"));
+}
+
 TEST(ReportCommandTest, RejectsAnUnknownPoseSource) {
   const CliResult result = RunCli(TestDir(), "report --pose camera");
   EXPECT_EQ(result.exit_code, 2);

@@ -26,7 +26,7 @@ gtest_discover_tests(cli_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEO
 # Shared deployments: replicas and batch shards sharing a real redis-server on loopback.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET hiredis)
-add_executable(shared_cache_tests shared_cache_test.cc redis_process.cc)
+add_executable(shared_cache_tests shared_cache_test.cc redis_outage_test.cc redis_process.cc)
 target_link_libraries(shared_cache_tests PRIVATE microdex_server_process PkgConfig::HIREDIS
                       GTest::gtest_main)
 add_dependencies(shared_cache_tests microdex-server)

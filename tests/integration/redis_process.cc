@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
 #include <stdexcept>
 #include <thread>
 
@@ -20,6 +21,7 @@ namespace microdex::testing {
 namespace {
 
 constexpr const char* kRedisServer = "/usr/bin/redis-server";
+constexpr const char* kPassword = "microdex-test-password";
 
 // A port on 127.0.0.1 that the kernel reports free (bound to port 0, then released).
 int FreeLoopbackPort() {
@@ -56,10 +58,15 @@ std::string ReplyText(const redisReply& reply) {
 }  // namespace
 
 RedisProcess::RedisProcess() : port_(FreeLoopbackPort()) {
+  std::ofstream(password_file()) << kPassword << "\n";
+  Start();
+}
+
+void RedisProcess::Start() {
   const std::string log = (dir_.path() / "redis.log").string();
   std::vector<std::string> argv_text = {kRedisServer, "--port", std::to_string(port_), "--bind",
                                         "127.0.0.1", "--save", "", "--appendonly", "no", "--dir",
-                                        dir_.path().string(), "--logfile", log};
+                                        dir_.path().string(), "--logfile", log, "--requirepass", kPassword};
   std::vector<char*> argv;
   for (std::string& arg : argv_text) argv.push_back(arg.data());
   argv.push_back(nullptr);
@@ -70,6 +77,8 @@ RedisProcess::RedisProcess() : port_(FreeLoopbackPort()) {
   while (std::chrono::steady_clock::now() < end) {
     context_ = redisConnect("127.0.0.1", port_);
     if (context_ != nullptr && context_->err == 0) {
+      auto* auth = static_cast<redisReply*>(redisCommand(context_, "AUTH %s", kPassword));
+      if (auth != nullptr) freeReplyObject(auth);
       auto* reply = static_cast<redisReply*>(redisCommand(context_, "PING"));
       const bool pong = reply != nullptr && reply->type == REDIS_REPLY_STATUS;
       if (reply != nullptr) freeReplyObject(reply);
@@ -86,9 +95,28 @@ RedisProcess::RedisProcess() : port_(FreeLoopbackPort()) {
 
 RedisProcess::~RedisProcess() {
   if (context_ != nullptr) redisFree(context_);
+  if (pid_ < 0) return;
+  ::kill(pid_, SIGCONT);
   ::kill(pid_, SIGTERM);
   waitpid(pid_, nullptr, 0);
 }
+
+void RedisProcess::Kill() {
+  if (context_ != nullptr) redisFree(context_);
+  context_ = nullptr;
+  ::kill(pid_, SIGKILL);
+  waitpid(pid_, nullptr, 0);
+  pid_ = -1;
+}
+
+void RedisProcess::Restart() {
+  if (pid_ >= 0) throw std::logic_error("Restart() needs Kill() first");
+  Start();
+}
+
+void RedisProcess::Pause() { ::kill(pid_, SIGSTOP); }
+
+void RedisProcess::Resume() { ::kill(pid_, SIGCONT); }
 
 std::string RedisProcess::Command(const std::vector<std::string>& args) const {
   std::vector<const char*> argv;

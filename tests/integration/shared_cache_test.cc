@@ -69,7 +69,9 @@ bool WaitForEntry(const RedisProcess& redis, const std::string& key) {
                             std::chrono::seconds(30));
 }
 
-std::vector<std::string> Replica(const RedisProcess& redis) { return {"--redis", redis.address()}; }
+std::vector<std::string> Replica(const RedisProcess& redis) {
+  return {"--redis", redis.address(), "--redis-password-file", redis.password_file()};
+}
 
 TEST(SharedCacheTest, MapComputedByOneReplicaIsASharedHitOnAnother) {
   TempDir dir;
@@ -114,7 +116,8 @@ TEST(SharedCacheTest, ShardsTogetherFillTheStoreAndLaterRequestsAreHits) {
   for (const char* shard : {"0/2", "1/2"}) {
     std::string output;
     const int status = testing::RunServerToExit({"--precompute", list.string(), "--shard", shard,
-                                                 "--redis", redis.address(), "--cache-dir",
+                                                 "--redis", redis.address(), "--redis-password-file",
+                                                 redis.password_file(), "--cache-dir",
                                                  (dir.path() / "batch").string()},
                                                 output);
     EXPECT_EQ(status, 0) << output;
@@ -172,7 +175,9 @@ TEST(SharedCacheTest, CorruptOrTruncatedValueIsDiscardedAndRecomputed) {
 
 TEST(SharedCacheTest, RefusesABadRedisAddress) {
   std::string output;
-  EXPECT_EQ(WEXITSTATUS(testing::RunServerToExit({"--redis", "127.0.0.1:notaport"}, output)), 2);
+  EXPECT_EQ(WEXITSTATUS(testing::RunServerToExit(
+                {"--redis", "127.0.0.1:notaport", "--redis-password-file", "none"}, output)),
+            2);
   EXPECT_NE(output.find("127.0.0.1:notaport"), std::string::npos) << output;
   EXPECT_EQ(WEXITSTATUS(testing::RunServerToExit({"--redis", "10.1.2.3:6379"}, output)), 2);
   EXPECT_NE(output.find("--redis-password-file"), std::string::npos) << output;

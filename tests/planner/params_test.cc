@@ -69,6 +69,19 @@ TEST(ValidateParamsTest, RejectsNonPositiveOrNonFiniteRadius) {
   EXPECT_THAT(ErrorOf(params), HasSubstr("nan"));
 }
 
+// Verifies the finding "a huge radius_um overflows the rotation grid and the message
+// blames the rotation": the radius against the step is refused, with both values.
+TEST(ValidateParamsTest, RejectsARadiusTooLargeForTheStep) {
+  ModelParams params;
+  params.radius_um = 1e12;
+  params.step_um = 0.5;
+  EXPECT_EQ(ErrorOf(params),
+            "radius_um / step_um must be at most 159154 (one turn in at most 1000000 rotation steps), "
+            "got 1e+12 / 0.5");
+  params.radius_um = 1000;  // 12566 steps a turn
+  EXPECT_EQ(ErrorOf(params), "(no error)");
+}
+
 TEST(ValidateParamsTest, RejectsNegativeOrNonFiniteFriction) {
   ModelParams params;
   params.mu = -0.1;

@@ -79,6 +79,19 @@ TEST(ConvertTest, RejectsUnspecifiedEnums) {
   EXPECT_THROW(PlanFromProto(v1::Plan()), std::invalid_argument);
 }
 
+// Verifies the finding "adhesion 77 is accepted": an enum value that the proto does
+// not define is refused with the value.
+TEST(ConvertTest, RejectsAnUnknownAdhesion) {
+  v1::Params message;
+  message.set_adhesion(static_cast<v1::Adhesion>(77));
+  try {
+    ParamsToConfigJson(message);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "adhesion must be ADHESION_NOMINAL (1) or ADHESION_WORST_CASE (2), got 77");
+  }
+}
+
 TEST(ConvertTest, ShapeRoundTrips) {
   const ObjectShape shape{"tri", ContourKind::kCurve, {{0, 0}, {1.5, 0}, {0, 2.25}}};
   const ObjectShape back = ShapeFromProto(ShapeToProto(shape));

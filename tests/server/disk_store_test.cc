@@ -1,7 +1,10 @@
 #include "server/disk_store.h"
 
+#include <chrono>
 #include <fstream>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -68,6 +71,60 @@ TEST_F(DiskStoreTest, DiscardsATruncatedEntry) {
   store.Store(key_, Maps());
   fs::resize_file(store.MapPath(key_), fs::file_size(store.MapPath(key_)) - 1);
   EXPECT_EQ(store.Load(key_).status, DiskStore::LoadStatus::kCorrupt);
+}
+
+TEST_F(DiskStoreTest, DiscardsTheEntryOfAnotherKey) {
+  const DiskStore store(root_);
+  const std::string other = std::string(64, 'c');
+  store.Store(other, Maps());
+  fs::create_directories(store.MapPath(key_).parent_path());
+  fs::copy_file(store.MapPath(other), store.MapPath(key_));
+  const DiskStore::LoadResult loaded = store.Load(key_);
+  EXPECT_EQ(loaded.status, DiskStore::LoadStatus::kCorrupt);
+  EXPECT_EQ(loaded.error, "the entry holds the maps of another key");
+  EXPECT_FALSE(fs::exists(store.MapPath(key_)));
+  EXPECT_EQ(store.Load(other).status, DiskStore::LoadStatus::kLoaded);
+}
+
+TEST_F(DiskStoreTest, DiscardsAnEntryOfAnOlderOrUnknownFormat) {
+  const DiskStore store(root_);
+  fs::create_directories(store.MapPath(key_).parent_path());
+  std::ofstream(store.MapPath(key_), std::ios::binary) << SerializeMaps(Maps());
+  const DiskStore::LoadResult outdated = store.Load(key_);
+  EXPECT_EQ(outdated.status, DiskStore::LoadStatus::kOutdated);
+  EXPECT_EQ(outdated.error, "an entry of store format 1 (this server writes 2)");
+  EXPECT_FALSE(fs::exists(store.MapPath(key_)));
+  std::string future = EncodeMapEntry(key_, Maps());
+  future[8] = 3;  // the format version's low byte
+  std::ofstream(store.MapPath(key_), std::ios::binary) << future;
+  EXPECT_EQ(store.Load(key_).status, DiskStore::LoadStatus::kCorrupt);
+}
+
+// Verifies the finding "the disk cache is unbounded (487 MB after a minute)": past its
+// budget, the store deletes the least recently used entries, a read counting as a use.
+TEST_F(DiskStoreTest, KeepsItsBudgetByDeletingTheLeastRecentlyUsed) {
+  const std::string a(64, '1'), b(64, '2'), c(64, '3'), d(64, '4');
+  std::uint64_t entry_bytes = 0;
+  {
+    const DiskStore probe(root_ / "probe");
+    probe.Store(a, Maps());
+    entry_bytes = fs::file_size(probe.MapPath(a));
+  }
+  const DiskStore store(root_ / "store", std::chrono::milliseconds(0), 3 * entry_bytes + entry_bytes / 2);
+  store.Store(a, Maps());
+  store.Store(b, Maps());
+  store.Store(c, Maps());
+  // Distinct ages, older than any use from now on: a, then b, then c.
+  const auto now = fs::file_time_type::clock::now();
+  fs::last_write_time(store.MapPath(a), now - std::chrono::hours(3));
+  fs::last_write_time(store.MapPath(b), now - std::chrono::hours(2));
+  fs::last_write_time(store.MapPath(c), now - std::chrono::hours(1));
+  ASSERT_EQ(store.List().size(), 3u);
+  ASSERT_EQ(store.Load(a).status, DiskStore::LoadStatus::kLoaded);  // a is used now
+  store.Store(d, Maps());
+  std::vector<std::string> kept;
+  for (const DiskStore::Entry& e : store.List()) kept.push_back(e.key);
+  EXPECT_EQ(kept, (std::vector<std::string>{a, c, d}));
 }
 
 TEST_F(DiskStoreTest, DeletesTemporariesLeftByACrash) {

@@ -2,9 +2,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <future>
 #include <random>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -160,6 +162,33 @@ TEST(MapCacheTest, EvictsTheLeastRecentlyUsedEntryOverTheByteBudget) {
   EXPECT_EQ(again_b.future.get().source, MapSource::kComputed) << "b was the least recently used";
 }
 
+// With computations handed to their own runner, a miss returns to the caller before
+// computing, and a memory hit is answered while the computation waits.
+TEST(MapCacheTest, AComputationRunsWhereTheOptionsPutIt) {
+  std::vector<std::function<void()>> deferred;
+  MapCache::Options options;
+  options.run_computation = [&deferred](std::function<void()> task) { deferred.push_back(std::move(task)); };
+  MapCache cache(options, nullptr);
+  std::atomic<int> calls{0};
+  {
+    Received cached;
+    Request(cache, kKey, Instant(64, 0, &calls), cached);
+    ASSERT_EQ(deferred.size(), 1u);
+    deferred.back()();
+    EXPECT_EQ(cached.future.get().source, MapSource::kComputed);
+  }
+  Received miss;
+  Request(cache, std::string(64, 'e'), Instant(64, 1, &calls), miss);
+  ASSERT_EQ(deferred.size(), 2u);
+  EXPECT_EQ(calls, 1) << "the miss must not compute on the caller's thread";
+  Received hit;
+  Request(cache, kKey, Instant(64, 0, &calls), hit);
+  EXPECT_EQ(hit.future.get().source, MapSource::kMemory);
+  deferred.back()();
+  EXPECT_EQ(miss.future.get().source, MapSource::kComputed);
+  EXPECT_EQ(calls, 2);
+}
+
 class MapCacheDiskTest : public ::testing::Test {
  protected:
   MapCacheDiskTest()
@@ -208,6 +237,43 @@ TEST_F(MapCacheDiskTest, AnEntryOfTheWrongSampleCountIsNotServed) {
   const MapOutcome outcome = r.future.get();
   EXPECT_EQ(outcome.source, MapSource::kComputed);
   EXPECT_EQ(outcome.maps->samples, 64);
+}
+
+// Verifies the finding "a valid entry of another problem with the same sample count
+// is served as a hit and never repaired": the entry names its key.
+TEST_F(MapCacheDiskTest, AValidEntryOfAnotherKeyCopiedOverIsRecomputedAndRepaired) {
+  auto disk = std::make_shared<const DiskStore>(root_);
+  const std::string other = std::string(64, 'b');
+  disk->Store(other, FakeMaps(64, 0));
+  fs::create_directories(disk->MapPath(kKey).parent_path());
+  fs::copy_file(disk->MapPath(other), disk->MapPath(kKey));
+  MapCache cache({}, disk);
+  std::atomic<int> calls{0};
+  Received r;
+  Request(cache, kKey, Instant(64, 1, &calls), r);
+  const MapOutcome outcome = r.future.get();
+  EXPECT_EQ(outcome.source, MapSource::kComputed);
+  EXPECT_TRUE(*outcome.maps == FakeMaps(64, 1));
+  EXPECT_EQ(cache.stats().corrupt_entries, 1u);
+  const MapStore::LoadResult repaired = disk->Load(kKey);
+  ASSERT_EQ(repaired.status, MapStore::LoadStatus::kLoaded);
+  EXPECT_TRUE(repaired.maps == FakeMaps(64, 1));
+}
+
+// An entry written before entries named their key (store format 1: SerializeMaps'
+// bytes alone) is recomputed, never read.
+TEST_F(MapCacheDiskTest, AnEntryOfTheOlderStoreFormatIsRecomputed) {
+  auto disk = std::make_shared<const DiskStore>(root_);
+  fs::create_directories(disk->MapPath(kKey).parent_path());
+  std::ofstream(disk->MapPath(kKey), std::ios::binary) << SerializeMaps(FakeMaps(64, 1));
+  MapCache cache({}, disk);
+  std::atomic<int> calls{0};
+  Received r;
+  Request(cache, kKey, Instant(64, 1, &calls), r);
+  EXPECT_EQ(r.future.get().source, MapSource::kComputed);
+  EXPECT_EQ(cache.stats().outdated_entries, 1u);
+  EXPECT_EQ(cache.stats().corrupt_entries, 0u);
+  EXPECT_EQ(disk->Load(kKey).status, MapStore::LoadStatus::kLoaded);
 }
 
 TEST_F(MapCacheDiskTest, EvictRemovesFromMemoryAndDisk) {

@@ -83,5 +83,35 @@ TEST(ServerConfigTest, RejectsUnknownFlagsAndBadNumbers) {
   EXPECT_EQ(ValidationError(Parse({"--max-samples", "0"})), "max_samples must be positive, got 0.000000");
 }
 
+// Verifies the finding "Redis on loopback needs no password": --redis needs a password
+// file, or 'none' (loopback only); and the new bounds are checked with their values.
+TEST(ServerConfigTest, RedisNeedsAPasswordFileAndBoundsAreChecked) {
+  EXPECT_NE(ValidationError(Parse({"--redis", "127.0.0.1:6379"})).find("needs --redis-password-file"),
+            std::string::npos);
+  EXPECT_EQ(ValidationError(Parse({"--redis", "127.0.0.1:6379", "--redis-password-file", "none"})), "");
+  EXPECT_EQ(ValidationError(Parse({"--redis", "10.0.0.1:6379", "--redis-password-file", "none"})),
+            "refusing a non-loopback Redis '10.0.0.1:6379' without a password (--redis-password-file)");
+  EXPECT_EQ(ValidationError(Parse({"--redis-timeout-ms", "0"})), "redis_timeout_ms must be in 1..600000, got 0");
+  EXPECT_EQ(ValidationError(Parse({"--max-message-mb", "4096"})), "max_message_mb must be in 1..1024, got 4096");
+  EXPECT_EQ(ValidationError(Parse({"--map-workers", "-1"})), "map_workers must not be negative, got -1");
+  EXPECT_EQ(ValidationError(Parse({"--max-registered-objects", "0"})),
+            "max_registered_objects must be positive, got 0.000000");
+}
+
+// Verifies the finding "deeply nested JSON in the server's --config crashes".
+TEST(ServerConfigTest, RefusesDeeplyNestedConfigFile) {
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("server-config-deep-" + std::to_string(getpid()) + ".json");
+  std::ofstream(file) << R"({"workers": )" << std::string(1'000'000, '[') << std::string(1'000'000, ']') << "}";
+  std::string error;
+  try {
+    Parse({"--config", file.string()});
+  } catch (const std::invalid_argument& e) {
+    error = e.what();
+  }
+  std::filesystem::remove(file);
+  EXPECT_EQ(error, "server config '" + file.string() + "' nests deeper than 64 levels");
+}
+
 }  // namespace
 }  // namespace microdex::server

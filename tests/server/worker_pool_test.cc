@@ -1,7 +1,9 @@
 #include "server/worker_pool.h"
 
 #include <atomic>
+#include <chrono>
 #include <future>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -39,6 +41,29 @@ TEST(WorkerPoolTest, RunsQueuedTasksBeforeItIsDestroyed) {
     for (int i = 0; i < 50; ++i) ASSERT_TRUE(pool.TrySubmit([&] { ++ran; }));
   }
   EXPECT_EQ(ran, 50);
+}
+
+// Verifies the finding "map computations share the workers with cached plans": with
+// one background slot of two workers, a request runs while a computation blocks, and
+// a second computation waits for the slot even though a worker is idle.
+TEST(WorkerPoolTest, RequestsRunWhileTheBackgroundSlotsAreFull) {
+  WorkerPool pool(2, 8, 1);
+  std::promise<void> release;
+  std::shared_future<void> released = release.get_future().share();
+  std::promise<void> first_started;
+  std::atomic<bool> second_started{false};
+  pool.SubmitBackground([&first_started, released] {
+    first_started.set_value();
+    released.wait();
+  });
+  first_started.get_future().wait();
+  pool.SubmitBackground([&second_started] { second_started = true; });
+  std::promise<void> request_ran;
+  ASSERT_TRUE(pool.TrySubmit([&request_ran] { request_ran.set_value(); }));
+  EXPECT_EQ(request_ran.get_future().wait_for(std::chrono::seconds(60)), std::future_status::ready);
+  EXPECT_FALSE(second_started) << "only one background task may run at once";
+  release.set_value();
+  while (!second_started) std::this_thread::yield();
 }
 
 std::string ErrorOf(int workers, int capacity) {

@@ -224,3 +224,26 @@ TEST(DefaultParamsForTest, RejectsUnknownBuiltin) {
 
 }  // namespace
 }  // namespace microdex
+
+namespace microdex {
+namespace {
+
+// Verifies the finding "deeply nested JSON in --config crashes": refused, naming the file.
+TEST(ApplyConfigFileTest, RefusesDeeplyNestedJsonNamingThePath) {
+  const std::string path = WriteConfig(R"({"w_ext": )" + std::string(1'000'000, '[') +
+                                       std::string(1'000'000, ']') + "}");
+  EXPECT_THAT([&] { ApplyConfigFile(path, ModelParams{}); },
+              ThrowsMessage<std::invalid_argument>(StrEq(
+                  "configuration file '" + path + "': configuration nests deeper than 64 levels")));
+}
+
+// Verifies the finding "number overflow parsing '1e309'" names no file: it does now.
+TEST(ApplyConfigFileTest, NumberOverflowNamesThePath) {
+  const std::string path = WriteConfig(R"({"mu": 1e309})");
+  EXPECT_THAT([&] { ApplyConfigFile(path, ModelParams{}); },
+              ThrowsMessage<std::invalid_argument>(
+                  StartsWith("configuration file '" + path + "': configuration is not valid JSON")));
+}
+
+}  // namespace
+}  // namespace microdex

@@ -284,3 +284,21 @@ TEST(ResolveObjectTest, ReadsAnythingElseAsAPath) {
 
 }  // namespace
 }  // namespace microdex
+
+namespace microdex {
+namespace {
+
+// Verifies the finding "deeply nested JSON in --object crashes (stack overflow while
+// the message is built)": a million levels inside the point list are refused.
+TEST(ReadObjectFileTest, RefusesDeeplyNestedJsonNamingTheFile) {
+  const std::string deep = std::string(1'000'000, '[') + std::string(1'000'000, ']');
+  const std::string path = WriteFile("deep.json", R"({"kind": "polygon", "points": )" + deep + "}");
+  EXPECT_EQ(ReadError(path), "object file '" + path + "': object JSON nests deeper than 64 levels");
+}
+
+TEST(ReadObjectFileTest, RefusesAnEndlessFile) {
+  EXPECT_EQ(ReadError("/dev/zero"), "'/dev/zero' is larger than the 64 MiB limit of an input file");
+}
+
+}  // namespace
+}  // namespace microdex
