@@ -27,7 +27,8 @@ WorkerPool::~WorkerPool() {
 bool WorkerPool::TrySubmit(Task task) {
   {
     std::lock_guard lock(mutex_);
-    if (static_cast<int>(tasks_.size()) >= capacity_) return false;
+    // Queued background work of admitted requests counts too: it bounds pending maps.
+    if (static_cast<int>(tasks_.size() + background_.size()) >= capacity_) return false;
     tasks_.push_back(std::move(task));
   }
   ready_.notify_one();

@@ -29,7 +29,8 @@ class WorkerPool {
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
 
-  /// Queues a new request's task; false (nothing queued) when the queue is full.
+  /// Queues a new request's task; false (nothing queued) when `capacity` tasks
+  /// (requests and background) are waiting.
   bool TrySubmit(Task task);
   /// Queues the continuation of an admitted request, even past capacity.
   void Submit(Task task);

@@ -9,7 +9,10 @@
 #include <chrono>
 #include <future>
 #include <numbers>
+#include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -21,6 +24,7 @@
 #include "tests/integration/cli_process.h"
 #include "tests/integration/device_process.h"
 #include "tests/integration/server_process.h"
+#include "tests/integration/wait_until.h"
 
 namespace microdex {
 namespace {
@@ -221,6 +225,54 @@ TEST_F(DeviceTest, RefusesBadTrajectoriesWithTheReasonAndNothingMoves) {
 
   std::this_thread::sleep_for(300ms);
   EXPECT_EQ(MaxDistance(probe.FreshPositions(), before), 0.0);
+}
+
+// Verifies the findings "--speed-um-s 1e-9 is accepted for a goal of 3.3e11 s",
+// "--link-timeout-ms 1e12 overflows the heartbeat interval", "Execute mode 7 is
+// accepted" and "execute --rotate 3 plans 0 steps and prints error inf %": each is
+// refused with the value before the server waits for a device (none runs here).
+TEST_F(DeviceTest, RefusesExecutionsOutsideTheirBoundsNamingTheValue) {
+  ServerProcess server(dir_.path() / "cache", ServerArgs());
+  const client::RemoteClient remote(server.connect());
+  v1::ExecuteRequest slow = Request(v1::EXECUTION_MODE_OPEN_LOOP, 1e-9);
+  v1::ExecuteRequest long_link = Request(v1::EXECUTION_MODE_OPEN_LOOP, 150);
+  long_link.set_link_timeout_ms(1e12);
+  v1::ExecuteRequest bad_mode = Request(static_cast<v1::ExecutionMode>(7), 150);
+  v1::ExecuteRequest tiny = Request(v1::EXECUTION_MODE_OPEN_LOOP, 150);
+  tiny.mutable_plan()->set_rotation_deg(3);
+  for (const auto& [request, expected] : std::vector<std::pair<v1::ExecuteRequest, std::string>>{
+           {slow, "finger_speed_um_per_s must be in 0.1..10000, got 1e-09"},
+           {long_link, "link_timeout_ms must be in 10..60000, got 1e+12"},
+           {bad_mode, "mode must be open loop (0) or closed loop (1), got 7"},
+           {tiny, "the requested rotation of 3 deg rounds to 0 rotation steps"}}) {
+    try {
+      remote.Execute(request, nullptr);
+      ADD_FAILURE() << "accepted: " << expected;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  }
+}
+
+// Verifies the finding "after the daemon dies, Watch serves a 22 s-old pose marked
+// tracking": the pose the server kept is marked not tracking once it is stale.
+TEST_F(DeviceTest, WatchMarksThePoseOfADeadDaemonNotTracking) {
+  DeviceProcess device(dir_.path(), domain_);
+  ServerProcess server(dir_.path() / "cache", ServerArgs());
+  const client::RemoteClient remote(server.connect());
+  // The first pose a new watcher gets: the server's latest, or the next one.
+  const auto first_pose = [&remote] {
+    v1::TrackedPose pose;
+    remote.Watch([&pose](const v1::WatchEvent& event) {
+      if (!event.has_pose()) return true;
+      pose = event.pose();
+      return false;
+    });
+    return pose;
+  };
+  ASSERT_TRUE(testing::WaitUntil([&] { return first_pose().tracking_ok(); }, 30s)) << device.Log();
+  device.Stop(SIGKILL);
+  EXPECT_TRUE(testing::WaitUntil([&] { return !first_pose().tracking_ok(); }, 30s));
 }
 
 // Verifies that an emergency stop through the service halts a moving finger at once,

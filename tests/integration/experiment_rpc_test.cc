@@ -110,9 +110,11 @@ TEST(ExperimentRpcTest, BadStudiesGetInvalidArgumentWithTheReason) {
   v1::ExperimentRequest bad_shard = BuiltinRequest("polygon");
   bad_shard.set_shard_index(2);
   bad_shard.set_shard_count(2);
+  v1::ExperimentRequest negative_shards = BuiltinRequest("polygon");  // was accepted as a whole study
+  negative_shards.set_shard_count(-3);
   for (const auto& [request, reason] : std::vector<std::pair<v1::ExperimentRequest, std::string>>{
            {unknown_condition, "slippery"}, {registered, "object_id"}, {no_rotation, "amplitude"},
-           {bad_shard, "2/2"}}) {
+           {bad_shard, "2/2"}, {negative_shards, "0/-3"}}) {
     const StudyAnswer answer = RunStudy(client, request, std::chrono::seconds(60));
     EXPECT_EQ(answer.status.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << reason;
     EXPECT_NE(answer.status.error_message().find(reason), std::string::npos)

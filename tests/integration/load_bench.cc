@@ -1,10 +1,15 @@
 // microdex_load_bench: throughput and latency of cache-hit plans (issue 5). Starts
 // its own microdex-server on 127.0.0.1 (or uses --server ADDR), computes the maps of
 // the built-in objects once, then runs N concurrent callers, each on its own
-// connection, planning the objects' default rotations for a fixed time.
+// connection, planning the objects' default rotations for a fixed time. With
+// --map-callers M, M more callers ask meanwhile for maps that are never cached (the
+// disk at ever new steps), so the latency of cached plans under map computations
+// shows; --map-workers W is passed to the server (W = --workers is the baseline in
+// which computations may take every worker).
 //
 //   microdex_load_bench [--callers 16] [--seconds 10] [--objects polygon,arbitrary]
-//                       [--server 127.0.0.1:50051] [--workers N]
+//                       [--server 127.0.0.1:50051] [--workers N] [--map-callers M]
+//                       [--map-workers W]
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -31,6 +36,8 @@ struct Options {
   std::vector<std::string> objects = {"polygon", "arbitrary"};
   std::string server;
   std::string workers;
+  int map_callers = 0;
+  std::string map_workers;
 };
 
 Options Parse(int argc, char** argv) {
@@ -47,6 +54,10 @@ Options Parse(int argc, char** argv) {
       options.server = value;
     } else if (flag == "--workers") {
       options.workers = value;
+    } else if (flag == "--map-callers") {
+      options.map_callers = std::stoi(value);
+    } else if (flag == "--map-workers") {
+      options.map_workers = value;
     } else if (flag == "--objects") {
       options.objects.clear();
       std::istringstream list(value);
@@ -88,7 +99,8 @@ int Run(const Options& options) {
   if (address.empty()) {
     dir.emplace();
     std::vector<std::string> args;
-    if (!options.workers.empty()) args = {"--workers", options.workers};
+    if (!options.workers.empty()) args.insert(args.end(), {"--workers", options.workers});
+    if (!options.map_workers.empty()) args.insert(args.end(), {"--map-workers", options.map_workers});
     server = std::make_unique<testing::ServerProcess>(dir->path() / "cache", args);
     address = server->address();
   }
@@ -117,6 +129,25 @@ int Run(const Options& options) {
   const auto end = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                std::chrono::duration<double>(options.seconds));
   std::vector<std::thread> callers;
+  std::atomic<int> maps_computed{0};
+  for (int m = 0; m < options.map_callers; ++m) {
+    callers.emplace_back([&, m] {
+      const auto stub = OwnStub(address);
+      for (int i = 0; std::chrono::steady_clock::now() < end; ++i) {
+        v1::MapsRequest request;
+        request.mutable_object()->set_builtin("disk");
+        request.mutable_params()->set_step_um(0.3 + 0.001 * (m + options.map_callers * i));
+        grpc::ClientContext context;
+        context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(600));
+        auto reader = stub->ComputeMaps(&context, request);
+        v1::MapsEvent event;
+        while (reader->Read(&event)) {
+          if (std::chrono::steady_clock::now() >= end) context.TryCancel();
+        }
+        if (reader->Finish().ok()) ++maps_computed;
+      }
+    });
+  }
   for (int c = 0; c < options.callers; ++c) {
     callers.emplace_back([&, c] {
       const auto stub = OwnStub(address);
@@ -138,6 +169,7 @@ int Run(const Options& options) {
   for (std::thread& thread : callers) thread.join();
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (options.map_callers > 0) std::printf("uncached maps completed meanwhile: %d\n", maps_computed.load());
   std::vector<double> all;
   for (const auto& list : latencies) all.insert(all.end(), list.begin(), list.end());
   std::sort(all.begin(), all.end());
