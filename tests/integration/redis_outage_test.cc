@@ -85,6 +85,15 @@ bool WaitForStore(const ServerProcess& server) {
   return WaitUntil([&] { return StoreAvailable(server) == 1; }, std::chrono::seconds(30));
 }
 
+// Once Redis answers again, `server` finds it by itself and stores new maps (the
+// polygon's at `step_um`, not computed before) there.
+void ExpectStoresAgain(const ServerProcess& server, const RedisProcess& redis, double step_um) {
+  ASSERT_TRUE(WaitForStore(server)) << server.Log();
+  const v1::MapsSummary stored = Maps(server, PolygonRequest(step_um));
+  EXPECT_EQ(stored.cache_tier(), "computed");
+  EXPECT_TRUE(WaitForEntry(redis, stored.map_key()));
+}
+
 std::string Health(const ServerProcess& server) {
   return RemoteClient(server.connect()).HealthStatus(v1::Planner::service_full_name());
 }
@@ -101,12 +110,8 @@ TEST(SharedCacheOutageTest, ServerStartsWhileRedisIsDownAndUsesItOnceItIsBack) {
   EXPECT_NE(server.Log().find("is unavailable"), std::string::npos) << server.Log();
 
   redis.Restart();
-  ASSERT_TRUE(WaitForStore(server))
-      << server.Log();
+  ExpectStoresAgain(server, redis, 2.5);
   EXPECT_NE(server.Log().find("is back"), std::string::npos) << server.Log();
-  const v1::MapsSummary stored = Maps(server, PolygonRequest(2.5));
-  EXPECT_EQ(stored.cache_tier(), "computed");
-  EXPECT_TRUE(WaitForEntry(redis, stored.map_key()));
 }
 
 TEST(SharedCacheOutageTest, RedisKilledWhileServingDegradesToMemoryAndComputing) {
@@ -126,10 +131,7 @@ TEST(SharedCacheOutageTest, RedisKilledWhileServingDegradesToMemoryAndComputing)
             1);
 
   redis.Restart();
-  ASSERT_TRUE(WaitForStore(server))
-      << server.Log();
-  const v1::MapsSummary after = Maps(server, PolygonRequest(4.0));
-  EXPECT_TRUE(WaitForEntry(redis, after.map_key()));
+  ExpectStoresAgain(server, redis, 4.0);
 }
 
 // Verifies the finding "a stalled Redis (SIGSTOP) times out even plans cached in
@@ -148,9 +150,7 @@ TEST(SharedCacheOutageTest, StalledRedisIsBypassedAndResumes) {
   EXPECT_EQ(Health(server), "SERVING");
   EXPECT_EQ(StoreAvailable(server), 0);
   redis.Resume();
-  ASSERT_TRUE(WaitForStore(server))
-      << server.Log();
-  EXPECT_EQ(Maps(server, PolygonRequest(5.0)).cache_tier(), "computed");
+  ExpectStoresAgain(server, redis, 5.0);
 }
 
 // Verifies the finding "a Redis value of another problem with the same sample count is
