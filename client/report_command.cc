@@ -3,7 +3,7 @@
 // paper's figures (1.79 % for 132 degrees, 3.3 % for 206).
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -19,6 +19,7 @@
 #include "device/core/stage_settle.h"
 #include "planner/contact/grasp_model.h"
 #include "planner/io/builtin_objects.h"
+#include "planner/io/json_values.h"
 #include "planner/maps/lazy_maps.h"
 #include "planner/search/planner.h"
 #include "planner/trajectory/plan_geometry.h"
@@ -303,9 +304,10 @@ int RunReportCommand(std::span<const std::string> args) {
   }
   if (o.out) {
     std::filesystem::create_directories(*o.out);
-    std::ofstream(std::filesystem::path(*o.out) / "report.json") << json.dump(2) << "\n";
-    std::ofstream text(std::filesystem::path(*o.out) / "report.txt");
+    internal::WriteFileText((std::filesystem::path(*o.out) / "report.json").string(), json.dump(2) + "\n");
+    std::ostringstream text;
     PrintTable(rows, errors, o.pose, text);
+    internal::WriteFileText((std::filesystem::path(*o.out) / "report.txt").string(), text.str());
   }
   const bool all_completed =
       std::all_of(rows.begin(), rows.end(), [](const Row& row) { return row.result.completed; });
