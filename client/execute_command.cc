@@ -152,7 +152,8 @@ int RunExecuteCommand(std::span<const std::string> args) {
     throw UsageError("--mode must be 'open' or 'closed', got '" + o.mode + "'");
   }
   const std::unique_ptr<client::RemoteClient> remote = ConnectToServer(o.remote);
-  const v1::ExecuteRequest request = MakeRequest(o, *remote);
+  v1::ExecuteRequest request;  // asks the device for its object unless --object is given
+  CallDevice(*o.remote.server, [&] { request = MakeRequest(o, *remote); });
   const bool json = o.json;
   v1::ExecuteResult result;
   PlanStatus plan_status = PlanStatus::kFound;

@@ -8,7 +8,7 @@
 namespace microdex {
 
 /// The canonical encoding of an object's geometry: its kind and its canonical points
-/// (Contour::canonical_points, MODEL.md section 1) as integers of 0.001 um. The name is
+/// (Contour::canonical_points, docs/model.md section 1) as integers of 0.001 um. The name is
 /// not part of it.
 std::string CanonicalObjectBytes(const Contour& contour);
 

@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -57,6 +58,17 @@ TEST(ProgressLineTest, UnknownFractionShowsASpinnerAndTheElapsedTime) {
 // run lasts at least 2 s, longer than the 0.5 s before the progress line shows.
 constexpr const char* kLongPlan = "plan --config big.json --time-limit 2 --no-files";
 
+// `text` without its "warning: " lines (the 100 um fingers are larger than the object,
+// which the CLI says whatever the progress settings).
+std::string WithoutWarnings(const std::string& text) {
+  std::string kept, line;
+  std::istringstream lines(text);
+  while (std::getline(lines, line)) {
+    if (line.rfind("warning: ", 0) != 0) kept += line + "\n";
+  }
+  return kept;
+}
+
 // `microdex <args>` run in `dir` by `script` under a pseudo-terminal, its stdout
 // discarded: what it drew on the terminal (its stderr).
 std::string RunOnTerminal(const std::filesystem::path& dir, const std::string& args) {
@@ -78,7 +90,7 @@ TEST(ProgressOnTerminalTest, PlanShowsASpinnerOnATerminal) {
 TEST(ProgressOnTerminalTest, QuietDrawsNothingOnATerminal) {
   const auto dir = TestDir();
   WriteText(dir, "big.json", R"({"radius_um": 100})");
-  EXPECT_EQ(RunOnTerminal(dir, std::string(kLongPlan) + " --quiet"), "");
+  EXPECT_EQ(WithoutWarnings(RunOnTerminal(dir, std::string(kLongPlan) + " --quiet")), "");
 }
 
 TEST(ProgressOnTerminalTest, NothingIsDrawnWhenStderrIsNotATerminal) {
@@ -86,7 +98,7 @@ TEST(ProgressOnTerminalTest, NothingIsDrawnWhenStderrIsNotATerminal) {
   WriteText(dir, "big.json", R"({"radius_um": 100})");
   const CliResult plan = RunCli(dir, kLongPlan);
   EXPECT_EQ(plan.exit_code, 4) << plan.err;
-  EXPECT_EQ(plan.err, "");
+  EXPECT_EQ(WithoutWarnings(plan.err), "");
   const CliResult maps = RunCli(dir, "maps --no-images");
   EXPECT_EQ(maps.exit_code, 0) << maps.err;
   EXPECT_EQ(maps.err, "");

@@ -268,9 +268,12 @@ class DashboardTest(unittest.TestCase):
         driver.find_element(By.ID, "estop").click()
         result = wait(driver, lambda d: d.find_element(By.ID, "stage-state").get_attribute("data-result"))
         self.assertIn("emergency stop", result)
-        # Checked through the server: the stop is latched at the device, so an execution
-        # that the CLI asks for is refused until a viewer releases it.
-        latched = self.cli("execute", "--server", self.server, "--token-file", self.tokens, check=False)
+        # Checked through the server: the stop is latched at the device, so a goal that
+        # the CLI asks for (sending the fingers home; an execution would be refused
+        # first because the object no longer lies at the plan's start) is refused until
+        # a viewer releases it.
+        latched = self.cli("device", "home", "--server", self.server, "--token-file", self.tokens,
+                           check=False)
         self.assertNotEqual(latched.returncode, 0, latched.stdout)
         self.assertIn("emergency stop", latched.stdout + latched.stderr)
         self.shot(driver, "stage-stopped")

@@ -509,8 +509,10 @@ TEST_F(DeviceTest, CommandsFollowTheGoalRulesAndRefuseWithTheReason) {
     ADD_FAILURE() << "an execution from another placement was not refused";
   } catch (const client::RemoteError& e) {
     EXPECT_EQ(e.code(), grpc::StatusCode::FAILED_PRECONDITION) << e.what();
-    EXPECT_NE(std::string(e.what()).find("the object lies at (1.5"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("um, 30.00 deg, the plan starts it at (0.000, 0.000) um, 0.00 deg"),
+    // The tracked pose (within 0.1 um and 0.1 degrees of the placement, checked above)
+    // and the plan's start, both named.
+    EXPECT_NE(std::string(e.what()).find("the object lies at ("), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the plan starts it at (0.000, 0.000) um, 0.00 deg"),
               std::string::npos)
         << e.what();
   }

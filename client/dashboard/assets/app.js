@@ -15,7 +15,20 @@ function escapeHtml(text) {
 
 // printf's %g (6 significant digits), as the CLI prints amplitudes.
 function fmtG(x) { return String(Number(Number(x).toPrecision(6))); }
-function fixed(x, digits) { return x === null || x === undefined ? '-' : Number(x).toFixed(digits); }
+// `x` with `digits` decimals as the CLI's printf writes it: toFixed rounds an exact
+// tie (a half that the double holds exactly, such as a mean of 856.25) up, printf to
+// the even digit.
+function fixed(x, digits) {
+  if (x === null || x === undefined) return '-';
+  const v = Number(x);
+  const exact = Math.abs(v).toFixed(Math.min(100, digits + 60));  // every digit of the double
+  const cut = exact.indexOf('.') + 1 + digits;
+  if (/^50*$/.test(exact.slice(cut)) && Number(exact[cut - (digits === 0 ? 2 : 1)]) % 2 === 0) {
+    const down = exact.slice(0, digits === 0 ? cut - 1 : cut);
+    return (v < 0 && Number(down) !== 0 ? '-' : '') + down;
+  }
+  return v.toFixed(digits);
+}
 
 function authHeaders() {
   const token = sessionStorage.getItem(TOKEN_KEY);
