@@ -1,10 +1,19 @@
+# Who may call: bearer tokens and the loopback check, shared with microdex-dashboard
+# (which guards its own HTTP address the same way).
+add_library(microdex_server_access STATIC loopback_address.cc token_auth.cc)
+add_library(microdex::server_access ALIAS microdex_server_access)
+target_include_directories(microdex_server_access PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(microdex_server_access PRIVATE OpenSSL::Crypto)
+target_compile_options(microdex_server_access PRIVATE -Wall -Wextra)
+
 # microdex-server: the gRPC service over the planner (docs/architecture.md). The library
 # holds everything but main(), so that tests link the same code.
 add_library(microdex_server_core STATIC
-  calls.cc device_bridge.cc device_bridge_command.cc device_bridge_execution.cc device_bridge_service.cc
+  call_runner.cc calls.cc device_bridge.cc device_bridge_command.cc device_bridge_execution.cc device_bridge_service.cc
   disk_store.cc experiment_call.cc job.cc job_registry.cc job_store.cc map_cache.cc map_key.cc map_store.cc planner_service.cc
-  precompute.cc problem.cc redis_store.cc server_config.cc server_metrics.cc token_auth.cc worker_pool.cc)
+  precompute.cc problem.cc redis_store.cc server_config.cc server_metrics.cc worker_pool.cc)
 add_library(microdex::server_core ALIAS microdex_server_core)
+target_link_libraries(microdex_server_core PUBLIC microdex::server_access)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET hiredis)
 target_link_libraries(microdex_server_core

@@ -82,11 +82,15 @@ class UnaryCall : public grpc::ServerUnaryReactor {
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
     grpc::ServerUnaryReactor::Finish(WithBoundedMessage(status));
   }
+  /// Finishes with an error (`status`), as StreamCall::Fail does.
+  void Fail(const grpc::Status& status) { Finish(status); }
 
   void OnCancel() override {
     control_->Cancel();
     Finish(grpc::Status(grpc::StatusCode::CANCELLED, "the client cancelled the call"));
   }
+  // gRPC's last use of the reactor: it drops its reference to itself, and lives on
+  // only while a task working for the call still holds it (its Finish then does nothing).
   void OnDone() override { self_.reset(); }
 
  private:

@@ -246,6 +246,102 @@ std::optional<dds::DeviceInfo> FreshInfo(const DeviceBridge& bridge) {
   return bridge.LatestInfo();
 }
 
+// What an ExecuteRequest asks for besides its plan, checked.
+struct ExecutionSettings {
+  TrajectoryOptions trajectory;  // at the requested finger speed
+  double link_timeout_ms = 0;    // 0: the daemon's default
+  bool closed_loop = false;
+};
+
+// The settings of `request`.
+// @throws std::invalid_argument for a speed, link timeout or mode out of range.
+ExecutionSettings SettingsOf(const v1::ExecuteRequest& request) {
+  ExecutionSettings settings;
+  double& speed = settings.trajectory.max_speed_um_per_s;
+  speed = request.has_finger_speed_um_per_s() ? request.finger_speed_um_per_s() : kDefaultSpeedUmPerS;
+  if (!(speed >= kMinSpeedUmPerS && speed <= kMaxSpeedUmPerS)) {
+    throw std::invalid_argument("finger_speed_um_per_s must be in " + Number(kMinSpeedUmPerS) + ".." +
+                                Number(kMaxSpeedUmPerS) + ", got " + Number(speed));
+  }
+  settings.link_timeout_ms = request.has_link_timeout_ms() ? request.link_timeout_ms() : 0.0;
+  if (request.has_link_timeout_ms() &&
+      !(settings.link_timeout_ms >= kMinLinkTimeoutMs && settings.link_timeout_ms <= kMaxLinkTimeoutMs)) {
+    throw std::invalid_argument("link_timeout_ms must be in " + Number(kMinLinkTimeoutMs) + ".." +
+                                Number(kMaxLinkTimeoutMs) + ", got " + Number(settings.link_timeout_ms));
+  }
+  if (request.mode() != v1::EXECUTION_MODE_OPEN_LOOP && request.mode() != v1::EXECUTION_MODE_CLOSED_LOOP) {
+    throw std::invalid_argument("mode must be open loop (0) or closed loop (1), got " +
+                                std::to_string(request.mode()));
+  }
+  settings.closed_loop = request.mode() == v1::EXECUTION_MODE_CLOSED_LOOP;
+  return settings;
+}
+
+// The planned trajectory of `plan` (whose geometry this fills in) at the settings' speed.
+// @throws std::invalid_argument when it would run longer than kMaxExecutionS.
+std::vector<TrajectoryFrame> PlannedFrames(Plan& plan, const Problem& problem,
+                                           const TrajectoryOptions& options) {
+  FillPlanGeometry(plan, problem.sampled(), problem.hand());
+  std::vector<TrajectoryFrame> frames = BuildTrajectory(plan, problem.sampled(), problem.hand(), options);
+  if (!frames.empty() && frames.back().time_s > kMaxExecutionS) {
+    throw std::invalid_argument("the trajectory would take " + Number(frames.back().time_s) +
+                                " s at finger_speed_um_per_s " + Number(options.max_speed_um_per_s) +
+                                ", longer than " + Number(kMaxExecutionS) + " s: raise the speed");
+  }
+  return frames;
+}
+
+// Runs the goals of `plan` from the fingers' positions `at_start`: open loop, one goal
+// (approach and the whole trajectory `frames`); closed loop, the approach with the
+// first step, then each further step corrected from the pose tracked after the
+// previous one, while the steps succeed. The outcome of the last goal sent.
+GoalOutcome RunGoals(Execution& execution, const Plan& plan, const Problem& problem,
+                     const std::vector<TrajectoryFrame>& frames, const ExecutionSettings& settings,
+                     const std::vector<Vec2>& at_start, RotationTracker& rotation) {
+  const double speed = settings.trajectory.max_speed_um_per_s;
+  if (!settings.closed_loop) return execution.Run(WithApproach(at_start, frames, speed), -1, rotation);
+  GoalOutcome outcome = execution.Run(WithApproach(at_start, StepFrames(frames, 0), speed), 0, rotation);
+  const int steps = static_cast<int>(plan.steps.size());
+  for (int k = 1; k < steps && outcome.state == dds::GoalState::kSucceeded; ++k) {
+    execution.WaitFreshPose(outcome.stamp_ns, rotation);
+    const std::vector<Vec2> fingers = execution.FreshFingers(outcome.stamp_ns);
+    const std::vector<TrajectoryFrame> step_frames = CorrectedStepFrames(
+        plan, problem.sampled(), problem.hand(), k, rotation.Pose(), fingers, settings.trajectory,
+        ClosedLoopRollEndRad(plan, problem.sampled(), k));
+    outcome = execution.Run(device::ToStageTrajectory(step_frames), k, rotation);
+  }
+  return outcome;
+}
+
+// Fills `result` with how the execution ended (`outcome`) and the rotation tracked
+// after it. The final rotation is the one tracked after the goal ended, also when it
+// was stopped (an emergency stop halts the object mid-roll).
+// @throws DeviceUnavailable when no pose comes after a successful goal.
+void FinishResult(Execution& execution, const Plan& plan, const GoalOutcome& outcome,
+                  RotationTracker& rotation, v1::ExecuteResult& result) {
+  bool stale = false;
+  try {
+    execution.WaitFreshPose(outcome.stamp_ns, rotation);
+  } catch (const DeviceUnavailable&) {
+    if (outcome.state == dds::GoalState::kSucceeded) throw;
+    stale = true;
+  }
+  result.set_completed(outcome.state == dds::GoalState::kSucceeded);
+  if (!result.completed()) {
+    result.set_reason("goal " + std::string(dds::ToString(outcome.state)) +
+                      (outcome.reason.empty() ? "" : ": " + outcome.reason) +
+                      (stale ? " (no tracked pose since: the final rotation is the last one tracked)" : ""));
+  }
+  result.set_tracked_final_deg(rotation.RotationDeg());
+  const double tracked = result.tracked_final_deg();
+  result.set_error_vs_planned_percent(100.0 * std::abs(tracked - plan.rotation_deg_reached) /
+                                      std::abs(plan.rotation_deg_reached));
+  result.set_error_vs_requested_percent(100.0 * std::abs(tracked - plan.rotation_deg_requested) /
+                                        std::abs(plan.rotation_deg_requested));
+  result.set_tracking_lost(rotation.lost());
+  result.set_goals(execution.goals());
+}
+
 }  // namespace
 
 dds::ObjectPose FreshPose(const DeviceBridge& bridge, std::int64_t after_ns) {
@@ -296,23 +392,7 @@ v1::GoalUpdate GoalToProto(const dds::GoalStatus& status) {
 v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Problem& problem,
                                const v1::ExecuteRequest& request, const CallControl& control,
                                const ExecutionSink& sink) {
-  TrajectoryOptions options;
-  options.max_speed_um_per_s = request.has_finger_speed_um_per_s() ? request.finger_speed_um_per_s()
-                                                                   : kDefaultSpeedUmPerS;
-  if (!(options.max_speed_um_per_s >= kMinSpeedUmPerS && options.max_speed_um_per_s <= kMaxSpeedUmPerS)) {
-    throw std::invalid_argument("finger_speed_um_per_s must be in " + Number(kMinSpeedUmPerS) + ".." +
-                                Number(kMaxSpeedUmPerS) + ", got " + Number(options.max_speed_um_per_s));
-  }
-  const double link_timeout_ms = request.has_link_timeout_ms() ? request.link_timeout_ms() : 0.0;
-  if (request.has_link_timeout_ms() &&
-      !(link_timeout_ms >= kMinLinkTimeoutMs && link_timeout_ms <= kMaxLinkTimeoutMs)) {
-    throw std::invalid_argument("link_timeout_ms must be in " + Number(kMinLinkTimeoutMs) + ".." +
-                                Number(kMaxLinkTimeoutMs) + ", got " + Number(link_timeout_ms));
-  }
-  if (request.mode() != v1::EXECUTION_MODE_OPEN_LOOP && request.mode() != v1::EXECUTION_MODE_CLOSED_LOOP) {
-    throw std::invalid_argument("mode must be open loop (0) or closed loop (1), got " +
-                                std::to_string(request.mode()));
-  }
+  const ExecutionSettings settings = SettingsOf(request);
   v1::ExecuteResult result;
   result.set_plan_status(static_cast<v1::PlanStatus>(static_cast<int>(found.status)));
   result.set_requested_deg(found.rotation_deg_requested);
@@ -326,26 +406,20 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
                                 " deg rounds to 0 rotation steps of " + Number(found.rotation_step_deg) +
                                 " deg: nothing to execute");
   }
+  // Every check that needs no motion comes first: the device's identity, then the
+  // trajectory's length.
   const std::optional<dds::DeviceInfo> device = FreshInfo(bridge);
   if (std::optional<std::string> mismatch = IdentityMismatch(problem, *device)) throw DeviceMismatch(*mismatch);
   Plan plan = found;
-  FillPlanGeometry(plan, problem.sampled(), problem.hand());
-  const std::vector<TrajectoryFrame> frames =
-      BuildTrajectory(plan, problem.sampled(), problem.hand(), options);
-  if (!frames.empty() && frames.back().time_s > kMaxExecutionS) {
-    throw std::invalid_argument("the trajectory would take " + Number(frames.back().time_s) +
-                                " s at finger_speed_um_per_s " + Number(options.max_speed_um_per_s) +
-                                ", longer than " + Number(kMaxExecutionS) + " s: raise the speed");
-  }
+  const std::vector<TrajectoryFrame> frames = PlannedFrames(plan, problem, settings.trajectory);
   if (!bridge.WaitForDevice(kDeviceWait)) {
     throw DeviceUnavailable("no microdex-device answers in DDS domain " + std::to_string(bridge.domain_id()));
   }
-  const bool closed = request.mode() == v1::EXECUTION_MODE_CLOSED_LOOP;
-  const int steps = static_cast<int>(plan.steps.size());
 
   const Clock::time_point started = Clock::now();
-  const DeviceBridge::Lease lease(bridge, HeartbeatPeriod(link_timeout_ms));
-  Execution execution(bridge, control, sink, link_timeout_ms, *device);
+  // Heartbeats go out while the lease lives: the daemon stops the goal if they stop.
+  const DeviceBridge::Lease lease(bridge, HeartbeatPeriod(settings.link_timeout_ms));
+  Execution execution(bridge, control, sink, settings.link_timeout_ms, *device);
   // A frame taken after the call began: the latest pose kept by the bridge may be a
   // previous daemon's, or show the scene before a reset.
   const dds::ObjectPose first_pose = FreshPose(bridge, dds::NowNs());
@@ -356,45 +430,8 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
   }
   RotationTracker rotation(first_pose);
   const std::vector<Vec2> at_start = execution.FreshFingers(0);
-
-  GoalOutcome outcome;
-  if (!closed) {
-    outcome = execution.Run(WithApproach(at_start, frames, options.max_speed_um_per_s), -1, rotation);
-  } else {
-    outcome = execution.Run(WithApproach(at_start, StepFrames(frames, 0), options.max_speed_um_per_s), 0,
-                            rotation);
-    for (int k = 1; k < steps && outcome.state == dds::GoalState::kSucceeded; ++k) {
-      execution.WaitFreshPose(outcome.stamp_ns, rotation);
-      const std::vector<Vec2> fingers = execution.FreshFingers(outcome.stamp_ns);
-      const std::vector<TrajectoryFrame> step_frames = CorrectedStepFrames(
-          plan, problem.sampled(), problem.hand(), k, rotation.Pose(), fingers, options,
-          ClosedLoopRollEndRad(plan, problem.sampled(), k));
-      outcome = execution.Run(device::ToStageTrajectory(step_frames), k, rotation);
-    }
-  }
-  // The final rotation is the one tracked after the goal ended, also when it was
-  // stopped (an emergency stop halts the object mid-roll).
-  bool stale = false;
-  try {
-    execution.WaitFreshPose(outcome.stamp_ns, rotation);
-  } catch (const DeviceUnavailable&) {
-    if (outcome.state == dds::GoalState::kSucceeded) throw;
-    stale = true;
-  }
-  result.set_completed(outcome.state == dds::GoalState::kSucceeded);
-  if (!result.completed()) {
-    result.set_reason("goal " + std::string(dds::ToString(outcome.state)) +
-                      (outcome.reason.empty() ? "" : ": " + outcome.reason) +
-                      (stale ? " (no tracked pose since: the final rotation is the last one tracked)" : ""));
-  }
-  result.set_tracked_final_deg(rotation.RotationDeg());
-  const double tracked = result.tracked_final_deg();
-  result.set_error_vs_planned_percent(100.0 * std::abs(tracked - plan.rotation_deg_reached) /
-                                      std::abs(plan.rotation_deg_reached));
-  result.set_error_vs_requested_percent(100.0 * std::abs(tracked - plan.rotation_deg_requested) /
-                                        std::abs(plan.rotation_deg_requested));
-  result.set_tracking_lost(rotation.lost());
-  result.set_goals(execution.goals());
+  const GoalOutcome outcome = RunGoals(execution, plan, problem, frames, settings, at_start, rotation);
+  FinishResult(execution, plan, outcome, rotation, result);
   result.set_seconds(std::chrono::duration<double>(Clock::now() - started).count());
   return result;
 }

@@ -35,7 +35,7 @@ class DiskStore final : public MapStore {
   void Store(std::string_view key, const FullMaps& maps) const override;
   bool Remove(std::string_view key) const override;
   std::vector<Entry> List() const override;
-  std::string_view tier() const override { return "disk"; }
+  MapSource tier() const override { return MapSource::kDisk; }
 
   /// Stores the object JSON of a registered object atomically.
   void StoreObject(std::string_view id, std::string_view json) const;

@@ -46,6 +46,15 @@ namespace {
 // How long in-flight calls may run on after SIGTERM before they are cancelled.
 constexpr auto kDrainGrace = std::chrono::seconds(5);
 
+// The signals that stop the server: SIGTERM and SIGINT.
+sigset_t StopSignals() {
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGINT);
+  return signals;
+}
+
 std::string ReadText(const std::string& path, const std::string& what) {
   std::ifstream file(path, std::ios::binary);
   std::ostringstream text;
@@ -122,6 +131,97 @@ int RunPrecompute(const ServerConfig& config) {
   return failed == 0 ? 0 : 1;
 }
 
+// The request workers of `config` (0: one per core) and how many of them may compute
+// maps at once (0: all but one, so that cached answers never wait behind computations).
+struct WorkerCounts {
+  int workers = 1;
+  int map_workers = 1;
+};
+
+WorkerCounts WorkersOf(const ServerConfig& config) {
+  WorkerCounts counts;
+  counts.workers = config.workers > 0
+                       ? config.workers
+                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  counts.map_workers = config.map_workers > 0 ? config.map_workers : std::max(1, counts.workers - 1);
+  return counts;
+}
+
+// The gRPC servers of a serving process: the main one, and with --health-listen a
+// second, plaintext one whose only service is the default health service (for probes
+// that have neither the CA nor a token).
+struct GrpcServers {
+  std::unique_ptr<grpc::Server> main;
+  int port = 0;
+  std::unique_ptr<grpc::Server> health;
+  int health_port = 0;
+
+  // Starts both; false (the reason on stderr) when an address cannot be bound.
+  bool Start(const ServerConfig& config, const std::vector<grpc::Service*>& services) {
+    // Before the builders: the default health service is then added to both servers.
+    grpc::EnableDefaultHealthCheckService(true);
+    grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+    grpc::ServerBuilder builder;
+    builder.AddListeningPort(config.listen, Credentials(config), &port);
+    for (grpc::Service* service : services) builder.RegisterService(service);
+    builder.SetMaxReceiveMessageSize(config.limits.max_message_mb << 20);
+    main = builder.BuildAndStart();
+    if (main == nullptr || port == 0) {
+      std::cerr << "microdex-server: error: cannot listen on " << config.listen << "\n";
+      return false;
+    }
+    if (config.health_listen.empty()) return true;
+    grpc::ServerBuilder health_builder;
+    health_builder.AddListeningPort(config.health_listen, grpc::InsecureServerCredentials(),
+                                    &health_port);
+    health = health_builder.BuildAndStart();
+    if (health == nullptr || health_port == 0) {
+      std::cerr << "microdex-server: error: cannot listen on " << config.health_listen << "\n";
+      return false;
+    }
+    return true;
+  }
+
+  // What both health services answer, for the server as a whole and for the Planner.
+  void SetServing(bool serving) const {
+    const std::string service_name = v1::Planner::service_full_name();
+    for (grpc::Server* each : {main.get(), health.get()}) {
+      if (each == nullptr) continue;
+      each->GetHealthCheckService()->SetServingStatus(serving);
+      each->GetHealthCheckService()->SetServingStatus(service_name, serving);
+    }
+  }
+};
+
+// The line that says the server is up, with what it serves and what it found on disk.
+void PrintServing(const ServerConfig& config, const std::string& host, const GrpcServers& servers,
+                  const WorkerCounts& counts, const std::filesystem::path& cache_dir,
+                  const DiskStore& disk, const ServerMetrics& metrics, const DeviceBridge* bridge,
+                  const JobRegistry& jobs) {
+  std::cout << "microdex-server: serving on " << host << ":" << servers.port << " (" << counts.workers
+            << " workers, " << counts.map_workers << " of them for map computations, cache " << cache_dir.string() << ", "
+            << disk.List().size() << " entries on disk, " << disk.removed_temporaries()
+            << " stale temporaries removed";
+  if (!config.redis.empty()) std::cout << ", shared map store in Redis at " << config.redis;
+  std::cout << ")";
+  if (metrics.port() != 0) std::cout << ", metrics on port " << metrics.port();
+  if (servers.health_port != 0) std::cout << ", health only on port " << servers.health_port;
+  if (bridge != nullptr) std::cout << ", device on DDS domain " << bridge->domain_id();
+  std::cout << ", " << jobs.loaded() << " jobs kept";
+  for (const std::string& path : jobs.discarded()) std::cout << ", discarded corrupt job file " << path;
+  std::cout << std::endl;
+}
+
+// Waits for SIGTERM or SIGINT (blocked in every thread by main) and returns it.
+int WaitForStopSignal() {
+  const sigset_t signals = StopSignals();
+  int received = 0;
+  sigwait(&signals, &received);
+  return received;
+}
+
+// Serves until a signal, then drains: the main server stops taking calls and cancels
+// those still running after kDrainGrace; the order below lets every call finish.
 int Serve(const ServerConfig& config) {
   const std::filesystem::path cache_dir =
       config.cache_dir.empty() ? DefaultCacheDir() : std::filesystem::path(config.cache_dir);
@@ -129,12 +229,10 @@ int Serve(const ServerConfig& config) {
   auto disk = std::make_shared<const DiskStore>(
       cache_dir, std::chrono::milliseconds(config.test_write_pause_ms), config.cache_disk_bytes);
   const std::shared_ptr<const MapStore> store = MapStoreOf(config, disk);
-  const int workers = config.workers > 0
-                          ? config.workers
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int map_workers = config.map_workers > 0 ? config.map_workers : std::max(1, workers - 1);
-  auto pool = std::make_unique<WorkerPool>(workers, config.queue_capacity, map_workers);
+  const WorkerCounts counts = WorkersOf(config);
+  auto pool = std::make_unique<WorkerPool>(counts.workers, config.queue_capacity, counts.map_workers);
   MapCache::Options cache_options{config.cache_memory_bytes, config.limits.max_map_seconds};
+  // Computations run as background tasks, on at most `map_workers` workers at once.
   cache_options.run_computation = [pool = pool.get()](std::function<void()> task) {
     pool->SubmitBackground(std::move(task));
   };
@@ -149,82 +247,37 @@ int Serve(const ServerConfig& config) {
                          },
                          &jobs};
   PlannerService service(config, std::move(auth), deps);
+  std::vector<grpc::Service*> services{&service};
   // With --device-domain: the DDS bridge to microdex-device and the Device service.
   std::unique_ptr<DeviceBridge> bridge;
   std::unique_ptr<DeviceService> device;
   if (config.device_domain >= 0) {
     bridge = std::make_unique<DeviceBridge>(config.device_domain);
     device = std::make_unique<DeviceService>(service, *bridge, deps);
+    services.push_back(device.get());
   }
 
-  grpc::EnableDefaultHealthCheckService(true);
-  grpc::reflection::InitProtoReflectionServerBuilderPlugin();
-  grpc::ServerBuilder builder;
-  int port = 0;
-  builder.AddListeningPort(config.listen, Credentials(config), &port);
-  builder.RegisterService(&service);
-  if (device != nullptr) builder.RegisterService(device.get());
-  builder.SetMaxReceiveMessageSize(config.limits.max_message_mb << 20);
-  std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
-  if (server == nullptr || port == 0) {
-    std::cerr << "microdex-server: error: cannot listen on " << config.listen << "\n";
-    return 1;
-  }
-  // With --health-listen: a second, plaintext server whose only service is the default
-  // health service (EnableDefaultHealthCheckService above applies to it too).
-  std::unique_ptr<grpc::Server> health_server;
-  int health_port = 0;
-  if (!config.health_listen.empty()) {
-    grpc::ServerBuilder health_builder;
-    health_builder.AddListeningPort(config.health_listen, grpc::InsecureServerCredentials(),
-                                    &health_port);
-    health_server = health_builder.BuildAndStart();
-    if (health_server == nullptr || health_port == 0) {
-      std::cerr << "microdex-server: error: cannot listen on " << config.health_listen << "\n";
-      return 1;
-    }
-  }
-  const std::string service_name = v1::Planner::service_full_name();
-  const auto set_serving = [&](bool serving) {
-    for (grpc::Server* each : {server.get(), health_server.get()}) {
-      if (each == nullptr) continue;
-      each->GetHealthCheckService()->SetServingStatus(serving);
-      each->GetHealthCheckService()->SetServingStatus(service_name, serving);
-    }
-  };
-  set_serving(false);  // starting
+  GrpcServers servers;
+  if (!servers.Start(config, services)) return 1;
+  servers.SetServing(false);  // starting
   const std::string host = config.listen.substr(0, config.listen.rfind(':'));
-  jobs.SetReplica(!config.replica.empty() ? config.replica : host + ":" + std::to_string(port));
+  jobs.SetReplica(!config.replica.empty() ? config.replica : host + ":" + std::to_string(servers.port));
   problems.PreloadBuiltins();
-  if (!config.ready_file.empty()) WriteReadyFile(config.ready_file, port, metrics.port(), health_port);
-  set_serving(true);
-  std::cout << "microdex-server: serving on " << host << ":" << port << " (" << workers
-            << " workers, " << map_workers << " of them for map computations, cache " << cache_dir.string() << ", "
-            << disk->List().size() << " entries on disk, " << disk->removed_temporaries()
-            << " stale temporaries removed";
-  if (!config.redis.empty()) std::cout << ", shared map store in Redis at " << config.redis;
-  std::cout << ")";
-  if (metrics.port() != 0) std::cout << ", metrics on port " << metrics.port();
-  if (health_port != 0) std::cout << ", health only on port " << health_port;
-  if (bridge != nullptr) std::cout << ", device on DDS domain " << bridge->domain_id();
-  std::cout << ", " << jobs.loaded() << " jobs kept";
-  for (const std::string& path : jobs.discarded()) std::cout << ", discarded corrupt job file " << path;
-  std::cout << std::endl;
+  if (!config.ready_file.empty()) {
+    WriteReadyFile(config.ready_file, servers.port, metrics.port(), servers.health_port);
+  }
+  servers.SetServing(true);
+  PrintServing(config, host, servers, counts, cache_dir, *disk, metrics, bridge.get(), jobs);
 
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGTERM);
-  sigaddset(&signals, SIGINT);
-  int received = 0;
-  sigwait(&signals, &received);
+  const int received = WaitForStopSignal();
   std::cout << "microdex-server: draining (signal " << received << ")" << std::endl;
-  set_serving(false);
-  server->Shutdown(std::chrono::system_clock::now() + kDrainGrace);
+  servers.SetServing(false);
+  servers.main->Shutdown(std::chrono::system_clock::now() + kDrainGrace);
   jobs.Shutdown();  // jobs still running stop and are kept as interrupted
   cache.Shutdown();
   pool.reset();  // runs what is queued (every call is finished by now), joins the workers
-  server->Wait();
-  if (health_server != nullptr) health_server->Shutdown(std::chrono::system_clock::now() + kDrainGrace);
+  servers.main->Wait();
+  if (servers.health != nullptr) servers.health->Shutdown(std::chrono::system_clock::now() + kDrainGrace);
   std::cout << "microdex-server: stopped" << std::endl;
   return 0;
 }
@@ -235,10 +288,7 @@ int Serve(const ServerConfig& config) {
 int main(int argc, char** argv) {
   using namespace microdex::server;
   // Every thread inherits this mask, so that only sigwait() sees the signals.
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGTERM);
-  sigaddset(&signals, SIGINT);
+  const sigset_t signals = StopSignals();
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
   signal(SIGPIPE, SIG_IGN);
 

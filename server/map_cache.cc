@@ -18,17 +18,6 @@ MapOutcome Found(std::shared_ptr<const FullMaps> maps, MapSource source) {
 
 }  // namespace
 
-std::string_view ToString(MapSource source) {
-  switch (source) {
-    case MapSource::kMemory: return "memory";
-    case MapSource::kDisk: return "disk";
-    case MapSource::kShared: return "shared";
-    case MapSource::kComputed: return "computed";
-    case MapSource::kCoalesced: return "coalesced";
-  }
-  return "unknown";
-}
-
 class MapCache::Waiter {
  public:
   Waiter(std::string key, std::function<void(double)> progress,
@@ -43,7 +32,11 @@ class MapCache::Waiter {
   bool cancelled_ = false;  // guarded by the cache's mutex
 };
 
-// One load or computation under way, and the requests waiting for it.
+// One load or computation under way, and the requests waiting for it. A flight lives
+// in `flights_` from the first request of its key until its outcome is delivered (or
+// no waiter is left): a request for the same key meanwhile joins it instead of loading
+// or computing again. Whoever removes a flight from `flights_`, under the lock, is the
+// one that answers its waiters, so each waiter is answered exactly once.
 struct MapCache::Flight {
   std::vector<Ticket> waiters;  // guarded by the cache's mutex; the first one started it
   std::atomic<bool> abandoned{false};
@@ -64,6 +57,9 @@ void MapCache::Get(const Ticket& ticket, const EntryInfo& info, const ComputeFn&
   const std::string& key = ticket->key_;
   std::shared_ptr<Flight> flight;
   {
+    // The lock guards the LRU, the flights and the tickets' `cancelled_`; it is never
+    // held while `done` or `progress` runs (they may call back into the cache) nor
+    // while the store is read or written.
     std::unique_lock lock(mutex_);
     if (ticket->cancelled_) return;
     if (shut_down_) {
@@ -97,9 +93,11 @@ void MapCache::Get(const Ticket& ticket, const EntryInfo& info, const ComputeFn&
 
 void MapCache::RunFlight(const std::string& key, const EntryInfo& info, const ComputeFn& compute,
                          const std::shared_ptr<Flight>& flight) {
+  // The store is read on the requesting thread, outside the lock: a slow store holds
+  // up only this request and those that joined its flight.
   if (std::shared_ptr<const FullMaps> stored = LoadFromStore(key, info)) {
     Complete(key, info, flight,
-             Found(std::move(stored), store_->tier() == "shared" ? MapSource::kShared : MapSource::kDisk));
+             Found(std::move(stored), store_->tier()));
     return;
   }
   {
@@ -119,49 +117,66 @@ void MapCache::Compute(const std::string& key, const EntryInfo& info, const Comp
   const auto deadline =
       start + std::chrono::duration_cast<StopCondition::Clock::duration>(
                   std::chrono::duration<double>(options_.max_compute_seconds));
+  // The flight's `abandoned` flag stops the computation when its last waiter cancels.
   const StopCondition stop(deadline, &flight->abandoned);
   const ProgressFn progress = [this, flight](double fraction) { Broadcast(flight, fraction); };
   while (true) {
-    {
-      std::lock_guard lock(mutex_);
-      ++stats_.computations;
-    }
-    auto maps = std::make_shared<FullMaps>();
-    MapOutcome outcome;
-    try {
-      if (compute(stop, progress, *maps) == MapStatus::kComplete) {
-        outcome.maps = std::move(maps);
-      }
-    } catch (const std::exception& e) {
-      outcome.error = e.what();
-    }
-    outcome.compute_seconds =
-        std::chrono::duration<double>(StopCondition::Clock::now() - start).count();
+    MapOutcome outcome = ComputeOnce(compute, stop, progress, start);
     if (outcome.maps != nullptr) {
       Complete(key, info, flight, std::move(outcome));
+      // After the waiters are answered: they need not wait for the store's write.
       WriteToStore(key);
       return;
     }
-    std::unique_lock lock(mutex_);
-    ++stats_.stopped_computations;
-    if (flight->waiters.empty()) {
-      flights_.erase(key);
-      return;
+    switch (AfterStopped(key, flight, deadline, outcome)) {
+      case Stopped::kForget: return;
+      case Stopped::kRetry: continue;
+      case Stopped::kReport:
+        Complete(key, info, flight, std::move(outcome));
+        return;
     }
-    if (outcome.error.empty() && !shut_down_ && StopCondition::Clock::now() < deadline) {
-      continue;  // everyone left, then someone new came before the computation ended
-    }
-    if (outcome.error.empty()) {
-      outcome.limit_exceeded = !shut_down_;
-      outcome.shutting_down = shut_down_;
-      outcome.error = shut_down_ ? "the server is shutting down"
-                                 : "the map computation exceeded the server's limit of " +
-                                       std::to_string(options_.max_compute_seconds) + " s";
-    }
-    lock.unlock();
-    Complete(key, info, flight, std::move(outcome));
-    return;
   }
+}
+
+MapOutcome MapCache::ComputeOnce(const ComputeFn& compute, const StopCondition& stop,
+                                 const ProgressFn& progress, StopCondition::Clock::time_point start) {
+  {
+    std::lock_guard lock(mutex_);
+    ++stats_.computations;
+  }
+  auto maps = std::make_shared<FullMaps>();
+  MapOutcome outcome;
+  try {
+    if (compute(stop, progress, *maps) == MapStatus::kComplete) outcome.maps = std::move(maps);
+  } catch (const std::exception& e) {
+    outcome.error = e.what();
+  }
+  outcome.compute_seconds = std::chrono::duration<double>(StopCondition::Clock::now() - start).count();
+  return outcome;
+}
+
+MapCache::Stopped MapCache::AfterStopped(const std::string& key, const std::shared_ptr<Flight>& flight,
+                                         StopCondition::Clock::time_point deadline,
+                                         MapOutcome& outcome) {
+  // Under the lock, so that no request joins the flight between the check for
+  // waiters and the flight's removal (it would wait forever).
+  std::lock_guard lock(mutex_);
+  ++stats_.stopped_computations;
+  if (flight->waiters.empty()) {
+    flights_.erase(key);
+    return Stopped::kForget;
+  }
+  if (outcome.error.empty() && !shut_down_ && StopCondition::Clock::now() < deadline) {
+    return Stopped::kRetry;  // everyone left, then someone new came before the computation ended
+  }
+  if (outcome.error.empty()) {
+    outcome.limit_exceeded = !shut_down_;
+    outcome.shutting_down = shut_down_;
+    outcome.error = shut_down_ ? "the server is shutting down"
+                               : "the map computation exceeded the server's limit of " +
+                                     std::to_string(options_.max_compute_seconds) + " s";
+  }
+  return Stopped::kReport;
 }
 
 std::shared_ptr<const FullMaps> MapCache::LoadFromStore(const std::string& key,
@@ -179,7 +194,7 @@ std::shared_ptr<const FullMaps> MapCache::LoadFromStore(const std::string& key,
     ++stats_.store_read_errors;
     return nullptr;
   }
-  const bool shared = store_->tier() == "shared";
+  const bool shared = store_->tier() == MapSource::kShared;
   if (loaded.status == MapStore::LoadStatus::kLoaded && loaded.maps.samples == info.samples) {
     std::lock_guard lock(mutex_);
     ++(shared ? stats_.shared_hits : stats_.disk_hits);
@@ -230,12 +245,14 @@ void MapCache::Complete(const std::string& key, const EntryInfo& info,
   }
   for (size_t i = 0; i < waiters.size(); ++i) {
     MapOutcome copy = outcome;
-    if (i > 0) copy.source = MapSource::kCoalesced;
+    if (i > 0) copy.source = MapSource::kCoalesced;  // the first waiter started the flight
     waiters[i]->done_(std::move(copy));
   }
 }
 
 void MapCache::Broadcast(const std::shared_ptr<Flight>& flight, double fraction) {
+  // At most one broadcast per whole percent, claimed without the lock: the computation
+  // reports far more often than the waiters need.
   const int percent = static_cast<int>(fraction * 100);
   int last = flight->last_percent.load();
   if (percent <= last || !flight->last_percent.compare_exchange_strong(last, percent)) return;
@@ -257,6 +274,8 @@ void MapCache::Cancel(const Ticket& ticket) {
   if (it == flights_.end()) return;
   std::vector<Ticket>& waiters = it->second->waiters;
   waiters.erase(std::remove(waiters.begin(), waiters.end(), ticket), waiters.end());
+  // The computation stops at its next poll; a request that joins before then clears
+  // the flag again, and Compute retries if the stop took effect first.
   if (waiters.empty()) it->second->abandoned = true;
 }
 

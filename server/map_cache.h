@@ -7,6 +7,7 @@
 #include <list>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -14,21 +15,10 @@
 
 #include "planner/maps/full_maps.h"
 #include "planner/stop_condition.h"
+#include "server/map_source.h"
 #include "server/map_store.h"
 
 namespace microdex::server {
-
-/// Where a request's maps came from.
-enum class MapSource {
-  kMemory,     ///< the in-memory LRU
-  kDisk,       ///< the on-disk store (checksum verified)
-  kShared,     ///< the store shared by several replicas (checksum verified)
-  kComputed,   ///< computed for this request
-  kCoalesced,  ///< delivered by another request's identical load or computation
-};
-
-/// "memory", "disk", "shared", "computed" or "coalesced".
-std::string_view ToString(MapSource source);
 
 /// What a request waiting for maps receives, exactly once.
 struct MapOutcome {
@@ -139,8 +129,10 @@ class MapCache {
   StoreUsage StoredUsage() const;
   /// False while the store cannot be reached (requests go on without it).
   bool store_available() const { return store_ == nullptr || store_->available(); }
-  /// The store's tier ("disk", "shared"), or "" without a store.
-  std::string_view store_tier() const { return store_ != nullptr ? store_->tier() : ""; }
+  /// The store's tier (kDisk or kShared), or none without a store.
+  std::optional<MapSource> store_tier() const {
+    return store_ != nullptr ? std::optional(store_->tier()) : std::nullopt;
+  }
   std::uint64_t memory_budget_bytes() const { return options_.memory_budget_bytes; }
 
  private:
@@ -155,8 +147,22 @@ class MapCache {
                     const EntryInfo& info);
   void RunFlight(const std::string& key, const EntryInfo& info, const ComputeFn& compute,
                  const std::shared_ptr<Flight>& flight);
+  // Computes the maps of `key` for `flight` until they are made, or its waiters are
+  // told why not, or none is left; a computation that every waiter left is run again
+  // when a new waiter joined before it stopped.
   void Compute(const std::string& key, const EntryInfo& info, const ComputeFn& compute,
                const std::shared_ptr<Flight>& flight);
+  // One run of `compute` (counted), timed from `start`; its error when it threw.
+  MapOutcome ComputeOnce(const ComputeFn& compute, const StopCondition& stop,
+                         const ProgressFn& progress, StopCondition::Clock::time_point start);
+  // What follows a computation that made no maps (`outcome`).
+  enum class Stopped {
+    kForget,  ///< no waiter is left: the flight is gone
+    kRetry,   ///< it was stopped for waiters that left, and new ones came: compute again
+    kReport,  ///< the waiters get `outcome`, now with the reason filled in
+  };
+  Stopped AfterStopped(const std::string& key, const std::shared_ptr<Flight>& flight,
+                       StopCondition::Clock::time_point deadline, MapOutcome& outcome);
   // The maps of `key` from the store, or null (missing, discarded or unreachable).
   std::shared_ptr<const FullMaps> LoadFromStore(const std::string& key, const EntryInfo& info);
   // Writes the maps of `key` held in memory to the store; failures are counted.

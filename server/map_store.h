@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "planner/maps/full_maps.h"
+#include "server/map_source.h"
 
 namespace microdex::server {
 
@@ -48,8 +49,8 @@ class MapStore {
   virtual bool Remove(std::string_view key) const = 0;
   /// Every map entry, in key order.
   virtual std::vector<Entry> List() const = 0;
-  /// "disk" or "shared": the cache tier that a hit in this store is (replies, metrics).
-  virtual std::string_view tier() const = 0;
+  /// kDisk or kShared: the cache tier that a hit in this store is (replies, metrics).
+  virtual MapSource tier() const = 0;
   /// False while the store cannot be reached (its calls throw Unavailable).
   virtual bool available() const { return true; }
 };

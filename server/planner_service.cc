@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <sstream>
 
 #include "planner/io/builtin_objects.h"
@@ -11,6 +10,7 @@
 #include "planner/maps/map_sizes.h"
 #include "planner/search/planner.h"
 #include "proto/convert.h"
+#include "server/call_runner.h"
 #include "server/experiment_call.h"
 #include "server/map_key.h"
 
@@ -22,31 +22,6 @@ using grpc::StatusCode;
 
 // The size of one chunk of streamed maps (under gRPC's 4 MiB message limit).
 constexpr size_t kMapsChunkBytes = size_t{1} << 20;
-
-// The status of the exception being handled.
-Status CurrentExceptionStatus() {
-  try {
-    throw;
-  } catch (const LimitError& e) {
-    return Status(StatusCode::RESOURCE_EXHAUSTED, e.what());
-  } catch (const NotFoundError& e) {
-    return Status(StatusCode::NOT_FOUND, e.what());
-  } catch (const MapStore::Unavailable& e) {
-    return Status(StatusCode::UNAVAILABLE, e.what());
-  } catch (const std::invalid_argument& e) {
-    return Status(StatusCode::INVALID_ARGUMENT, e.what());
-  } catch (const std::exception& e) {
-    return Status(StatusCode::INTERNAL, e.what());
-  } catch (...) {
-    return Status(StatusCode::INTERNAL, "unknown error");
-  }
-}
-
-Status QueueFull(const WorkerPool& pool) {
-  return Status(StatusCode::RESOURCE_EXHAUSTED,
-                "the server's queue is full (" + std::to_string(pool.capacity()) +
-                    " requests waiting); retry later");
-}
 
 // The steady-clock time `seconds` from now.
 StopCondition::Clock::time_point SecondsFromNow(double seconds) {
@@ -106,11 +81,8 @@ JobWatcher ExperimentWatcher(const std::shared_ptr<StreamCall<v1::ExperimentEven
         if (event.has_study()) call->Send(event.study());
         if (event.has_state()) *last = event.state();
       },
-      [call](const v1::JobEvent& event) {
-        v1::ExperimentEvent progress;
-        progress.mutable_progress()->set_stage("experiment");
-        progress.mutable_progress()->set_fraction_done(event.state().fraction_done());
-        call->Progress(std::move(progress));
+      [progress = ProgressSender(call, "experiment")](const v1::JobEvent& event) {
+        progress(event.state().fraction_done());
       },
       [call, last] {
         const Status status = FinalStatus(*last);
@@ -128,6 +100,23 @@ JobWatcher StreamWatcher(const std::shared_ptr<StreamCall<v1::JobEvent>>& call) 
                     [call](const v1::JobEvent& event) { call->Send(event); },
                     [call](const v1::JobEvent& event) { call->Progress(event); },
                     [call] { call->Finish({}, Status::OK); }};
+}
+
+// The figure that `request` asks for, drawn from the `maps` of `problem`.
+v1::MapImage MapImageOf(const Problem& problem, const FullMaps& maps,
+                        const v1::MapImageRequest& request) {
+  const std::string& name = problem.object_name();
+  const Figure figure =
+      request.kind() == v1::MAP_IMAGE_KIND_M2
+          ? M2Figure(maps, "M_2 of " + name)
+          : D3SliceFigure(maps, nullptr, request.slice_sample(),
+                          "D_3 of " + name + ", removed sample " +
+                              std::to_string(request.slice_sample()));
+  v1::MapImage image;
+  image.set_width(figure.width);
+  image.set_height(figure.height);
+  image.set_png(FigurePng(figure));
+  return image;
 }
 
 v1::JobEvent TrialEvent(const TrialRecord& record) {
@@ -159,41 +148,7 @@ int StudyPlans(const ExperimentSpec& spec) {
 }  // namespace
 
 PlannerService::PlannerService(const ServerConfig& config, TokenAuth auth, ServiceDeps deps)
-    : config_(config), auth_(std::move(auth)), deps_(std::move(deps)) {}
-
-std::optional<Status> PlannerService::Admit(const grpc::CallbackServerContext& context) const {
-  if (!auth_.required()) return std::nullopt;
-  const auto range = context.client_metadata().equal_range("authorization");
-  for (auto it = range.first; it != range.second; ++it) {
-    if (auth_.Allows(std::string_view(it->second.data(), it->second.size()))) return std::nullopt;
-  }
-  return Status(StatusCode::UNAUTHENTICATED,
-                range.first == range.second
-                    ? "missing bearer token (metadata 'authorization: Bearer <token>')"
-                    : "invalid bearer token");
-}
-
-template <typename Reply, typename Body>
-grpc::ServerUnaryReactor* PlannerService::RunUnary(grpc::CallbackServerContext* context,
-                                                   Reply* reply, const std::string& method,
-                                                   Body body) {
-  auto call = UnaryCall<Reply>::Start(context, reply, method, deps_.recorder);
-  if (const std::optional<Status> denied = Admit(*context)) {
-    call->Finish(*denied);
-  } else if (!deps_.pool->TrySubmit([call, body = std::move(body)] {
-               Reply answer;
-               Status status;
-               try {
-                 status = body(answer);
-               } catch (...) {
-                 status = CurrentExceptionStatus();
-               }
-               call->Finish(status, answer);
-             })) {
-    call->Finish(QueueFull(*deps_.pool));
-  }
-  return call.get();
-}
+    : config_(config), deps_(std::move(deps)), runner_(std::move(auth), *deps_.pool, deps_.recorder) {}
 
 void PlannerService::FetchMaps(const std::shared_ptr<const Problem>& problem,
                                const std::shared_ptr<CallControl>& control,
@@ -202,6 +157,9 @@ void PlannerService::FetchMaps(const std::shared_ptr<const Problem>& problem,
       problem->map_key(), std::move(progress), [done = std::move(done)](MapOutcome outcome) {
         done(outcome.maps != nullptr ? Status::OK : MissingMapsStatus(outcome), outcome);
       });
+  // When the client goes, its ticket is withdrawn: `done` is not called, and a
+  // computation that no request waits for any more stops and frees its worker. (The
+  // call itself is finished by its reactor's OnCancel.)
   MapCache* cache = deps_.cache;
   control->OnCancelled([cache, ticket] { cache->Cancel(ticket); });
   const MapCache::EntryInfo info{problem->object_name(), problem->sampled().size()};
@@ -217,6 +175,8 @@ v1::PlanReply PlannerService::Search(const v1::PlanRequest& request, const Probl
     plan_request.rotate_deg = BuiltinDefaultRotationDeg(request.object().builtin());
   }
   plan_request.start = StartFromProto(request.start());
+  // A request may ask for less than the server's limits (expansions, seconds), never
+  // for more; the call's deadline and the client's cancellation stop it too.
   const std::uint64_t max_expansions = config_.limits.max_expansions;
   plan_request.max_expansions = request.max_expansions() > 0
                                     ? std::min<std::uint64_t>(request.max_expansions(), max_expansions)
@@ -245,11 +205,12 @@ void PlannerService::StartPlan(const v1::PlanRequest& request,
                                const std::shared_ptr<CallControl>& control,
                                std::function<void(double)> progress,
                                std::function<void(const Status&, const v1::PlanReply&)> done) {
+  // Every failure goes to `done`, which answers the call (Plan, PlanStream, Execute).
   std::shared_ptr<const Problem> problem;
   try {
     problem = deps_.problems->Build(request.object(), request.params());
   } catch (...) {
-    done(CurrentExceptionStatus(), {});
+    done(StatusFromException(), {});
     return;
   }
   WorkerPool* pool = deps_.pool;
@@ -266,7 +227,7 @@ void PlannerService::StartPlan(const v1::PlanRequest& request,
                 try {
                   reply = Search(request, *problem, outcome, *control);
                 } catch (...) {
-                  result = CurrentExceptionStatus();
+                  result = StatusFromException();
                 }
                 done(result, reply);
               };
@@ -283,184 +244,127 @@ void PlannerService::StartPlan(const v1::PlanRequest& request,
 grpc::ServerUnaryReactor* PlannerService::Plan(grpc::CallbackServerContext* context,
                                                const v1::PlanRequest* request,
                                                v1::PlanReply* reply) {
-  auto call = UnaryCall<v1::PlanReply>::Start(context, reply, "Plan", deps_.recorder);
-  if (const std::optional<Status> denied = Admit(*context)) {
-    call->Finish(*denied);
-  } else if (!deps_.pool->TrySubmit([this, call, request = *request] {
-               StartPlan(request, call->control(), nullptr,
-                         [call](const Status& status, const v1::PlanReply& answer) {
-                           call->Finish(status, answer);
-                         });
-             })) {
-    call->Finish(QueueFull(*deps_.pool));
-  }
-  return call.get();
+  return runner_.RunUnary(
+      context, reply, "Plan",
+      [this, request = *request](const std::shared_ptr<UnaryCall<v1::PlanReply>>& call) {
+        StartPlan(request, call->control(), nullptr,
+                  [call](const Status& status, const v1::PlanReply& answer) {
+                    call->Finish(status, answer);
+                  });
+      });
 }
 
 grpc::ServerWriteReactor<v1::PlanEvent>* PlannerService::PlanStream(
     grpc::CallbackServerContext* context, const v1::PlanRequest* request) {
-  auto call = StreamCall<v1::PlanEvent>::Start(context, "PlanStream", deps_.recorder);
-  if (const std::optional<Status> denied = Admit(*context)) {
-    call->Fail(*denied);
-  } else if (!deps_.pool->TrySubmit([this, call, request = *request] {
-               auto progress = [call](double fraction) {
-                 v1::PlanEvent event;
-                 event.mutable_progress()->set_stage("maps");
-                 event.mutable_progress()->set_fraction_done(fraction);
-                 call->Progress(std::move(event));
-               };
-               StartPlan(request, call->control(), progress,
-                         [call](const Status& status, const v1::PlanReply& answer) {
-                           if (!status.ok()) {
-                             call->Fail(status);
-                             return;
-                           }
-                           v1::PlanEvent event;
-                           *event.mutable_reply() = answer;
-                           call->Finish({std::move(event)}, Status::OK);
-                         });
-             })) {
-    call->Fail(QueueFull(*deps_.pool));
-  }
-  return call.get();
+  return runner_.RunStream<v1::PlanEvent>(
+      context, "PlanStream",
+      [this, request = *request](const std::shared_ptr<StreamCall<v1::PlanEvent>>& call) {
+        StartPlan(request, call->control(), ProgressSender(call, "maps"),
+                  [call](const Status& status, const v1::PlanReply& answer) {
+                    if (!status.ok()) {
+                      call->Fail(status);
+                      return;
+                    }
+                    v1::PlanEvent event;
+                    *event.mutable_reply() = answer;
+                    call->Finish({std::move(event)}, Status::OK);
+                  });
+      });
 }
 
 grpc::ServerWriteReactor<v1::MapsEvent>* PlannerService::ComputeMaps(
     grpc::CallbackServerContext* context, const v1::MapsRequest* request) {
-  auto call = StreamCall<v1::MapsEvent>::Start(context, "ComputeMaps", deps_.recorder);
-  if (const std::optional<Status> denied = Admit(*context)) {
-    call->Fail(*denied);
-  } else if (!deps_.pool->TrySubmit([this, call, request = *request] {
-               std::shared_ptr<const Problem> problem;
-               try {
-                 problem = deps_.problems->Build(request.object(), request.params());
-               } catch (...) {
-                 call->Fail(CurrentExceptionStatus());
-                 return;
-               }
-               auto progress = [call](double fraction) {
-                 v1::MapsEvent event;
-                 event.mutable_progress()->set_stage("maps");
-                 event.mutable_progress()->set_fraction_done(fraction);
-                 call->Progress(std::move(event));
-               };
-               FetchMaps(problem, call->control(), progress,
-                         [call, problem, include = request.include_maps()](
-                             const Status& status, const MapOutcome& outcome) {
-                           if (!status.ok()) {
-                             call->Fail(status);
-                             return;
-                           }
-                           std::deque<v1::MapsEvent> events;
-                           if (include) {
-                             const std::string bytes = SerializeMaps(*outcome.maps);
-                             for (size_t at = 0; at < bytes.size(); at += kMapsChunkBytes) {
-                               events.emplace_back().set_maps_chunk(bytes.substr(at, kMapsChunkBytes));
-                             }
-                           }
-                           *events.emplace_back().mutable_summary() = Summarize(*problem, outcome);
-                           call->Finish(std::move(events), Status::OK);
-                         });
-             })) {
-    call->Fail(QueueFull(*deps_.pool));
-  }
-  return call.get();
+  return runner_.RunStream<v1::MapsEvent>(
+      context, "ComputeMaps",
+      [this, request = *request](const std::shared_ptr<StreamCall<v1::MapsEvent>>& call) {
+        std::shared_ptr<const Problem> problem =
+            deps_.problems->Build(request.object(), request.params());
+        FetchMaps(problem, call->control(), ProgressSender(call, "maps"),
+                  [call, problem, include = request.include_maps()](const Status& status,
+                                                                    const MapOutcome& outcome) {
+                    if (!status.ok()) {
+                      call->Fail(status);
+                      return;
+                    }
+                    // The maps (when asked for) and the summary are the final events:
+                    // a progress event still waiting is dropped, not sent after them.
+                    std::deque<v1::MapsEvent> events;
+                    if (include) {
+                      const std::string bytes = SerializeMaps(*outcome.maps);
+                      for (size_t at = 0; at < bytes.size(); at += kMapsChunkBytes) {
+                        events.emplace_back().set_maps_chunk(bytes.substr(at, kMapsChunkBytes));
+                      }
+                    }
+                    *events.emplace_back().mutable_summary() = Summarize(*problem, outcome);
+                    call->Finish(std::move(events), Status::OK);
+                  });
+      });
 }
 
 grpc::ServerUnaryReactor* PlannerService::GetMapImage(grpc::CallbackServerContext* context,
                                                       const v1::MapImageRequest* request,
                                                       v1::MapImage* reply) {
-  auto call = UnaryCall<v1::MapImage>::Start(context, reply, "GetMapImage", deps_.recorder);
-  if (const std::optional<Status> denied = Admit(*context)) {
-    call->Finish(*denied);
-  } else if (!deps_.pool->TrySubmit([this, call, request = *request] {
-               std::shared_ptr<const Problem> problem;
-               try {
-                 problem = deps_.problems->Build(request.object(), request.params());
-                 if (request.kind() != v1::MAP_IMAGE_KIND_M2 &&
-                     request.kind() != v1::MAP_IMAGE_KIND_D3_SLICE) {
-                   throw std::invalid_argument("map image kind must be M2 or D3_SLICE, got " +
-                                               std::to_string(request.kind()));
-                 }
-               } catch (...) {
-                 call->Finish(CurrentExceptionStatus());
-                 return;
-               }
-               FetchMaps(problem, call->control(), nullptr,
-                         [call, problem, request](const Status& status, const MapOutcome& outcome) {
-                           if (!status.ok()) {
-                             call->Finish(status);
-                             return;
-                           }
-                           v1::MapImage image;
-                           try {
-                             const std::string& name = problem->object_name();
-                             const Figure figure =
-                                 request.kind() == v1::MAP_IMAGE_KIND_M2
-                                     ? M2Figure(*outcome.maps, "M_2 of " + name)
-                                     : D3SliceFigure(*outcome.maps, nullptr, request.slice_sample(),
-                                                     "D_3 of " + name + ", removed sample " +
-                                                         std::to_string(request.slice_sample()));
-                             image.set_width(figure.width);
-                             image.set_height(figure.height);
-                             image.set_png(FigurePng(figure));
-                           } catch (...) {
-                             call->Finish(CurrentExceptionStatus());
-                             return;
-                           }
-                           call->Finish(Status::OK, image);
-                         });
-             })) {
-    call->Finish(QueueFull(*deps_.pool));
-  }
-  return call.get();
+  return runner_.RunUnary(
+      context, reply, "GetMapImage",
+      [this, request = *request](const std::shared_ptr<UnaryCall<v1::MapImage>>& call) {
+        std::shared_ptr<const Problem> problem =
+            deps_.problems->Build(request.object(), request.params());
+        if (request.kind() != v1::MAP_IMAGE_KIND_M2 &&
+            request.kind() != v1::MAP_IMAGE_KIND_D3_SLICE) {
+          throw std::invalid_argument("map image kind must be M2 or D3_SLICE, got " +
+                                      std::to_string(request.kind()));
+        }
+        FetchMaps(problem, call->control(), nullptr,
+                  [call, problem, request](const Status& status, const MapOutcome& outcome) {
+                    if (!status.ok()) {
+                      call->Finish(status);
+                      return;
+                    }
+                    // Guarded here too: this may run on the computing worker, after the
+                    // task above has returned.
+                    RunGuarded(call, [&](const auto& guarded) {
+                      guarded->Finish(Status::OK, MapImageOf(*problem, *outcome.maps, request));
+                    });
+                  });
+      });
 }
 
 grpc::ServerWriteReactor<v1::ExperimentEvent>* PlannerService::RunExperiment(
     grpc::CallbackServerContext* context, const v1::ExperimentRequest* request) {
-  auto call = StreamCall<v1::ExperimentEvent>::Start(context, "RunExperiment", deps_.recorder);
-  if (const std::optional<Status> denied = Admit(*context)) {
-    call->Fail(*denied);
-  } else if (!deps_.pool->TrySubmit([this, call, request = *request] {
-               v1::JobSpec spec;
-               *spec.mutable_study() = request;
-               std::shared_ptr<Job> job;
-               try {
-                 job = LaunchJob(spec, call->control()->deadline());
-               } catch (...) {
-                 call->Fail(CurrentExceptionStatus());
-                 return;
-               }
-               // The study runs as a job (listed, kept, watchable), which this call
-               // follows and stops when its caller leaves.
-               call->control()->OnCancelled([job] { job->Cancel("the RunExperiment caller left"); });
-               job->Watch(ExperimentWatcher(call));
-             })) {
-    call->Fail(QueueFull(*deps_.pool));
-  }
-  return call.get();
+  return runner_.RunStream<v1::ExperimentEvent>(
+      context, "RunExperiment",
+      [this, request = *request](const std::shared_ptr<StreamCall<v1::ExperimentEvent>>& call) {
+        v1::JobSpec spec;
+        *spec.mutable_study() = request;
+        const std::shared_ptr<Job> job = LaunchJob(spec, call->control()->deadline());
+        // The study runs as a job (listed, kept, watchable), which this call
+        // follows and stops when its caller leaves.
+        call->control()->OnCancelled([job] { job->Cancel("the RunExperiment caller left"); });
+        job->Watch(ExperimentWatcher(call));
+      });
 }
 
 grpc::ServerUnaryReactor* PlannerService::RegisterObject(grpc::CallbackServerContext* context,
                                                          const v1::RegisterObjectRequest* request,
                                                          v1::RegisterObjectReply* reply) {
-  return RunUnary(context, reply, "RegisterObject",
-                  [this, shape = request->shape()](v1::RegisterObjectReply& answer) {
-                    const std::shared_ptr<const Contour> contour =
-                        deps_.problems->Register(ShapeFromProto(shape));
-                    answer.set_object_id(ObjectId(*contour));
-                    answer.set_name(contour->name());
-                    answer.set_points(static_cast<int>(contour->points().size()));
-                    answer.set_perimeter_um(contour->perimeter_um());
-                    answer.set_area_um2(contour->area_um2());
-                    return Status::OK;
-                  });
+  return runner_.Answer(context, reply, "RegisterObject",
+                        [this, shape = request->shape()](v1::RegisterObjectReply& answer) {
+                          const std::shared_ptr<const Contour> contour =
+                              deps_.problems->Register(ShapeFromProto(shape));
+                          answer.set_object_id(ObjectId(*contour));
+                          answer.set_name(contour->name());
+                          answer.set_points(static_cast<int>(contour->points().size()));
+                          answer.set_perimeter_um(contour->perimeter_um());
+                          answer.set_area_um2(contour->area_um2());
+                          return Status::OK;
+                        });
 }
 
 grpc::ServerUnaryReactor* PlannerService::ListCache(grpc::CallbackServerContext* context,
                                                     const v1::ListCacheRequest*,
                                                     v1::ListCacheReply* reply) {
-  return RunUnary(context, reply, "ListCache", [this](v1::ListCacheReply& answer) {
+  // On a worker: listing a shared store is a round trip to Redis.
+  return runner_.Answer(context, reply, "ListCache", [this](v1::ListCacheReply& answer) {
     for (const MapCache::ListedEntry& e : deps_.cache->List()) {
       v1::CacheEntry* entry = answer.add_entries();
       entry->set_map_key(e.key);
@@ -479,58 +383,61 @@ grpc::ServerUnaryReactor* PlannerService::ListCache(grpc::CallbackServerContext*
 grpc::ServerUnaryReactor* PlannerService::EvictCache(grpc::CallbackServerContext* context,
                                                      const v1::EvictCacheRequest* request,
                                                      v1::EvictCacheReply* reply) {
-  return RunUnary(context, reply, "EvictCache",
-                  [this, request = *request](v1::EvictCacheReply& answer) {
-                    if (!request.map_key().empty() && !IsContentKey(request.map_key())) {
-                      return Status(StatusCode::INVALID_ARGUMENT,
-                                    "map_key must be 64 lowercase hex digits, got '" +
-                                        request.map_key() + "'");
-                    }
-                    answer.set_evicted(deps_.cache->Evict(request.map_key(), request.from_disk()));
-                    deps_.problems->Clear();
-                    return Status::OK;
-                  });
+  return runner_.Answer(context, reply, "EvictCache",
+                        [this, request = *request](v1::EvictCacheReply& answer) {
+                          if (!request.map_key().empty() && !IsContentKey(request.map_key())) {
+                            return Status(StatusCode::INVALID_ARGUMENT,
+                                          "map_key must be 64 lowercase hex digits, got '" +
+                                              request.map_key() + "'");
+                          }
+                          answer.set_evicted(
+                              deps_.cache->Evict(request.map_key(), request.from_disk()));
+                          // The problems hold lazily expanded maps of the evicted entries.
+                          deps_.problems->Clear();
+                          return Status::OK;
+                        });
 }
 
 grpc::ServerUnaryReactor* PlannerService::GetServerInfo(grpc::CallbackServerContext* context,
                                                         const v1::ServerInfoRequest*,
                                                         v1::ServerInfo* reply) {
-  auto call = UnaryCall<v1::ServerInfo>::Start(context, reply, "GetServerInfo", deps_.recorder);
-  if (const std::optional<Status> denied = Admit(*context)) {
-    call->Finish(*denied);
-    return call.get();
-  }
-  v1::ServerInfo info;
-  info.set_version(MICRODEX_VERSION);
-  info.set_model_version(std::string(kModelVersion));
-  v1::Limits* limits = info.mutable_limits();
-  limits->set_max_points(config_.limits.max_points);
-  limits->set_max_perimeter_um(config_.limits.max_perimeter_um);
-  limits->set_max_samples(config_.limits.max_samples);
-  limits->set_max_expansions(config_.limits.max_expansions);
-  limits->set_max_seconds(config_.limits.max_plan_seconds);
-  limits->set_queue_capacity(deps_.pool->capacity());
-  limits->set_workers(deps_.pool->workers());
-  info.set_auth_required(auth_.required());
-  info.set_tls(!config_.tls_cert_file.empty());
-  for (const std::string& name : BuiltinObjectNames()) info.add_builtin_objects(name);
-  call->Finish(Status::OK, info);
-  return call.get();
+  return runner_.Answer(
+      context, reply, "GetServerInfo",
+      [this](v1::ServerInfo& info) {
+        info.set_version(MICRODEX_VERSION);
+        info.set_model_version(std::string(kModelVersion));
+        v1::Limits* limits = info.mutable_limits();
+        limits->set_max_points(config_.limits.max_points);
+        limits->set_max_perimeter_um(config_.limits.max_perimeter_um);
+        limits->set_max_samples(config_.limits.max_samples);
+        limits->set_max_expansions(config_.limits.max_expansions);
+        limits->set_max_seconds(config_.limits.max_plan_seconds);
+        limits->set_queue_capacity(deps_.pool->capacity());
+        limits->set_workers(deps_.pool->workers());
+        info.set_auth_required(runner_.auth_required());
+        info.set_tls(!config_.tls_cert_file.empty());
+        for (const std::string& name : BuiltinObjectNames()) info.add_builtin_objects(name);
+        return Status::OK;
+      },
+      RunOn::kHandler);
 }
 
 // ---- jobs ----
 
 std::shared_ptr<Job> PlannerService::LaunchJob(const v1::JobSpec& spec,
-                                               StopCondition::Clock::time_point deadline) {
+                                               StopCondition::Clock::time_point deadline,
+                                               v1::JobInfo* registered) {
   std::shared_ptr<Job> job;
   if (spec.has_study()) {
     ExperimentSpec study = StudyFromProto(spec.study(), *deps_.problems, config_.limits);
     job = deps_.jobs->Create(spec, deadline);
+    if (registered != nullptr) *registered = job->Info();
     deps_.pool->Submit([this, job, study = std::move(study)] { RunStudyJob(*job, study); });
   } else if (spec.has_maps()) {
     std::shared_ptr<const Problem> problem =
         deps_.problems->Build(spec.maps().object(), spec.maps().params());
     job = deps_.jobs->Create(spec, deadline);
+    if (registered != nullptr) *registered = job->Info();
     deps_.pool->Submit([this, job, problem] { RunMapsJob(job, problem); });
   } else {
     throw std::invalid_argument("a job needs a study or a maps request");
@@ -559,7 +466,7 @@ void PlannerService::RunStudyJob(Job& job, const ExperimentSpec& study) const {
     }
     job.Finish(Status::OK);
   } catch (...) {
-    job.Finish(CurrentExceptionStatus());
+    job.Finish(StatusFromException());
   }
 }
 
@@ -580,80 +487,71 @@ void PlannerService::RunMapsJob(const std::shared_ptr<Job>& job,
 grpc::ServerUnaryReactor* PlannerService::StartJob(grpc::CallbackServerContext* context,
                                                    const v1::StartJobRequest* request,
                                                    v1::JobInfo* reply) {
-  return RunUnary(context, reply, "StartJob", [this, spec = request->spec()](v1::JobInfo& answer) {
-    answer = LaunchJob(spec, StopCondition::Clock::time_point::max())->Info();
-    return Status::OK;
-  });
+  return runner_.Answer(context, reply, "StartJob",
+                        [this, spec = request->spec()](v1::JobInfo& answer) {
+                          // The state as registered (queued): read after the submit, it
+                          // could already be running.
+                          LaunchJob(spec, StopCondition::Clock::time_point::max(), &answer);
+                          return Status::OK;
+                        });
 }
+
+// ListJobs, WatchJob, CancelJob and GetServerLoad run on gRPC's thread, not on the
+// worker pool: they must answer while every worker runs a job, and they only read
+// the registry or queue events (watching is queueing only).
 
 grpc::ServerUnaryReactor* PlannerService::ListJobs(grpc::CallbackServerContext* context,
                                                    const v1::ListJobsRequest*,
                                                    v1::ListJobsReply* reply) {
-  // Not on the worker pool (nor CancelJob, GetServerLoad): these must answer while
-  // every worker runs a job.
-  auto call = UnaryCall<v1::ListJobsReply>::Start(context, reply, "ListJobs", deps_.recorder);
-  if (const std::optional<Status> denied = Admit(*context)) {
-    call->Finish(*denied);
-    return call.get();
-  }
-  v1::ListJobsReply jobs;
-  for (const v1::JobInfo& info : deps_.jobs->List()) *jobs.add_jobs() = info;
-  call->Finish(Status::OK, jobs);
-  return call.get();
+  return runner_.Answer(
+      context, reply, "ListJobs",
+      [this](v1::ListJobsReply& jobs) {
+        for (const v1::JobInfo& info : deps_.jobs->List()) *jobs.add_jobs() = info;
+        return Status::OK;
+      },
+      RunOn::kHandler);
 }
 
 grpc::ServerWriteReactor<v1::JobEvent>* PlannerService::WatchJob(
     grpc::CallbackServerContext* context, const v1::JobRequest* request) {
-  auto call = StreamCall<v1::JobEvent>::Start(context, "WatchJob", deps_.recorder);
-  if (const std::optional<Status> denied = Admit(*context)) {
-    call->Fail(*denied);
-    return call.get();
-  }
-  // Not on the worker pool: watching is queueing only, and must not wait behind jobs.
-  try {
-    deps_.jobs->Find(request->job_id())->Watch(StreamWatcher(call));
-  } catch (...) {
-    call->Fail(CurrentExceptionStatus());
-  }
-  return call.get();
+  return runner_.RunStream<v1::JobEvent>(
+      context, "WatchJob",
+      [this, id = request->job_id()](const std::shared_ptr<StreamCall<v1::JobEvent>>& call) {
+        deps_.jobs->Find(id)->Watch(StreamWatcher(call));
+      },
+      RunOn::kHandler);
 }
 
 grpc::ServerUnaryReactor* PlannerService::CancelJob(grpc::CallbackServerContext* context,
                                                     const v1::JobRequest* request,
                                                     v1::JobInfo* reply) {
-  auto call = UnaryCall<v1::JobInfo>::Start(context, reply, "CancelJob", deps_.recorder);
-  if (const std::optional<Status> denied = Admit(*context)) {
-    call->Finish(*denied);
-    return call.get();
-  }
-  try {
-    const std::shared_ptr<Job> job = deps_.jobs->Find(request->job_id());
-    job->Cancel("cancelled by CancelJob");
-    call->Finish(Status::OK, job->Info());
-  } catch (...) {
-    call->Finish(CurrentExceptionStatus());
-  }
-  return call.get();
+  return runner_.Answer(
+      context, reply, "CancelJob",
+      [this, id = request->job_id()](v1::JobInfo& answer) {
+        const std::shared_ptr<Job> job = deps_.jobs->Find(id);
+        job->Cancel("cancelled by CancelJob");
+        answer = job->Info();
+        return Status::OK;
+      },
+      RunOn::kHandler);
 }
 
 grpc::ServerUnaryReactor* PlannerService::GetServerLoad(grpc::CallbackServerContext* context,
                                                         const v1::ServerLoadRequest*,
                                                         v1::ServerLoad* reply) {
-  auto call = UnaryCall<v1::ServerLoad>::Start(context, reply, "GetServerLoad", deps_.recorder);
-  if (const std::optional<Status> denied = Admit(*context)) {
-    call->Finish(*denied);
-    return call.get();
-  }
-  v1::ServerLoad load;
-  load.set_workers(deps_.pool->workers());
-  load.set_workers_busy(deps_.pool->busy());
-  load.set_queued(static_cast<int>(deps_.pool->queued()));
-  load.set_queue_capacity(deps_.pool->capacity());
-  load.set_jobs_running(deps_.jobs->active());
-  load.set_jobs_kept(deps_.jobs->kept());
-  load.set_replica(deps_.jobs->replica());
-  call->Finish(Status::OK, load);
-  return call.get();
+  return runner_.Answer(
+      context, reply, "GetServerLoad",
+      [this](v1::ServerLoad& load) {
+        load.set_workers(deps_.pool->workers());
+        load.set_workers_busy(deps_.pool->busy());
+        load.set_queued(static_cast<int>(deps_.pool->queued()));
+        load.set_queue_capacity(deps_.pool->capacity());
+        load.set_jobs_running(deps_.jobs->active());
+        load.set_jobs_kept(deps_.jobs->kept());
+        load.set_replica(deps_.jobs->replica());
+        return Status::OK;
+      },
+      RunOn::kHandler);
 }
 
 }  // namespace microdex::server

@@ -5,6 +5,7 @@
 
 #include "microdex/v1/microdex.grpc.pb.h"
 #include "planner/experiment/experiment_spec.h"
+#include "server/call_runner.h"
 #include "server/calls.h"
 #include "server/job_registry.h"
 #include "server/map_cache.h"
@@ -27,9 +28,10 @@ struct ServiceDeps {
 
 /// microdex.v1.Planner over the planner library, on gRPC's callback API. Handlers
 /// only check the token and queue a task on the worker pool (RESOURCE_EXHAUSTED when
-/// the queue is full); the tasks validate, fetch the maps through the cache and plan,
-/// polling a stop condition that the call's deadline and the client's cancellation
-/// trigger.
+/// the queue is full), through CallRunner; the tasks validate, fetch the maps through
+/// the cache and plan, polling a stop condition that the call's deadline and the
+/// client's cancellation trigger. The job queries (list, watch, cancel) and the
+/// server's info and load answer at once, without the pool.
 class PlannerService final : public v1::Planner::CallbackService {
  public:
   PlannerService(const ServerConfig& config, TokenAuth auth, ServiceDeps deps);
@@ -77,23 +79,22 @@ class PlannerService final : public v1::Planner::CallbackService {
   void StartPlan(const v1::PlanRequest& request, const std::shared_ptr<CallControl>& control,
                  std::function<void(double)> progress,
                  std::function<void(const grpc::Status&, const v1::PlanReply&)> done);
-  /// Nothing when the call's bearer token is accepted (or none is required), else
-  /// UNAUTHENTICATED with the reason.
-  std::optional<grpc::Status> Admit(const grpc::CallbackServerContext& context) const;
+  /// How this service starts its calls (the token check, the worker pool), for the
+  /// other services on the same pool and tokens (Device).
+  const CallRunner& calls() const { return runner_; }
 
  private:
   // Receives the maps of a problem, or the status that says why there are none.
   using MapsDone = std::function<void(const grpc::Status&, const MapOutcome&)>;
 
-  template <typename Reply, typename Body>
-  grpc::ServerUnaryReactor* RunUnary(grpc::CallbackServerContext* context, Reply* reply,
-                                     const std::string& method, Body body);
   void FetchMaps(const std::shared_ptr<const Problem>& problem,
                  const std::shared_ptr<CallControl>& control,
                  std::function<void(double)> progress, MapsDone done);
   // Validates `spec` (throwing as the direct call would fail), registers its job and
-  // queues its work; the job is cancelled at `deadline`.
-  std::shared_ptr<Job> LaunchJob(const v1::JobSpec& spec, StopCondition::Clock::time_point deadline);
+  // queues its work; the job is cancelled at `deadline`. `registered` (may be null)
+  // receives the job's info as registered, before a worker can start it.
+  std::shared_ptr<Job> LaunchJob(const v1::JobSpec& spec, StopCondition::Clock::time_point deadline,
+                                 v1::JobInfo* registered = nullptr);
   // The work of a study job and of a maps job, on a worker.
   void RunStudyJob(Job& job, const ExperimentSpec& study) const;
   void RunMapsJob(const std::shared_ptr<Job>& job, const std::shared_ptr<const Problem>& problem);
@@ -101,8 +102,8 @@ class PlannerService final : public v1::Planner::CallbackService {
                        const MapOutcome& maps, const CallControl& control) const;
 
   const ServerConfig config_;
-  const TokenAuth auth_;
   const ServiceDeps deps_;
+  const CallRunner runner_;
 };
 
 }  // namespace microdex::server

@@ -50,7 +50,7 @@ class RedisStore final : public MapStore {
   void Store(std::string_view key, const FullMaps& maps) const override;
   bool Remove(std::string_view key) const override;
   std::vector<Entry> List() const override;
-  std::string_view tier() const override { return "shared"; }
+  MapSource tier() const override { return MapSource::kShared; }
   bool available() const override { return !down_.load(); }
 
   /// The Redis key of the entry of `key` (tests corrupt it on purpose).

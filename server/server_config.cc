@@ -1,7 +1,5 @@
 #include "server/server_config.h"
 
-#include <arpa/inet.h>
-
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -14,6 +12,7 @@
 #include "planner/experiment/experiment_spec.h"
 #include "planner/io/flag_value.h"
 #include "planner/io/json_values.h"
+#include "server/loopback_address.h"
 
 namespace microdex::server {
 namespace {
@@ -199,19 +198,6 @@ std::string ServerUsage() {
     out += "  --" + option.name + " " + option.value_name + "  " + option.help + "\n";
   }
   return out;
-}
-
-bool IsLoopbackAddress(std::string_view address) {
-  std::string host(address);
-  if (const size_t colon = host.rfind(':'); colon != std::string::npos) host.resize(colon);
-  if (host.size() >= 2 && host.front() == '[' && host.back() == ']') {
-    host = host.substr(1, host.size() - 2);
-  }
-  if (host == "localhost") return true;
-  in_addr v4{};
-  if (inet_pton(AF_INET, host.c_str(), &v4) == 1) return (ntohl(v4.s_addr) >> 24) == 127;
-  in6_addr v6{};
-  return inet_pton(AF_INET6, host.c_str(), &v6) == 1 && IN6_IS_ADDR_LOOPBACK(&v6);
 }
 
 void ValidateServerConfig(const ServerConfig& config) {

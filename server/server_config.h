@@ -94,8 +94,4 @@ void ValidateServerConfig(const ServerConfig& config);
 /// certificate and key and the Redis password file (secrets), the precompute list.
 std::vector<NamedFile> ServerConfigFiles(const ServerConfig& config);
 
-/// Whether `address` ("host:port") names a loopback host: 127.0.0.0/8, [::1] or
-/// localhost.
-bool IsLoopbackAddress(std::string_view address);
-
 }  // namespace microdex::server

@@ -42,70 +42,87 @@ class ServerMetrics::StatsCollector : public prometheus::Collectable {
   StatsCollector(const MapCache& cache, const WorkerPool& pool) : cache_(cache), pool_(pool) {}
 
   std::vector<prometheus::MetricFamily> Collect() const override {
-    using prometheus::MetricType;
-    const MapCacheStats s = cache_.stats();
     std::vector<prometheus::MetricFamily> out;
-    auto counter = [&out](std::string name, std::string help, double value) {
-      out.push_back(Family(std::move(name), std::move(help), MetricType::Counter));
-      AddValue(out.back(), value);
-    };
-    auto gauge = [&out](std::string name, std::string help, double value) {
-      out.push_back(Family(std::move(name), std::move(help), MetricType::Gauge));
-      AddValue(out.back(), value);
-    };
-    out.push_back(Family("microdex_cache_hits_total", "Map requests served from the cache, by tier",
-                         MetricType::Counter));
-    AddValue(out.back(), static_cast<double>(s.memory_hits), {{"tier", "memory"}});
-    AddValue(out.back(), static_cast<double>(s.disk_hits), {{"tier", "disk"}});
-    AddValue(out.back(), static_cast<double>(s.shared_hits), {{"tier", "shared"}});
-    counter("microdex_cache_misses_total", "Map requests found neither in memory nor in the store",
-            static_cast<double>(s.misses));
-    counter("microdex_cache_coalesced_total",
-            "Map requests that joined an identical load or computation under way",
-            static_cast<double>(s.coalesced));
-    counter("microdex_cache_corrupt_entries_total",
-            "Store entries (disk or shared) that failed verification and were discarded",
-            static_cast<double>(s.corrupt_entries));
-    counter("microdex_cache_disk_write_errors_total",
-            "Store entries (disk or shared) that could not be written",
-            static_cast<double>(s.disk_write_errors));
-    counter("microdex_cache_outdated_entries_total",
-            "Store entries of an older store format that were discarded and recomputed",
-            static_cast<double>(s.outdated_entries));
-    counter("microdex_cache_store_read_errors_total",
-            "Store reads that failed (store unreachable or stalled); the maps were computed instead",
-            static_cast<double>(s.store_read_errors));
-    counter("microdex_map_computations_total", "Map computations started",
-            static_cast<double>(s.computations));
-    counter("microdex_map_computations_stopped_total",
-            "Map computations stopped before completion (cancelled, deadline, limit)",
-            static_cast<double>(s.stopped_computations));
-    gauge("microdex_cache_memory_bytes", "Bytes of maps held in memory",
-          static_cast<double>(s.memory_bytes));
-    gauge("microdex_cache_memory_entries", "Map entries held in memory",
-          static_cast<double>(s.memory_entries));
-    if (!cache_.store_tier().empty()) {
-      const MapCache::StoreUsage usage = cache_.StoredUsage();
-      const std::string tier(cache_.store_tier());
-      out.push_back(Family("microdex_cache_store_bytes",
-                           "Bytes of map entries in the persistent store, by tier (disk, shared)",
-                           MetricType::Gauge));
-      AddValue(out.back(), static_cast<double>(usage.bytes), {{"tier", tier}});
-      out.push_back(Family("microdex_cache_store_entries",
-                           "Map entries in the persistent store, by tier (disk, shared)",
-                           MetricType::Gauge));
-      AddValue(out.back(), static_cast<double>(usage.entries), {{"tier", tier}});
-      out.push_back(Family("microdex_cache_store_available",
-                           "1 while the persistent store can be reached, 0 while requests go on without it",
-                           MetricType::Gauge));
-      AddValue(out.back(), cache_.store_available() ? 1 : 0, {{"tier", tier}});
-    }
-    gauge("microdex_queue_depth", "Tasks waiting for a worker", static_cast<double>(pool_.queued()));
-    gauge("microdex_workers_busy", "Workers running a task", pool_.busy());
+    AddCacheFamilies(out);
+    if (const std::optional<MapSource> tier = cache_.store_tier()) AddStoreFamilies(*tier, out);
+    AddGauge("microdex_queue_depth", "Tasks waiting for a worker", static_cast<double>(pool_.queued()), out);
+    AddGauge("microdex_workers_busy", "Workers running a task", pool_.busy(), out);
     return out;
   }
 
  private:
+  using Labels = std::vector<prometheus::ClientMetric::Label>;
+
+  // A family of one value.
+  static void AddCounter(std::string name, std::string help, double value,
+                         std::vector<prometheus::MetricFamily>& out) {
+    out.push_back(Family(std::move(name), std::move(help), prometheus::MetricType::Counter));
+    AddValue(out.back(), value);
+  }
+  static void AddGauge(std::string name, std::string help, double value,
+                       std::vector<prometheus::MetricFamily>& out, Labels labels = {}) {
+    out.push_back(Family(std::move(name), std::move(help), prometheus::MetricType::Gauge));
+    AddValue(out.back(), value, std::move(labels));
+  }
+
+  // The cache's counters and its memory gauges.
+  void AddCacheFamilies(std::vector<prometheus::MetricFamily>& out) const {
+    const MapCacheStats s = cache_.stats();
+    out.push_back(Family("microdex_cache_hits_total", "Map requests served from the cache, by tier",
+                         prometheus::MetricType::Counter));
+    const auto tier = [](MapSource source) { return Labels{{"tier", std::string(ToString(source))}}; };
+    AddValue(out.back(), static_cast<double>(s.memory_hits), tier(MapSource::kMemory));
+    AddValue(out.back(), static_cast<double>(s.disk_hits), tier(MapSource::kDisk));
+    AddValue(out.back(), static_cast<double>(s.shared_hits), tier(MapSource::kShared));
+    struct Count {
+      const char* name;
+      const char* help;
+      std::uint64_t value;
+    };
+    const Count counts[] = {
+        {"microdex_cache_misses_total", "Map requests found neither in memory nor in the store",
+         s.misses},
+        {"microdex_cache_coalesced_total",
+         "Map requests that joined an identical load or computation under way", s.coalesced},
+        {"microdex_cache_corrupt_entries_total",
+         "Store entries (disk or shared) that failed verification and were discarded",
+         s.corrupt_entries},
+        {"microdex_cache_disk_write_errors_total",
+         "Store entries (disk or shared) that could not be written", s.disk_write_errors},
+        {"microdex_cache_outdated_entries_total",
+         "Store entries of an older store format that were discarded and recomputed",
+         s.outdated_entries},
+        {"microdex_cache_store_read_errors_total",
+         "Store reads that failed (store unreachable or stalled); the maps were computed instead",
+         s.store_read_errors},
+        {"microdex_map_computations_total", "Map computations started", s.computations},
+        {"microdex_map_computations_stopped_total",
+         "Map computations stopped before completion (cancelled, deadline, limit)",
+         s.stopped_computations},
+    };
+    for (const Count& count : counts) {
+      AddCounter(count.name, count.help, static_cast<double>(count.value), out);
+    }
+    AddGauge("microdex_cache_memory_bytes", "Bytes of maps held in memory",
+             static_cast<double>(s.memory_bytes), out);
+    AddGauge("microdex_cache_memory_entries", "Map entries held in memory",
+             static_cast<double>(s.memory_entries), out);
+  }
+
+  // The persistent store's size and availability, labelled with its tier. Counted at
+  // each scrape: the store may be shared, and other replicas write to it.
+  void AddStoreFamilies(MapSource tier, std::vector<prometheus::MetricFamily>& out) const {
+    const MapCache::StoreUsage usage = cache_.StoredUsage();
+    const Labels label{{"tier", std::string(ToString(tier))}};
+    AddGauge("microdex_cache_store_bytes", "Bytes of map entries in the persistent store, by tier (disk, shared)",
+             static_cast<double>(usage.bytes), out, label);
+    AddGauge("microdex_cache_store_entries", "Map entries in the persistent store, by tier (disk, shared)",
+             static_cast<double>(usage.entries), out, label);
+    AddGauge("microdex_cache_store_available",
+             "1 while the persistent store can be reached, 0 while requests go on without it",
+             cache_.store_available() ? 1 : 0, out, label);
+  }
+
   const MapCache& cache_;
   const WorkerPool& pool_;
 };

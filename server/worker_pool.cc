@@ -16,6 +16,8 @@ WorkerPool::WorkerPool(int workers, int capacity, int max_background)
 }
 
 WorkerPool::~WorkerPool() {
+  // The workers run every queued task before they return (see Run): each admitted
+  // request is finished, also at shutdown.
   {
     std::lock_guard lock(mutex_);
     stopping_ = true;
@@ -25,6 +27,9 @@ WorkerPool::~WorkerPool() {
 }
 
 bool WorkerPool::TrySubmit(Task task) {
+  // The admission policy: a new request is refused, not held, once `capacity` tasks
+  // wait, so that the wait of an admitted request stays bounded and a client under
+  // load hears RESOURCE_EXHAUSTED at once. Continuations (Submit) are never refused.
   {
     std::lock_guard lock(mutex_);
     // Queued background work of admitted requests counts too: it bounds pending maps.
@@ -36,6 +41,8 @@ bool WorkerPool::TrySubmit(Task task) {
 }
 
 void WorkerPool::Submit(Task task) {
+  // Unbounded on purpose: refusing the next step of an admitted request would leave
+  // its call unanswered; the number of these is bounded by the admitted requests.
   {
     std::lock_guard lock(mutex_);
     tasks_.push_back(std::move(task));

@@ -20,7 +20,7 @@
 #include "client/dashboard/http_api.h"
 #include "client/dashboard/upstreams.h"
 #include "client/server_flags.h"
-#include "server/server_config.h"
+#include "server/loopback_address.h"
 #include "server/token_auth.h"
 
 namespace microdex::dashboard {

@@ -1,3 +1,4 @@
+#include "server/loopback_address.h"
 #include "server/server_config.h"
 
 #include <filesystem>
