@@ -24,6 +24,7 @@ namespace {
 struct ContourOptions {
   std::optional<double> um_per_px;
   std::optional<double> epsilon_um;
+  std::optional<double> smooth_um;
   std::optional<std::string> out;
   std::optional<std::string> name;
   bool dark_object = false;
@@ -35,6 +36,9 @@ FlagParser MakeParser(ContourOptions& o) {
   p.AddDouble("um-per-px", &o.um_per_px, "X", "image scale in micrometres per pixel (required)");
   p.AddDouble("epsilon-um", &o.epsilon_um, "X",
               "Douglas-Peucker tolerance of a curve's points, in um [a quarter pixel]");
+  p.AddDouble("smooth-um", &o.smooth_um, "X",
+              "smooth a curve's traced boundary along its length first (Gaussian sd in um; "
+              "its pixel staircase goes; a radius R shrinks by about X^2/2R) [none]");
   p.AddString("out", &o.out, "FILE", "write the object JSON here [standard output]");
   p.AddString("name", &o.name, "N", "object name [the image file stem]");
   p.AddBool("dark-object", &o.dark_object, "the object is darker than the background");
@@ -47,8 +51,9 @@ std::string Usage(const FlagParser& parser) {
          "Extracts the outer contour of the largest object in IMAGE (any format OpenCV reads;\n"
          "the object brighter than the background unless --dark-object) and writes it as an\n"
          "object file (docs/formats.md): kind polygon when a few straight sides fit it,\n"
-         "otherwise kind curve, its traced boundary simplified within --epsilon-um. Prints\n"
-         "the fitted error: the largest distance from the traced boundary to the object.\n"
+         "otherwise kind curve, its traced boundary (smoothed with --smooth-um) simplified\n"
+         "within --epsilon-um. Prints the fitted error: the largest distance from the traced\n"
+         "boundary (unsmoothed) to the object.\n"
          "y points up: y = -row * scale.\n\nflags:\n" +
          parser.Help() + std::string(kExitStatusHelp);
 }
@@ -58,6 +63,7 @@ std::string Usage(const FlagParser& parser) {
 double FittedErrorUm(const cv::Mat& image, double um_per_px, vision::ExtractionOptions options,
                      const Contour& object) {
   options.tolerance_px = 0.01;
+  options.smoothing_px = 0;  // against the boundary as traced
   double worst = 0;
   for (const Vec2& p : vision::ExtractContour(image, um_per_px, options)) {
     // The object's frame is centred on its centroid; the traced points are not.
@@ -100,6 +106,12 @@ int RunContourCommand(std::span<const std::string> args) {
       throw UsageError("--epsilon-um must be positive, got " + Format("%g", *options.epsilon_um));
     }
     extraction.tolerance_px = *options.epsilon_um / *options.um_per_px;
+  }
+  if (options.smooth_um) {
+    if (!(*options.smooth_um > 0)) {
+      throw UsageError("--smooth-um must be positive, got " + Format("%g", *options.smooth_um));
+    }
+    extraction.smoothing_px = *options.smooth_um / *options.um_per_px;
   }
   const std::string name = options.name.value_or(std::filesystem::path(path).stem().string());
   const ObjectShape shape = vision::ExtractObject(image, *options.um_per_px, name, extraction);

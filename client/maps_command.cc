@@ -22,6 +22,7 @@
 #include "planner/contact/grasp_model.h"
 #include "planner/geometry/sampling.h"
 #include "planner/io/map_figures.h"
+#include "planner/io/parameters_text.h"
 #include "planner/io/maps_json.h"
 #include "planner/maps/combinatorics.h"
 #include "planner/maps/full_maps.h"
@@ -101,9 +102,15 @@ MapsSource LocalMaps(int threads) {
 MapsSource RemoteMaps(const ServerFlags& flags, const std::string& object_spec,
                       const ObjectReadOptions& drawing) {
   std::shared_ptr<const client::RemoteClient> remote = ConnectToServer(flags);
-  return [remote, object = client::ObjectRefFor(object_spec, drawing)](
+  auto warned = std::make_shared<bool>(false);  // the second (non-sticky) call warns alike
+  return [remote, warned, object = client::ObjectRefFor(object_spec, drawing)](
              const GraspModel& model, const ProgressFn& progress, FullMaps& maps) {
-    maps = std::move(remote->ComputeMaps(object, model.params(), true, progress).maps.value());
+    client::RemoteMaps answer = remote->ComputeMaps(object, model.params(), true, progress);
+    if (!*warned) {
+      PrintObjectWarnings({answer.summary.warnings().begin(), answer.summary.warnings().end()});
+      *warned = true;
+    }
+    maps = std::move(answer.maps.value());
   };
 }
 
@@ -158,20 +165,24 @@ void WriteImages(const std::string& dir, MapsRun& run) {
   const ModelParams& params = run.report.params;
   const std::string condition =
       run.non_sticky ? Format("sticky, pull-off %g uN", params.pull_off_uN) : std::string("non-sticky");
-  both(M2Figure(run.maps, "M_2 of " + name + " (" + condition + ")"), "m2", stem + "_m2");
+  const std::string parameters = "; " + ParametersText(params);
+  both(M2Figure(run.maps, "M_2 of " + name + " (" + condition + ")" + parameters), "m2",
+       stem + "_m2");
   if (run.non_sticky) {
-    both(M2OverlayFigure(run.maps, *run.non_sticky, "M_2 of " + name + ": sticky vs non-sticky"),
+    both(M2OverlayFigure(run.maps, *run.non_sticky,
+                         "M_2 of " + name + ": sticky vs non-sticky" + parameters),
          "m2_overlay", stem + "_m2_overlay");
   }
   const int removed = run.report.d3_removed_sample;
   if (removed >= 0) {
     const std::string title = "D_3 of " + name + ", removed s = " +
-                              Format("%.1f", run.report.d3_removed_s_um) + " um";
+                              Format("%.1f", run.report.d3_removed_s_um) + " um" + parameters;
     both(D3SliceFigure(run.maps, run.non_sticky ? &*run.non_sticky : nullptr, removed, title),
          "d3_slice", stem + "_d3_slice_" + std::to_string(removed));
   }
   write(ObjectFigure(*run.sampled, name + ": " + std::to_string(run.report.samples) +
-                                       " samples, step " + Format("%.3g", run.report.step_um) + " um"),
+                                       " samples, step " + Format("%.3g", run.report.step_um) +
+                                       " um; " + ParametersText(params)),
         "object_svg", stem + "_object.svg");
 }
 
@@ -254,7 +265,7 @@ int RunMapsCommand(std::span<const std::string> args) {
   MapsRun run;
   MapsReport& report = run.report;
   const ObjectSetup setup = LoadObjectSetup(options.object, options.config, options.step_um,
-                                            options.drawing.Options());
+                                            options.drawing.Options(), !options.remote.server);
   const ObjectShape& shape = setup.shape;
   const ModelParams& params = setup.params;
   run.sampled = std::make_shared<const SampledContour>(Contour::Make(shape), params);

@@ -26,7 +26,7 @@ void AddDrawingFlags(FlagParser& parser, DrawingFlags& flags) {
 
 ObjectSetup LoadObjectSetup(const std::string& spec, const std::optional<std::string>& config,
                             const std::optional<double>& step_um,
-                            const ObjectReadOptions& drawing) {
+                            const ObjectReadOptions& drawing, bool print_warnings) {
   ObjectSetup setup;
   setup.spec = spec;
   setup.shape = ResolveObject(spec, drawing);
@@ -35,15 +35,18 @@ ObjectSetup LoadObjectSetup(const std::string& spec, const std::optional<std::st
   if (step_um) setup.params.step_um = *step_um;
   ValidateParams(setup.params);
   try {
-    for (const std::string& warning :
-         ObjectWarnings(setup.name, Contour::Make(setup.shape), setup.params)) {
-      std::cerr << "warning: " << warning << "\n";
+    if (print_warnings) {
+      PrintObjectWarnings(ObjectWarnings(setup.name, Contour::Make(setup.shape), setup.params));
     }
   } catch (const std::invalid_argument&) {
     // No warnings for an invalid contour: it is rejected where it is used (offline
     // by the same check, remotely by the server under its own limits).
   }
   return setup;
+}
+
+void PrintObjectWarnings(const std::vector<std::string>& warnings) {
+  for (const std::string& warning : warnings) std::cerr << "warning: " << warning << "\n";
 }
 
 std::string FileStem(const std::string& name) {

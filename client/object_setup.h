@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "client/cli_options.h"
 #include "planner/geometry/contour.h"
@@ -34,11 +35,15 @@ struct DrawingFlags {
 void AddDrawingFlags(FlagParser& parser, DrawingFlags& flags);
 
 /// Resolves `spec` (a drawing read with `drawing`), applies `config` and `step_um`,
-/// validates the parameters, and prints ObjectWarnings to standard error.
+/// validates the parameters, and with `print_warnings` prints ObjectWarnings to
+/// standard error (commands with --server print the server's instead).
 /// @throws std::invalid_argument naming the bad object, key or value.
 ObjectSetup LoadObjectSetup(const std::string& spec, const std::optional<std::string>& config,
                             const std::optional<double>& step_um,
-                            const ObjectReadOptions& drawing = {});
+                            const ObjectReadOptions& drawing = {}, bool print_warnings = true);
+
+/// Prints each of `warnings` to standard error as "warning: ...".
+void PrintObjectWarnings(const std::vector<std::string>& warnings);
 
 /// A file name part made of an object name: its letters, digits, '-' and '_', other
 /// characters as '_'; "object" for an empty name.

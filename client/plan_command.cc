@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "client/cli_options.h"
+#include "client/compare_sides.h"
 #include "client/commands.h"
 #include "client/lib/remote_client.h"
 #include "client/object_setup.h"
@@ -20,6 +21,7 @@
 #include "planner/io/animation_html.h"
 #include "planner/io/builtin_objects.h"
 #include "planner/io/json_values.h"
+#include "planner/io/plan_comparison.h"
 #include "planner/io/plan_json.h"
 #include "planner/io/storyboard.h"
 #include "planner/maps/lazy_maps.h"
@@ -44,6 +46,7 @@ struct PlanOptions {
   bool no_files = false;
   std::optional<std::string> svg, png, html, csv;
   std::optional<double> speed_um_per_s;
+  std::optional<std::string> compare;
   ServerFlags remote;
   bool quiet = false;
   bool help = false;
@@ -69,6 +72,10 @@ FlagParser MakeParser(PlanOptions& o) {
   p.AddString("html", &o.html, "FILE", "write the animation (HTML) here");
   p.AddString("csv", &o.csv, "FILE", "write the timed finger trajectory (CSV) here");
   p.AddDouble("speed-um-s", &o.speed_um_per_s, "X", "largest finger speed for the CSV [100]");
+  p.AddString("compare", &o.compare, "A,B",
+              "plan twice and compare: each of A, B is sticky, non-sticky or a configuration "
+              "file; prints a table and writes the storyboards side by side "
+              "(NAME_compare.svg, .png)");
   AddServerFlags(p, o.remote, "plan");
   AddQuietFlag(p, &o.quiet);
   p.AddBool("help", &o.help, "print this help");
@@ -151,6 +158,7 @@ std::vector<std::string> WriteFiles(const PlanOptions& o, const std::string& nam
   std::vector<std::string> written;
   StoryboardOptions board;
   board.mu = params.mu;
+  board.title = StoryboardTitle(name, plan, params);
   for (const auto& path : {svg, png}) {
     if (!path) continue;
     WriteFigure(StoryboardFigure(plan, sampled, hand, board), *path);
@@ -180,9 +188,64 @@ Plan PlanInProcess(std::shared_ptr<const SampledContour> sampled, const ModelPar
 
 // The same request through microdex-server: the server sees exactly these parameters,
 // so the plan (and all that is printed of it) is the in-process one.
-Plan PlanRemotely(const PlanOptions& o, const ObjectSetup& setup, const PlanRequest& request) {
-  return ConnectToServer(o.remote)->PlanRotation(client::ObjectRefFor(o.object, o.drawing.Options()), setup.params,
-                                                 request);
+Plan PlanRemotely(const PlanOptions& o, const ModelParams& params, const PlanRequest& request) {
+  std::vector<std::string> warnings;
+  Plan plan = ConnectToServer(o.remote)->PlanRotation(
+      client::ObjectRefFor(o.object, o.drawing.Options()), params, request, &warnings);
+  PrintObjectWarnings(warnings);
+  return plan;
+}
+
+// `plan --compare A,B`: both sides planned for the same rotation and start, the table
+// printed (or both plans as JSON), and the side-by-side storyboards written.
+int RunComparison(const PlanOptions& o, const ObjectSetup& setup, const PlanRequest& request) {
+  std::vector<ComparedPlan> sides;
+  for (const CompareSide& side : ParseCompareSides(*o.compare, o.object, setup.params, o.step_um)) {
+    auto sampled = std::make_shared<const SampledContour>(Contour::Make(setup.shape), side.params);
+    const HandModel hand(side.params.hand, side.params.fingers, sampled->contour(),
+                         side.params.radius_um, side.params.object_position_um);
+    const StopCondition stop =
+        o.time_limit_s ? StopCondition::After(*o.time_limit_s) : StopCondition();
+    Plan plan;
+    {
+      const ProgressBar spinner("planning " + side.label, ProgressWanted(o.quiet));
+      plan = o.remote.server ? PlanRemotely(o, side.params, request)
+                             : PlanInProcess(sampled, side.params, hand, request, stop);
+    }
+    if (plan.status == PlanStatus::kFound) FillPlanGeometry(plan, *sampled, hand);
+    sides.push_back({side.label, std::move(plan), side.params, *sampled, hand});
+  }
+  std::vector<std::string> written;
+  std::optional<std::string> svg = o.svg, png = o.png;
+  if (!o.no_files) {
+    std::filesystem::create_directories(o.out);
+    const std::string stem =
+        (std::filesystem::path(o.out) / (FileStem(setup.name) + "_compare")).string();
+    if (!svg) svg = stem + ".svg";
+    if (!png) png = stem + ".png";
+  }
+  for (const auto& path : {svg, png}) {
+    if (!path) continue;
+    WriteFigure(ComparisonFigure(setup.name, sides[0], sides[1]), *path);
+    written.push_back(*path);
+  }
+  if (o.json) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const ComparedPlan& side : sides) {
+      out.push_back({{"label", side.label}, {"plan", PlanToJson(side.plan)}});
+    }
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << "object    " << setup.name << " (" << setup.spec << "), rotation "
+              << Format("%.2f", request.rotate_deg) << " deg, start " << o.start << "\n"
+              << ComparisonTableText(ComparisonRows(sides[0], sides[1]));
+    if (!written.empty()) std::cout << "files written:\n";
+    for (const std::string& path : written) std::cout << "  " << path << "\n";
+  }
+  for (const ComparedPlan& side : sides) {
+    if (side.plan.status != PlanStatus::kFound) return ExitCodeFor(side.plan.status);
+  }
+  return kExitOk;
 }
 
 }  // namespace
@@ -206,7 +269,8 @@ int RunPlanCommand(std::span<const std::string> args) {
     throw UsageError("--time-limit must be positive, got " + Format("%g", *o.time_limit_s));
   }
 
-  const ObjectSetup setup = LoadObjectSetup(o.object, o.config, o.step_um, o.drawing.Options());
+  const ObjectSetup setup = LoadObjectSetup(o.object, o.config, o.step_um, o.drawing.Options(),
+                                            !o.remote.server);
   const ModelParams& params = setup.params;
   auto sampled = std::make_shared<const SampledContour>(Contour::Make(setup.shape), params);
   const HandModel hand(params.hand, params.fingers, sampled->contour(), params.radius_um,
@@ -216,12 +280,16 @@ int RunPlanCommand(std::span<const std::string> args) {
   request.start = ParseStartSpec(o.start);
   if (o.max_expansions) request.max_expansions = static_cast<std::uint64_t>(*o.max_expansions);
   const StopCondition stop = o.time_limit_s ? StopCondition::After(*o.time_limit_s) : StopCondition();
+  if (o.compare) {
+    if (o.html || o.csv) throw UsageError("--compare writes no animation or trajectory (--html, --csv)");
+    return RunComparison(o, setup, request);
+  }
 
   Plan plan;
   {
     // The search reports no progress: a spinner with the elapsed time.
     const ProgressBar spinner("planning", ProgressWanted(o.quiet));
-    plan = o.remote.server ? PlanRemotely(o, setup, request)
+    plan = o.remote.server ? PlanRemotely(o, params, request)
                            : PlanInProcess(sampled, params, hand, request, stop);
   }
   std::vector<std::string> written;

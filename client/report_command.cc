@@ -19,6 +19,7 @@
 #include "device/core/stage_settle.h"
 #include "planner/contact/grasp_model.h"
 #include "planner/io/builtin_objects.h"
+#include "planner/io/execution_figure.h"
 #include "planner/io/json_values.h"
 #include "planner/maps/lazy_maps.h"
 #include "planner/search/planner.h"
@@ -253,13 +254,33 @@ nlohmann::json ReportJson(const std::vector<Row>& rows, const device::Simulation
           {"results", results}};
 }
 
+// Each execution's tracked-against-planned figure (the paper's Fig. 17 and 19), as
+// "arbitrary_open_loop_execution.svg" and ".png" in `dir`.
+void WriteExecutionFigures(const std::vector<Row>& rows, const std::string& dir) {
+  for (const Row& row : rows) {
+    std::string mode = device::ToString(row.mode);
+    std::replace(mode.begin(), mode.end(), ' ', '_');
+    const std::string title =
+        row.scenario + " " + Format("%.0f", row.result.requested_deg) + " deg, " +
+        device::ToString(row.mode) + ": planned " + Format("%.2f", row.result.planned_reached_deg) +
+        " deg, tracked " + Format("%.2f", row.result.tracked_final_deg) + " deg";
+    const Figure figure = ExecutionFigure(row.result.trace, title);
+    const std::filesystem::path stem = std::filesystem::path(dir) / (row.scenario + "_" + mode + "_execution");
+    WriteFigure(figure, stem.string() + ".svg");
+    WriteFigure(figure, stem.string() + ".png");
+  }
+}
+
 }  // namespace
 
 int RunReportCommand(std::span<const std::string> args) {
   ReportOptions o;
   FlagParser parser;
   parser.AddBool("json", &o.json, "print the report as JSON instead of the table");
-  parser.AddString("out", &o.out, "DIR", "also write report.txt and report.json here");
+  parser.AddString("out", &o.out, "DIR",
+                   "also write report.txt, report.json and each execution's figure "
+                   "(SCENARIO_MODE_execution.svg, .png: rotation and position over time, "
+                   "planned and tracked) here");
   parser.AddInt("seed", &o.seed, "N", "seed of the simulated noise [1]");
   parser.AddString("pose", &o.pose, "SOURCE",
                    "vision (rendered frames, ECC tracking) or noisy (truth + noise) [vision]");
@@ -308,6 +329,7 @@ int RunReportCommand(std::span<const std::string> args) {
     std::ostringstream text;
     PrintTable(rows, errors, o.pose, text);
     internal::WriteFileText((std::filesystem::path(*o.out) / "report.txt").string(), text.str());
+    WriteExecutionFigures(rows, *o.out);
   }
   const bool all_completed =
       std::all_of(rows.begin(), rows.end(), [](const Row& row) { return row.result.completed; });

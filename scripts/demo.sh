@@ -2,8 +2,9 @@
 # The main job: install what is missing, build, start microdex-server on loopback with
 # its embedded disk cache, plan the default rotation of the default built-in object
 # (the paper's Fig. 7 scenario: 132 degrees, sticky fingers) through the client, print
-# the plan and write its storyboard and animation; execute it on the simulated stage
-# (microdex-device over Cyclone DDS, loopback only, a DDS domain of the demo's own)
+# the plan and write its storyboard and animation; compare sticky and non-sticky
+# fingers from a start where they differ (out/arbitrary_compare.png); execute it on
+# the simulated stage (microdex-device over Cyclone DDS, loopback only, a DDS domain of the demo's own)
 # and print the tracked error; stop the server and the device; then compute and draw
 # the object's maps. Everything goes into out/.
 set -euo pipefail
@@ -26,6 +27,12 @@ trap 'kill -TERM "$server" "$device" 2>/dev/null || true' EXIT
 for _ in $(seq 400); do [[ -s out/server.ready && -s out/device.ready ]] && break; sleep 0.05; done
 port=$(sed -n 's/.*grpc=\([0-9]*\).*/\1/p' out/server.ready)
 build/client/microdex plan --server "127.0.0.1:$port" --out out
+# The paper's effect (Fig. 7 against Fig. 9) from one start, fingers 0 and 2 at samples
+# 286 and 58: with adhesion the two fingers roll the object the whole way; without it
+# the grasp needs a third finger added first, a regrasp that costs 150 um more.
+echo "sticky against non-sticky fingers from one start:"
+build/client/microdex plan --server "127.0.0.1:$port" --compare sticky,non-sticky \
+  --start 0:286,2:58 --out out
 echo "executing the plan on the simulated stage (microdex-device, DDS domain $domain):"
 build/client/microdex execute --server "127.0.0.1:$port"
 kill -TERM "$server" "$device" && wait "$server" "$device" || true

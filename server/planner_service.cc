@@ -85,6 +85,7 @@ v1::MapsSummary Summarize(const Problem& problem, const MapOutcome& outcome) {
   summary.set_map_key(problem.map_key());
   summary.set_cache_tier(std::string(ToString(outcome.source)));
   summary.set_bytes(maps.bytes());
+  summary.mutable_warnings()->Add(problem.warnings().begin(), problem.warnings().end());
   return summary;
 }
 
@@ -238,6 +239,7 @@ v1::PlanReply PlannerService::Search(const v1::PlanRequest& request, const Probl
   *reply.mutable_plan() = PlanToProto(PlanRotation(*lazy, problem.hand(), plan_request, stop));
   reply.set_map_key(problem.map_key());
   reply.set_cache_tier(std::string(ToString(maps.source)));
+  reply.mutable_warnings()->Add(problem.warnings().begin(), problem.warnings().end());
   return reply;
 }
 

@@ -8,6 +8,7 @@
 #include "planner/io/config_file.h"
 #include "planner/io/object_file.h"
 #include "planner/maps/map_sizes.h"
+#include "planner/object_warnings.h"
 #include "proto/convert.h"
 #include "server/map_key.h"
 #include "server/sha256.h"
@@ -46,7 +47,8 @@ Problem::Problem(std::string object_name, std::string object_id, ModelParams par
       hand_(params_.hand, params_.fingers, sampled_->contour(), params_.radius_um,
             params_.object_position_um),
       map_key_(std::move(map_key)),
-      max_k_(max_k) {}
+      max_k_(max_k),
+      warnings_(ObjectWarnings(object_name_, sampled_->contour(), params_)) {}
 
 std::shared_ptr<const LazyMaps> Problem::Lazy(std::shared_ptr<const FullMaps> full) const {
   std::lock_guard lock(mutex_);

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "microdex/v1/microdex.pb.h"
 #include "planner/contact/grasp_model.h"
@@ -49,6 +50,8 @@ class Problem {
   const HandModel& hand() const { return hand_; }
   const std::string& map_key() const { return map_key_; }
   int max_k() const { return max_k_; }
+  /// ObjectWarnings of the object under its parameters, worked out once.
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
   /// The lazy maps over `full` (the full maps of `map_key`), made once per `full`.
   std::shared_ptr<const LazyMaps> Lazy(std::shared_ptr<const FullMaps> full) const;
@@ -62,6 +65,7 @@ class Problem {
   HandModel hand_;
   std::string map_key_;
   int max_k_;
+  std::vector<std::string> warnings_;
   mutable std::mutex mutex_;
   mutable std::shared_ptr<const FullMaps> lazy_full_;
   mutable std::shared_ptr<const LazyMaps> lazy_;

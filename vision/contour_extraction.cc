@@ -115,6 +115,60 @@ std::vector<cv::Point2f> Simplify(const std::vector<cv::Point2f>& boundary, doub
   return simplified;
 }
 
+// `boundary` (closed) resampled every `spacing_px` of its length.
+std::vector<cv::Point2d> Resampled(const std::vector<cv::Point2f>& boundary, double spacing_px) {
+  const std::size_t n = boundary.size();
+  std::vector<double> along(n + 1, 0.0);  // length from point 0 to point i (n: back to 0)
+  for (std::size_t i = 0; i < n; ++i) {
+    along[i + 1] = along[i] + cv::norm(boundary[(i + 1) % n] - boundary[i]);
+  }
+  const int count = std::max(3, static_cast<int>(std::round(along[n] / spacing_px)));
+  std::vector<cv::Point2d> points;
+  std::size_t segment = 0;
+  for (int k = 0; k < count; ++k) {
+    const double s = along[n] * k / count;
+    while (segment + 1 < n && along[segment + 1] <= s) ++segment;
+    const double length = along[segment + 1] - along[segment];
+    const double u = length > 0 ? (s - along[segment]) / length : 0.0;
+    const cv::Point2d a = boundary[segment], b = boundary[(segment + 1) % n];
+    points.push_back(a + u * (b - a));
+  }
+  return points;
+}
+
+// `boundary` convolved along its length with a Gaussian of sd `sigma_px` (resampled
+// every quarter pixel first, so that the kernel is the same everywhere).
+std::vector<cv::Point2f> Smoothed(const std::vector<cv::Point2f>& boundary, double sigma_px) {
+  if (!(sigma_px > 0.0) || !std::isfinite(sigma_px) || sigma_px > 100.0) {
+    throw std::invalid_argument("smoothing must be in (0, 100] px, got " +
+                                std::to_string(sigma_px) + " px");
+  }
+  constexpr double kSpacingPx = 0.25;
+  const std::vector<cv::Point2d> points = Resampled(boundary, kSpacingPx);
+  const int n = static_cast<int>(points.size());
+  const int half = std::min(n / 2, static_cast<int>(std::ceil(3.0 * sigma_px / kSpacingPx)));
+  std::vector<double> kernel;
+  double total = 0;
+  for (int j = -half; j <= half; ++j) {
+    const double d = j * kSpacingPx / sigma_px;
+    kernel.push_back(std::exp(-0.5 * d * d));
+    total += kernel.back();
+  }
+  std::vector<cv::Point2f> smoothed;
+  for (int i = 0; i < n; ++i) {
+    cv::Point2d sum(0, 0);
+    for (int j = -half; j <= half; ++j) sum += kernel[j + half] * points[((i + j) % n + n) % n];
+    smoothed.emplace_back(sum * (1.0 / total));
+  }
+  return smoothed;
+}
+
+// The boundary to simplify: smoothed when asked for.
+std::vector<cv::Point2f> CurveBoundary(const std::vector<cv::Point2f>& boundary,
+                                       const ExtractionOptions& options) {
+  return options.smoothing_px == 0 ? boundary : Smoothed(boundary, options.smoothing_px);
+}
+
 // Image pixels to micrometres (to 0.001 um, as Contour::Make rounds) with y up,
 // counter-clockwise.
 std::vector<Vec2> ToMicrometres(const std::vector<cv::Point2f>& points_px, double um_per_px) {
@@ -139,7 +193,9 @@ void CheckInput(const cv::Mat& image, double um_per_px) {
 
 std::vector<Vec2> ExtractContour(const cv::Mat& image, double um_per_px, const ExtractionOptions& options) {
   CheckInput(image, um_per_px);
-  return ToMicrometres(Simplify(TraceBoundaryPx(image, options), options.tolerance_px), um_per_px);
+  return ToMicrometres(
+      Simplify(CurveBoundary(TraceBoundaryPx(image, options), options), options.tolerance_px),
+      um_per_px);
 }
 
 ObjectShape ExtractObject(const cv::Mat& image, double um_per_px, const std::string& name,
@@ -155,7 +211,8 @@ ObjectShape ExtractObject(const cv::Mat& image, double um_per_px, const std::str
   if (polygon.size() >= 3 && static_cast<int>(polygon.size()) <= options.max_polygon_vertices) {
     return {name, ContourKind::kPolygon, ToMicrometres(polygon, um_per_px)};
   }
-  return {name, ContourKind::kCurve, ToMicrometres(Simplify(boundary, options.tolerance_px), um_per_px)};
+  return {name, ContourKind::kCurve,
+          ToMicrometres(Simplify(CurveBoundary(boundary, options), options.tolerance_px), um_per_px)};
 }
 
 }  // namespace microdex::vision

@@ -17,6 +17,11 @@ struct ExtractionOptions {
   int upsample = 4;
   /// Douglas-Peucker tolerance of the returned contour, in image pixels.
   double tolerance_px = 0.25;
+  /// Gaussian smoothing of the traced boundary along its length before it is
+  /// simplified (a curve's pixel staircase goes, its shape stays): the kernel's sd in
+  /// image pixels, 0 for none. A round part of radius R moves inward by about
+  /// smoothing_px^2 / (2 R).
+  double smoothing_px = 0.0;
   /// ExtractObject reports a polygon when a simplification within
   /// `polygon_tolerance_px` has at most `max_polygon_vertices` sides (its vertices are
   /// then the intersections of lines fitted to the sides, see internal::FitPolygon).

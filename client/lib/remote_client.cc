@@ -101,12 +101,14 @@ v1::PlanRequest PlanRequestMessage(const v1::ObjectRef& object, const ModelParam
 }
 
 Plan RemoteClient::PlanRotation(const v1::ObjectRef& object, const ModelParams& params,
-                                const PlanRequest& request) const {
+                                const PlanRequest& request,
+                                std::vector<std::string>* warnings) const {
   const v1::PlanRequest message = PlanRequestMessage(object, params, request);
   grpc::ClientContext context;
   Prepare(context);
   v1::PlanReply reply;
   ThrowIfFailed(stub_->Plan(&context, message, &reply));
+  if (warnings) warnings->assign(reply.warnings().begin(), reply.warnings().end());
   return PlanFromProto(reply.plan());
 }
 

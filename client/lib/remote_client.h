@@ -58,9 +58,11 @@ class RemoteClient {
   std::string HealthStatus(const std::string& service = "") const;
 
   /// Plans `request` for `object` under `params` (every field sent, so the server uses
-  /// exactly these parameters).
+  /// exactly these parameters); `warnings` (may be null) receives the server's warnings
+  /// about the object.
   Plan PlanRotation(const v1::ObjectRef& object, const ModelParams& params,
-                    const PlanRequest& request) const;
+                    const PlanRequest& request,
+                    std::vector<std::string>* warnings = nullptr) const;
   /// Computes (or fetches from the server's cache) the maps of `object` under
   /// `params`; with `include_maps` also transfers the maps. `progress` (may be null)
   /// receives the computation's progress.

@@ -30,10 +30,18 @@ SimulatedWorld MakeWorld(const Plan& plan, const SampledContour& sampled, const 
                                         errors.finger_radius_scale * sampled.radius_um(), initial));
 }
 
-// Runs the trajectory of one step; the reason when it was refused or aborted.
+// A measured pose and when it was measured.
+struct Measurement {
+  double time_s = 0;
+  Pose2 pose;
+};
+
+// Runs the trajectory of one step, appending each measurement to `measurements`; the
+// reason when it was refused or aborted.
 std::optional<std::string> RunStep(const Trajectory& trajectory, SimulatedWorld& world,
                                    const ExecutionOptions& options, const PoseSource& measure,
-                                   double& clock_s, double& next_track_s, Pose2& measured) {
+                                   double& clock_s, double& next_track_s, Pose2& measured,
+                                   std::vector<Measurement>& measurements) {
   TrajectoryFollower follower(options.follower);
   if (auto refusal = follower.StartChecked(trajectory, world.Limits())) {
     return "refused: " + *refusal;
@@ -43,11 +51,13 @@ std::optional<std::string> RunStep(const Trajectory& trajectory, SimulatedWorld&
     clock_s += options.control_period_s;
     if (clock_s >= next_track_s) {
       measured = measure(world);
+      measurements.push_back({clock_s, measured});
       next_track_s += options.tracking_period_s;
     }
   }
   if (follower.aborted()) return follower.reason();
   measured = measure(world);
+  measurements.push_back({clock_s, measured});
   return std::nullopt;
 }
 
@@ -105,6 +115,7 @@ ExecutionResult ExecuteInSimulation(const Plan& plan, const SampledContour& samp
   result.planned_reached_deg = plan.rotation_deg_reached;
   double clock_s = 0, next_track_s = 0;
   Pose2 measured = world.ObjectPoseInStage();
+  std::vector<Measurement> measurements{{0.0, measured}};
   TrajectoryFrame last_planned = planned.front();
   for (int k = 0; k < static_cast<int>(filled.steps.size()); ++k) {
     std::vector<TrajectoryFrame> frames;
@@ -117,7 +128,7 @@ ExecutionResult ExecuteInSimulation(const Plan& plan, const SampledContour& samp
                                    options.trajectory, ClosedLoopRollEndRad(filled, sampled, k));
     }
     if (auto failure = RunStep(ToStageTrajectory(frames), world, options, measure, clock_s,
-                               next_track_s, measured)) {
+                               next_track_s, measured, measurements)) {
       result.reason = internal::FormatText("step %d: ", k) + *failure;
       break;
     }
@@ -129,6 +140,17 @@ ExecutionResult ExecuteInSimulation(const Plan& plan, const SampledContour& samp
   result.tracked_final_deg = (measured.theta_rad - theta_start) * kDegPerRad;
   result.true_final_deg = (world.ObjectPose().theta_rad - theta_start) * kDegPerRad;
   result.duration_s = clock_s;
+  // The trace: rotations from the start as above, positions from each series' start
+  // (the tracked one is in the stage frame, the planned one in the world frame).
+  for (const TrajectoryFrame& frame : planned) {
+    result.trace.planned.push_back(
+        {frame.time_s, (frame.theta_rad - planned.front().theta_rad) * kDegPerRad, {0, 0}});
+  }
+  const Vec2 tracked_start = measurements.front().pose.position_um;
+  for (const Measurement& m : measurements) {
+    result.trace.tracked.push_back({m.time_s, (m.pose.theta_rad - theta_start) * kDegPerRad,
+                                    m.pose.position_um - tracked_start});
+  }
   return result;
 }
 

@@ -9,6 +9,7 @@
 #include "device/core/trajectory_follower.h"
 #include "planner/geometry/pose.h"
 #include "planner/geometry/sampling.h"
+#include "planner/io/execution_figure.h"
 #include "planner/search/hand_model.h"
 #include "planner/search/plan.h"
 #include "planner/trajectory/finger_trajectory.h"
@@ -62,6 +63,9 @@ struct ExecutionResult {
   double true_final_deg = 0;       ///< the simulated object's final rotation (truth, world frame)
   double duration_s = 0;           ///< virtual time of the execution
   std::vector<StepRecord> steps;
+  /// The planned rotation over time (planned frames) and every measurement, for
+  /// ExecutionFigure.
+  ExecutionTrace trace;
 
   /// |tracked - planned reached| / |planned reached|, percent.
   double ErrorVsPlannedPercent() const;

@@ -17,7 +17,9 @@ constexpr Rgb kInk{0, 0, 0};
 constexpr Rgb kGrid{225, 225, 225};
 
 // Layout, in canvas units (PNG pixels).
-constexpr double kLeftPx = 100, kTopPx = 100, kBottomPx = 80, kGapPx = 20;
+constexpr double kLeftPx = 100, kTopPx = 122, kBottomPx = 96, kGapPx = 20;
+// The plot is never narrower than its two-line caption.
+constexpr double kMinPlotWidthPx = 420;
 constexpr double kPlotHeightPx = 420, kGroupPx = 190, kBoxPx = 56;
 constexpr int kTextScale = 2;
 
@@ -76,6 +78,11 @@ Layout Collect(const ExperimentReport& report, const std::string& object) {
   return layout;
 }
 
+// The width of one amplitude's group of boxes.
+double GroupPx(const PlotArea& area, const Layout& layout) {
+  return (area.max_px.x - area.min_px.x) / static_cast<double>(layout.rotations_deg.size());
+}
+
 // A deterministic horizontal offset in [-0.5, 0.5) for trial `trial` (golden-ratio steps).
 double Jitter(int trial) {
   const double x = trial * 0.6180339887498949;
@@ -96,12 +103,19 @@ void DrawBox(Canvas& canvas, const PlotArea& area, double centre_x, const Box& b
                                     {centre_x + half, y(c.q1)}, {centre_x - half, y(c.q1)}};
     canvas.Polygon(rect, colour, edge, 1.5);
     canvas.Line({centre_x - half, y(c.median)}, {centre_x + half, y(c.median)}, 2.5, edge);
+    // Each converged trial, white-ringed so that it shows on the box and on a box
+    // collapsed to a line.
     for (const auto& [trial, cost] : box.points) {
-      canvas.FillCircle({centre_x + 0.8 * kBoxPx * Jitter(trial), y(cost)}, 2.0, edge);
+      const Vec2 at{centre_x + 0.8 * kBoxPx * Jitter(trial), y(cost)};
+      canvas.FillCircle(at, 3.5, {255, 255, 255});
+      canvas.FillCircle(at, 2.5, edge);
     }
     canvas.FillCircle({centre_x, y(c.mean)}, 4.5, kInk);
   }
   const ConditionSummary& s = box.summary;
+  canvas.Text({centre_x, area.max_px.y + 14},
+              "n = " + std::to_string(s.converged) + " of " + std::to_string(s.trials),
+              {1, TextAlign::kCenter, false, edge});
   canvas.Text({centre_x, area.min_px.y - 30}, Format("%.0f%%", 100 * s.convergence_rate),
               {kTextScale, TextAlign::kCenter, false, edge});
   canvas.Text({centre_x, area.min_px.y - 12},
@@ -126,18 +140,20 @@ void DrawFrame(Canvas& canvas, const PlotArea& area, const Layout& layout, const
   canvas.Polygon(frame, std::nullopt, kInk, 1.5);
   const TextStyle centred{kTextScale, TextAlign::kCenter, false, kInk};
   for (std::size_t g = 0; g < layout.rotations_deg.size(); ++g) {
-    const double x = area.min_px.x + (g + 0.5) * kGroupPx;
-    canvas.Text({x, area.max_px.y + 20}, Format("%g deg", layout.rotations_deg[g]), centred);
+    const double x = area.min_px.x + (g + 0.5) * GroupPx(area, layout);
+    canvas.Text({x, area.max_px.y + 36}, Format("%g deg", layout.rotations_deg[g]), centred);
   }
   const double mid_x = 0.5 * (area.min_px.x + area.max_px.x);
-  canvas.Text({mid_x, area.max_px.y + 50}, "rotation amplitude", centred);
+  canvas.Text({mid_x, area.max_px.y + 66}, "rotation amplitude", centred);
   canvas.Text({area.min_px.x - 24 - widest, 0.5 * (area.min_px.y + area.max_px.y)},
               "trajectory cost (um)", {kTextScale, TextAlign::kCenter, true, kInk});
-  canvas.Text({mid_x, area.min_px.y - 80}, title, centred);
-  canvas.Text({mid_x, area.min_px.y - 58},
-              "above each box: convergence rate and its 95 % Wilson interval; box: quartiles of the "
-              "converged trials' costs",
-              {1, TextAlign::kCenter, false, kInk});
+  canvas.Text({mid_x, area.min_px.y - 104}, title, centred);
+  const TextStyle small{1, TextAlign::kCenter, false, kInk};
+  canvas.Text({mid_x, area.min_px.y - 82},
+              "above each box: convergence rate and its 95 % Wilson interval", small);
+  canvas.Text({mid_x, area.min_px.y - 70},
+              "box: quartiles of the converged trials' costs; dots: each trial", small);
+  canvas.Text({mid_x, area.min_px.y - 58}, "below each box: n = converged of all trials", small);
 }
 
 }  // namespace
@@ -149,7 +165,8 @@ Figure CostDistributionFigure(const ExperimentReport& report, const std::string&
   for (const Condition c : report.layout.conditions) legend.push_back({ColourOf(c), ToString(c)});
   legend.push_back({kInk, "mean"});
   const Vec2 legend_size = LegendSize(legend);
-  const double plot_width = kGroupPx * static_cast<double>(layout->rotations_deg.size());
+  const double plot_width =
+      std::max(kMinPlotWidthPx, kGroupPx * static_cast<double>(layout->rotations_deg.size()));
   Figure figure;
   figure.width = static_cast<int>(kLeftPx + plot_width + 2 * kGapPx + legend_size.x);
   figure.height = static_cast<int>(kTopPx + std::max(kPlotHeightPx, legend_size.y) + kBottomPx);
@@ -164,7 +181,8 @@ Figure CostDistributionFigure(const ExperimentReport& report, const std::string&
     for (const Box& box : layout->boxes) {
       const int slot = box.condition == Condition::kSticky || layout->conditions == 1 ? 0 : 1;
       const double offset = layout->conditions == 1 ? 0.0 : (slot == 0 ? -0.5 : 0.5) * (kBoxPx + 14);
-      DrawBox(canvas, area, area.min_px.x + (box.group + 0.5) * kGroupPx + offset, box);
+      DrawBox(canvas, area, area.min_px.x + (box.group + 0.5) * GroupPx(area, *layout) + offset,
+              box);
     }
     DrawLegend(canvas, {area.max_px.x + kGapPx, area.min_px.y}, legend);
   };

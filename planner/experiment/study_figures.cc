@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "planner/io/map_figures.h"
+#include "planner/io/parameters_text.h"
 
 namespace microdex {
 namespace {
@@ -23,14 +24,16 @@ std::vector<StudyFigure> StudyMapFigures(const ExperimentRun& run, const Experim
     const auto& non_sticky = study.maps[static_cast<int>(Condition::kNonSticky)];
     if (!sticky || !sticky->full || !non_sticky->full) continue;
     const std::string& name = spec.objects[i].shape.name;
+    const std::string parameters = "; " + ParametersText(spec.objects[i].params);
     figures.push_back({name, "_m2_overlay",
                        M2OverlayFigure(*sticky->full, *non_sticky->full,
-                                       "M_2 of " + name + ": sticky vs non-sticky")});
+                                       "M_2 of " + name + ": sticky vs non-sticky" + parameters)});
     if (study.d3_slice_sample >= 0 && sticky->d3_share) {
       const int removed = study.d3_slice_sample;
       const std::string title =
           name + ": D_3 at s = " + OneDecimal(study.sampled->sample(removed).s_um) + " um (" +
-          OneDecimal(100 * sticky->d3_share->per_sample[removed].fraction()) + " % of M_2)";
+          OneDecimal(100 * sticky->d3_share->per_sample[removed].fraction()) + " % of M_2)" +
+          parameters;
       figures.push_back({name, "_d3_slice_" + std::to_string(removed),
                          D3SliceFigure(*sticky->full, &*non_sticky->full, removed, title)});
     }

@@ -55,15 +55,16 @@ Figure GridFigure(CategoryGrid grid, double step_um, std::string title,
                   std::vector<LegendEntry> legend, std::optional<double> marker_um) {
   const double side = PlotSidePx(grid.columns);
   const Vec2 legend_size = LegendSize(legend);
+  const double top = kTopPx + ExtraTitleHeightPx(title, side);
   Figure figure;
   figure.width = static_cast<int>(kLeftPx + side + 2 * kRightGapPx + legend_size.x);
-  figure.height = static_cast<int>(kTopPx + std::max(side, legend_size.y) + kBottomPx);
+  figure.height = static_cast<int>(top + std::max(side, legend_size.y) + kBottomPx);
   auto shared = std::make_shared<const CategoryGrid>(std::move(grid));
-  figure.draw = [shared, step_um, side, title = std::move(title), legend = std::move(legend),
+  figure.draw = [shared, step_um, side, top, title = std::move(title), legend = std::move(legend),
                  marker_um](Canvas& canvas) {
     PlotArea area;
-    area.min_px = {kLeftPx, kTopPx};
-    area.max_px = {kLeftPx + side, kTopPx + side};
+    area.min_px = {kLeftPx, top};
+    area.max_px = {kLeftPx + side, top + side};
     area.x_min = area.y_min = -0.5 * step_um;
     area.x_max = area.y_max = (shared->columns - 0.5) * step_um;
     std::vector<Rgb> palette;
@@ -223,9 +224,9 @@ Figure ObjectFigure(const SampledContour& sampled, const std::string& title) {
   area.x_max = hi.x + room_um;
   area.y_min = lo.y - room_um;
   area.y_max = hi.y + room_um;
-  area.min_px = {kLeftPx, kTopPx};
-  area.max_px = area.min_px + Vec2{(area.x_max - area.x_min) * px_per_um,
-                                   (area.y_max - area.y_min) * px_per_um};
+  const Vec2 size{(area.x_max - area.x_min) * px_per_um, (area.y_max - area.y_min) * px_per_um};
+  area.min_px = {kLeftPx, kTopPx + ExtraTitleHeightPx(title, size.x)};
+  area.max_px = area.min_px + size;
 
   std::array<int, 3> counts{};
   for (const Sample& sample : sampled.samples()) {
@@ -239,7 +240,8 @@ Figure ObjectFigure(const SampledContour& sampled, const std::string& title) {
 
   Figure figure;
   figure.width = static_cast<int>(area.max_px.x + 2 * kRightGapPx + legend_size.x);
-  figure.height = static_cast<int>(std::max(area.max_px.y, kTopPx + legend_size.y) + kBottomPx);
+  figure.height =
+      static_cast<int>(std::max(area.max_px.y, area.min_px.y + legend_size.y) + kBottomPx);
   auto shared = std::make_shared<const SampledContour>(sampled);
   figure.draw = [shared, area, title, legend = std::move(legend), px_per_um](Canvas& canvas) {
     const SampledContour& sampled = *shared;

@@ -70,6 +70,36 @@ std::string FormatTick(double value, double spacing) {
   return out;
 }
 
+std::vector<std::string> WrapText(const std::string& text, double width_px, int scale) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find(' ', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(start, end - start);
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (!line.empty() && TextWidthPx(longer, scale) > width_px) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = longer;
+    }
+    start = end + 1;
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+std::vector<std::string> TitleLines(const std::string& title, double frame_width_px) {
+  return WrapText(title, frame_width_px + 60, kTextScale);
+}
+
+double ExtraTitleHeightPx(const std::string& title, double frame_width_px) {
+  const std::size_t lines = TitleLines(title, frame_width_px).size();
+  return lines > 1 ? static_cast<double>(lines - 1) * (kTextHeightPx + kGapPx) : 0.0;
+}
+
 void DrawAxes(Canvas& canvas, const PlotArea& area, const AxesLabels& labels) {
   const Vec2 lo = area.min_px, hi = area.max_px;
   const std::vector<Vec2> frame = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
@@ -102,7 +132,12 @@ void DrawAxes(Canvas& canvas, const PlotArea& area, const AxesLabels& labels) {
   vertical.vertical = true;
   canvas.Text({lo.x - kTickPx - 2 * kGapPx - widest - 0.5 * kTextHeightPx - kGapPx, mid_y},
               labels.y_label, vertical);
-  canvas.Text({mid_x, lo.y - kGapPx - kTextHeightPx}, labels.title, centred);
+  // A title wider than the frame takes more lines, upwards from the frame.
+  const std::vector<std::string> title = TitleLines(labels.title, hi.x - lo.x);
+  for (std::size_t i = 0; i < title.size(); ++i) {
+    const double above = static_cast<double>(title.size() - 1 - i) * (kTextHeightPx + kGapPx);
+    canvas.Text({mid_x, lo.y - kGapPx - kTextHeightPx - above}, title[i], centred);
+  }
 }
 
 Vec2 LegendSize(std::span<const LegendEntry> entries) {

@@ -31,6 +31,10 @@ std::vector<double> NiceTicks(double lo, double hi, int max_ticks);
 /// `value` printed with as many decimals as the tick spacing `spacing` needs.
 std::string FormatTick(double value, double spacing);
 
+/// `text` broken at spaces into lines of at most `width_px` in the font of `scale`
+/// (a word longer than a line stays whole on its own line).
+std::vector<std::string> WrapText(const std::string& text, double width_px, int scale);
+
 /// The text around a plot.
 struct AxesLabels {
   std::string title;
@@ -38,8 +42,16 @@ struct AxesLabels {
   std::string y_label;
 };
 
+/// The lines that DrawAxes breaks `title` into above a frame `frame_width_px` wide.
+std::vector<std::string> TitleLines(const std::string& title, double frame_width_px);
+
+/// How much higher than one line the title of DrawAxes is above such a frame (0 for a
+/// title on one line), so that a figure can leave room for it.
+double ExtraTitleHeightPx(const std::string& title, double frame_width_px);
+
 /// Draws the frame of `area`, outward ticks with their values on the left and bottom
-/// edges, the axis labels and the title above the frame.
+/// edges, the axis labels and the title above the frame (wrapped onto more lines,
+/// upwards, when it is wider than the frame).
 void DrawAxes(Canvas& canvas, const PlotArea& area, const AxesLabels& labels);
 
 /// One line of a legend: a colour swatch and its label.

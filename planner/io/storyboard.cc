@@ -6,7 +6,10 @@
 #include <memory>
 #include <stdexcept>
 
+#include "planner/io/parameters_text.h"
 #include "planner/io/plot_axes.h"
+#include "planner/io/scale_bar.h"
+#include "planner/io/storyboard_legend.h"
 #include "planner/trajectory/plan_geometry.h"
 
 namespace microdex {
@@ -15,17 +18,13 @@ namespace {
 constexpr double kMarginPx = 12;
 constexpr double kGapPx = 12;
 constexpr double kCaptionPx = 44;  // two lines of the scale-2 font
+constexpr double kTitlePx = 24;    // a line of the title, in the scale-2 font
 constexpr Rgb kWhite{255, 255, 255};
 constexpr Rgb kInk{20, 20, 20};
 constexpr Rgb kObjectFill{225, 225, 225};
 constexpr Rgb kObjectEdge{60, 60, 60};
 constexpr Rgb kConeEdge{120, 120, 120};
 constexpr Rgb kPanelEdge{200, 200, 200};
-
-Rgb Faint(Rgb c) {
-  const auto mix = [](std::uint8_t v) { return static_cast<std::uint8_t>(v + (255 - v) * 0.65); };
-  return {mix(c.r), mix(c.g), mix(c.b)};
-}
 
 // Where finger f is drawn after step k: its contact, or its home when free.
 Vec2 FingerPosition(const PlanStep& step, const HandModel& hand, int f) {
@@ -65,6 +64,7 @@ struct Scene {
   StoryboardOptions options;
   PlotArea view;
   int caption_scale = 2;  // one text size for every caption
+  double top_px = kMarginPx;  // where the panels start, below the title
 };
 
 void DrawRegions(Canvas& canvas, const Scene& scene, const PlotArea& area) {
@@ -78,7 +78,7 @@ void DrawRegions(Canvas& canvas, const Scene& scene, const PlotArea& area) {
     if (lo.x >= hi.x || lo.y >= hi.y) continue;
     const std::vector<Vec2> box{area.ToCanvas(lo), area.ToCanvas({hi.x, lo.y}), area.ToCanvas(hi),
                                 area.ToCanvas({lo.x, hi.y})};
-    canvas.Polygon(box, std::nullopt, Faint(FingerColour(f)), 1.0);
+    canvas.Polygon(box, std::nullopt, FaintFingerColour(f), 1.0);
   }
 }
 
@@ -96,7 +96,7 @@ void DrawPanel(Canvas& canvas, const Scene& scene, int panel) {
   const int columns = std::min<int>(scene.options.columns, scene.keys.size());
   const double side = scene.options.panel_px;
   const Vec2 origin{kMarginPx + (panel % columns) * (side + kGapPx),
-                    kMarginPx + (panel / columns) * (side + kCaptionPx + kGapPx)};
+                    scene.top_px + (panel / columns) * (side + kCaptionPx + kGapPx)};
   PlotArea area = scene.view;
   area.min_px = origin;
   area.max_px = origin + Vec2{side, side};
@@ -177,6 +177,20 @@ Rgb FingerColour(int finger) {
   return kPalette[finger % 5];
 }
 
+Rgb FaintFingerColour(int finger) {
+  const Rgb c = FingerColour(finger);
+  const auto mix = [](std::uint8_t v) { return static_cast<std::uint8_t>(v + (255 - v) * 0.65); };
+  return {mix(c.r), mix(c.g), mix(c.b)};
+}
+
+std::string StoryboardTitle(const std::string& object_name, const Plan& plan,
+                            const ModelParams& params) {
+  char head[160];
+  std::snprintf(head, sizeof(head), "%s, %.1f deg (%s, cost %.1f um): ", object_name.c_str(),
+                plan.rotation_deg_reached, ToString(plan.status).c_str(), plan.cost_um);
+  return head + ParametersText(params);
+}
+
 std::string StepCaption(const Plan& plan, int k) {
   const PlanStep& step = plan.steps[k];
   std::string caption = "step " + std::to_string(k) + ": " + ToString(step.action);
@@ -213,12 +227,24 @@ Figure StoryboardFigure(const Plan& plan, const SampledContour& sampled, const H
   }
   const int columns = std::min(options.columns, panels);
   const int rows = (panels + columns - 1) / columns;
-  figure.width =
-      static_cast<int>(2 * kMarginPx + columns * options.panel_px + (columns - 1) * kGapPx);
-  figure.height = static_cast<int>(2 * kMarginPx + rows * (options.panel_px + kCaptionPx) +
-                                   (rows - 1) * kGapPx);
-  figure.draw = [scene](Canvas& canvas) {
+  const double panels_width = columns * options.panel_px + (columns - 1) * kGapPx;
+  const std::vector<std::string> title = WrapText(options.title, panels_width, 2);
+  scene->top_px += title.size() * kTitlePx;
+  const double view_um = scene->view.x_max - scene->view.x_min;
+  const StoryboardLegend legend{!hand.unlimited(), options.mu > 0, options.panel_px / view_um,
+                                ScaleBarLengthUm(view_um)};
+  const double panels_bottom =
+      scene->top_px + rows * (options.panel_px + kCaptionPx) + (rows - 1) * kGapPx;
+  figure.width = static_cast<int>(2 * kMarginPx + panels_width);
+  figure.height = static_cast<int>(panels_bottom + kGapPx +
+                                   StoryboardLegendHeight(legend, panels_width) + kMarginPx);
+  figure.draw = [scene, legend, title, panels_width, panels_bottom](Canvas& canvas) {
+    for (std::size_t line = 0; line < title.size(); ++line) {
+      canvas.Text({kMarginPx, kMarginPx + (line + 0.5) * kTitlePx}, title[line],
+                  {2, TextAlign::kLeft, false, kInk});
+    }
     for (int i = 0; i < static_cast<int>(scene->keys.size()); ++i) DrawPanel(canvas, *scene, i);
+    DrawStoryboardLegend(canvas, {kMarginPx, panels_bottom + kGapPx}, panels_width, legend);
   };
   return figure;
 }

@@ -4,6 +4,7 @@
 // compares stdout and every written file byte for byte. The only lines allowed to
 // differ are timing lines (wall-clock seconds), which are masked on both sides.
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -121,6 +122,45 @@ TEST_F(CliRemoteTest, ExperimentShardsMatchOfflineAndMergeToTheWholeStudy) {
   ASSERT_EQ(whole.exit_code, 0) << whole.err;
   const std::vector<std::string> timing = {"_seconds\": ", "\"parts\": "};
   EXPECT_EQ(MaskTimingLines(merged.out, timing), MaskTimingLines(whole.out, timing));
+}
+
+// A drawing in millimetres (20 x 20 mm, a 10 x 8 unit rectangle) in both working
+// directories: 10 x 8 mm as drawn, 50 x 40 um at --um-per-unit 5.
+void WriteMillimetreDrawing(const fs::path& dir) {
+  std::ofstream(dir / "part.svg") << R"svg(<svg width="20mm" height="20mm" viewBox="0 0 20 20">
+    <rect x="5" y="5" width="10" height="8"/></svg>)svg";
+}
+
+TEST_F(CliRemoteTest, UmPerUnitScalesTheDrawingSentToTheServer) {
+  WriteMillimetreDrawing(offline_dir());
+  WriteMillimetreDrawing(remote_dir());
+  const CliRun run = ExpectSameOutput({"maps", "--object", "part.svg", "--um-per-unit", "5",
+                                       "--step-um", "2", "--no-images"});
+  // 180 um of perimeter (2 x (50 + 40)) at a 2 um step.
+  EXPECT_NE(run.out.find("samples   90 at step 2 um"), std::string::npos) << run.out;
+  const CliRun remote = RunCli(remote_dir(), {"plan", "--object", "part.svg", "--um-per-unit", "5",
+                                              "--step-um", "2", "--rotate", "10", "--json",
+                                              "--no-files", "--server", server_.address()});
+  EXPECT_NE(remote.out.find("\"samples\": 90,"), std::string::npos) << remote.out;
+  EXPECT_EQ(remote.err.find("warning"), std::string::npos) << remote.err;
+}
+
+// The warnings come from the server's reply: with --server the client does not work
+// them out itself.
+TEST_F(CliRemoteTest, ServerReturnsTheObjectWarnings) {
+  WriteMillimetreDrawing(remote_dir());
+  const std::string expected =
+      "warning: object 'part' is 1e+04 x 8000 um, outside the usual 1 to 200 um";
+  const CliRun maps = RunCli(remote_dir(), {"maps", "--object", "part.svg", "--step-um", "400",
+                                            "--no-images", "--server", server_.address()});
+  EXPECT_EQ(maps.exit_code, 0) << maps.err;
+  EXPECT_NE(maps.err.find(expected), std::string::npos) << maps.err;
+  EXPECT_EQ(maps.err.find(expected), maps.err.rfind(expected)) << "printed twice: " << maps.err;
+  const CliRun plan =
+      RunCli(remote_dir(), {"plan", "--object", "part.svg", "--step-um", "400", "--rotate", "10",
+                            "--max-expansions", "20", "--no-files", "--server", server_.address()});
+  EXPECT_NE(plan.err.find(expected), std::string::npos) << plan.err;
+  EXPECT_EQ(plan.err.find(expected), plan.err.rfind(expected)) << "printed twice: " << plan.err;
 }
 
 TEST(CliRemoteLimitTest, RequestOverTheServersLimitFailsWithTheLimitNamed) {

@@ -61,6 +61,30 @@ TEST(ExecuteInSimulation, PolygonWithoutErrorsTurnsAsPlanned) {
   }
 }
 
+// Verifies the trace that ExecutionFigure draws: the planned reference runs from 0 to
+// the plan's reached rotation over the planned duration, the tracked poses are in
+// time order, start at 0 and end at the tracked final rotation; without errors the
+// polygon's object stays where it was placed, so its displacement stays 0.
+TEST(ExecuteInSimulation, TraceHoldsThePlannedAndTrackedPosesOverTime) {
+  const ExecutionResult r = Execute(Polygon(), ExecutionMode::kOpenLoop, SimulationErrors::None());
+  ASSERT_TRUE(r.completed) << r.reason;
+  const ExecutionTrace& trace = r.trace;
+  ASSERT_GE(trace.planned.size(), 2u);
+  ASSERT_GE(trace.tracked.size(), Polygon().plan.steps.size());
+  EXPECT_EQ(trace.planned.front().rotation_deg, 0.0);
+  EXPECT_NEAR(trace.planned.back().rotation_deg, Polygon().plan.rotation_deg_reached, 1e-9);
+  EXPECT_EQ(trace.tracked.front().time_s, 0.0);
+  EXPECT_NEAR(trace.tracked.front().rotation_deg, 0.0, 1e-9);
+  EXPECT_EQ(trace.tracked.back().rotation_deg, r.tracked_final_deg);
+  EXPECT_NEAR(trace.tracked.back().time_s, r.duration_s, 1e-9);
+  for (std::size_t i = 1; i < trace.tracked.size(); ++i) {
+    EXPECT_GE(trace.tracked[i].time_s, trace.tracked[i - 1].time_s) << i;
+    EXPECT_NEAR(Norm(trace.tracked[i].position_um), 0.0, 0.05) << i;
+  }
+  // The follower runs the planned frames at their own times: the same duration.
+  EXPECT_NEAR(trace.planned.back().time_s, r.duration_s, 0.05 * r.duration_s);
+}
+
 // Verifies issue 6's request without error sources: the arbitrary object's plan
 // reaches 137.4 deg for the 132 requested (rotation step d / r = 11.46 deg); closed
 // loop shortens the last roll and ends at 132 deg.

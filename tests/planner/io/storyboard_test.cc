@@ -144,10 +144,19 @@ TEST(StoryboardFigureTest, DrawsOnePanelPerKeyStepWithEveryFinger) {
               static_cast<int>(keys.size()))
         << "finger " << f;
   }
-  // Free fingers (2 in panels a and b, 0 in panel d) are rings: a white disc inside.
-  EXPECT_EQ(CountMatches(svg, "<circle [^>]*fill=\"#ffffff\""), 3);
-  // The contact points: 2, 2, 3 and 2 contacts.
-  EXPECT_EQ(CountMatches(svg, "<circle [^>]*fill=\"#141414\""), 9);
+  // Free fingers (2 in panels a and b, 0 in panel d) are rings: a white disc inside;
+  // and the legend's free finger.
+  EXPECT_EQ(CountMatches(svg, "<circle [^>]*fill=\"#ffffff\""), 3 + 1);
+  // The contact points: 2, 2, 3 and 2 contacts, and the legend's.
+  EXPECT_EQ(CountMatches(svg, "<circle [^>]*fill=\"#141414\""), 9 + 1);
+  // The legend names every symbol, and the scale bar its length.
+  for (const char* label : {">object<", ">engaged finger (in its colour)<",
+                            ">free finger (at its home)<", ">contact point<",
+                            ">friction-cone edges<", ">gaiting path (add, remove)<",
+                            ">finger&apos;s travel region<"}) {
+    EXPECT_EQ(Count(svg, label), 1) << label;
+  }
+  EXPECT_EQ(CountMatches(svg, ">[0-9.]+ um<"), 1);
   // Gaiting paths: finger 2's add (panel c) and finger 0's remove (panel d) only.
   const auto path_lines = [&](int f) {
     return CountMatches(svg, "<line [^>]*stroke=\"" + SvgColour(FingerColour(f)) + "\"");

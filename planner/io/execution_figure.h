@@ -1,0 +1,33 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "planner/geometry/vec.h"
+#include "planner/io/canvas.h"
+
+namespace microdex {
+
+/// The object's pose at one instant of an execution: its rotation from the start, in
+/// degrees (counter-clockwise), and its displacement from the start, in um.
+struct TimedPose {
+  double time_s = 0;
+  double rotation_deg = 0;
+  Vec2 position_um;
+};
+
+/// An execution against its plan, as the paper's Fig. 17 and 19 show it: the planned
+/// reference and the tracked poses over time.
+struct ExecutionTrace {
+  std::vector<TimedPose> planned;
+  std::vector<TimedPose> tracked;
+};
+
+/// The figure of `trace`: above, the rotation against time, planned (grey, thick) and
+/// tracked (blue); below, the displacement's x and y against time, planned and
+/// tracked; a legend and `title` ("arbitrary 132 deg, open
+/// loop: tracked 129.6 deg").
+/// @throws std::invalid_argument when `trace` has no planned or no tracked pose.
+Figure ExecutionFigure(const ExecutionTrace& trace, const std::string& title);
+
+}  // namespace microdex
