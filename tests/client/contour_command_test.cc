@@ -118,5 +118,21 @@ TEST(ContourCommandTest, PrintsTheFittedErrorWithinEpsilon) {
   EXPECT_LT(coarse_points, fine_points);
 }
 
+// Verifies --smooth-um: a smoothed curve of the arbitrary object (its round parts)
+// that plans, and a non-positive value refused with the value named.
+TEST(ContourCommandTest, SmoothsACurveAndRefusesANonPositiveSmoothing) {
+  const auto dir = TestDir();
+  const std::string image = WriteRenderedObject(dir, "arbitrary");
+  const std::string scale = " --um-per-px " + std::to_string(1.0 / kPxPerUm);
+  const CliResult run = RunCli(dir, "contour '" + image + "'" + scale + " --smooth-um 0.5 --out a.json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("wrote a.json: curve"));
+  const CliResult plan = RunCli(dir, "plan --object a.json --rotate 30 --no-files");
+  EXPECT_EQ(plan.exit_code, 0) << plan.err;
+  const CliResult bad = RunCli(dir, "contour '" + image + "'" + scale + " --smooth-um -1");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("--smooth-um must be positive, got -1"));
+}
+
 }  // namespace
 }  // namespace microdex
