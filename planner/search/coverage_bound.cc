@@ -15,7 +15,8 @@ int Dir(int di) { return di == 0 ? 1 : -1; }
 }  // namespace
 
 CoverageBound::CoverageBound(std::span<const std::uint8_t> admissible, int fingers, int t_min,
-                             int t_max, int goal, StepCosts costs, const ReachesFn& reaches)
+                             int t_max, int goal, StepCosts costs, const ReachesFn& reaches,
+                             const MayGaitFn& may_gait)
     : admissible_(admissible.begin(), admissible.end()),
       samples_(static_cast<int>(admissible.size())),
       fingers_(fingers),
@@ -68,6 +69,7 @@ CoverageBound::CoverageBound(std::span<const std::uint8_t> admissible, int finge
       }
     }
   }
+  if (per_finger_) may_gait_ = may_gait;
   for (int di = 0; di < 2; ++di) {
     const int dir = Dir(di);
     std::vector<std::int32_t>& furthest = furthest_[di];
@@ -85,9 +87,42 @@ CoverageBound::CoverageBound(std::span<const std::uint8_t> admissible, int finge
     }
   }
   add_order_.resize(per_finger_ ? static_cast<std::size_t>(fingers) * 2 * range : 2);
-  bytes_ = steps_.capacity() * sizeof(std::int32_t) +
+  bytes_ = steps_.capacity() * sizeof(std::int32_t) + 
            (furthest_[0].capacity() + furthest_[1].capacity()) * sizeof(std::int32_t) +
            add_order_.capacity() * sizeof(std::vector<int>);
+}
+
+bool CoverageBound::Addable(int finger, int sample, int t) const {
+  return Valid(finger, sample, t) && (!may_gait_ || may_gait_(finger, sample, t));
+}
+
+// The run through (j, t) is the stretch of its rolling line (j + t constant modulo S)
+// where the contact stays valid. Walks it once, asking may_gait at each position, and
+// keeps the answer for every contact of the run.
+bool CoverageBound::Stuck(int finger, int sample, int t) {
+  if (!may_gait_) return false;
+  const std::size_t range = static_cast<std::size_t>(t_max_ - t_min_ + 1);
+  if (stuck_.empty()) {
+    stuck_.assign(static_cast<std::size_t>(fingers_) * range * samples_, kStuckUnknown);
+    bytes_ += stuck_.capacity();
+  }
+  const auto at = [&](int j, int u) {
+    return (finger * range + (u - t_min_)) * samples_ + j;
+  };
+  if (stuck_[at(sample, t)] != kStuckUnknown) return stuck_[at(sample, t)] != 0;
+  // Toward +t the sample index falls by one a step.
+  const auto on_line = [&](int u) { return ((sample - (u - t)) % samples_ + samples_) % samples_; };
+  int first = t, last = t;
+  while (first > t_min_ && Valid(finger, on_line(first - 1), first - 1)) --first;
+  while (last < t_max_ && Valid(finger, on_line(last + 1), last + 1)) ++last;
+  bool removable = false;
+  for (int u = first; u <= last && !removable; ++u) removable = may_gait_(finger, on_line(u), u);
+  // The goal lies toward +t from the run's contacts below it, toward -t from those above.
+  for (int u = first; u <= last; ++u) {
+    const bool reaches_goal = goal_ >= u ? last >= goal_ : first <= goal_;
+    stuck_[at(on_line(u), u)] = !removable && !reaches_goal ? 1 : 0;
+  }
+  return stuck_[at(sample, t)] != 0;
 }
 
 int CoverageBound::Index(int finger, int di, int t) const {
@@ -209,7 +244,7 @@ std::span<const int> CoverageBound::AddOrder(int finger, int di, int t) {
   std::vector<int>& order = add_order_[per_finger_ ? Index(finger, di, t) : di];
   if (order.empty()) {
     for (int j = 0; j < samples_; ++j) {
-      if (per_finger_ ? Valid(finger, j, t) : admissible_[j] != 0) order.push_back(j);
+      if (per_finger_ ? Addable(finger, j, t) : admissible_[j] != 0) order.push_back(j);
     }
     // Without travel regions the row is the same for every t (Steps clips it), so
     // sort by the row itself: the order then holds for every t.

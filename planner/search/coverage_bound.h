@@ -38,6 +38,9 @@ class CoverageBound {
 
   /// Finger `finger` at `sample` at rotation index `t` reaches its travel region.
   using ReachesFn = std::function<bool(int finger, int sample, int t)>;
+  /// False only when no add or remove of finger `finger` at `sample` at rotation index
+  /// `t` has a gaiting path (SearchHooks::may_gait).
+  using MayGaitFn = std::function<bool(int finger, int sample, int t)>;
 
   /// A gaiting cost and a number of gaiting steps, compared in that order (costs
   /// within a relative 1e-9 are equal).
@@ -57,8 +60,20 @@ class CoverageBound {
 
   /// `admissible[j]` for each of the S samples; `reaches` empty for a hand without
   /// travel limits; nodes live in `t_min <= t <= t_max`; the search goes to `goal`.
+  /// With `may_gait` (used only with `reaches`, within the table limit) the bound
+  /// also knows where gaiting steps are impossible: `AddOrder` leaves out the samples
+  /// a finger may not be added at, and `Stuck` finds fingers that can never leave.
   CoverageBound(std::span<const std::uint8_t> admissible, int fingers, int t_min, int t_max,
-                int goal, StepCosts costs, const ReachesFn& reaches);
+                int goal, StepCosts costs, const ReachesFn& reaches,
+                const MayGaitFn& may_gait = {});
+
+  /// Whether finger `finger`, engaged at `sample` at rotation `t` (a valid contact),
+  /// is stuck: its run does not reach the goal and no position of the whole run (behind
+  /// it too) allows its remove (`may_gait`), so no path from the node reaches the goal.
+  /// The finger stays on that run until removed, and every roll moves it, so this
+  /// holds for every node along the run (the heuristic stays consistent). False
+  /// without `may_gait`.
+  bool Stuck(int finger, int sample, int t);
 
   /// How many roll steps toward direction `di` finger `finger`, engaged at `sample` at
   /// rotation `t` (a valid contact), can make on its own.
@@ -85,6 +100,9 @@ class CoverageBound {
 
   int Index(int finger, int di, int t) const;
   bool Valid(int finger, int sample, int t) const;
+  // Valid, and may be added (or removed) there.
+  bool Addable(int finger, int sample, int t) const;
+
   // The cheapest order of `removes` removes and `adds` adds at one rotation from k
   // engaged fingers (a remove needs three, an add a free finger; an add right after a
   // remove, or after a waiting last-removed finger, is a re-add).
@@ -107,6 +125,11 @@ class CoverageBound {
   // Per di and t - t_min: the furthest rotation any finger engaged at t reaches.
   std::array<std::vector<std::int32_t>, 2> furthest_;
   std::vector<std::vector<int>> add_order_;  // per Index, built lazily
+  MayGaitFn may_gait_;
+  // Per (finger, t - t_min) row of S entries, with may_gait: Stuck's answers, built
+  // a run at a time.
+  static constexpr std::uint8_t kStuckUnknown = 2;
+  std::vector<std::uint8_t> stuck_;
   // FromStop's answers, keyed by (direction, flag, k), p and the ends.
   using MemoKey = std::array<std::int32_t, kMaxEnds + 2>;
   struct MemoHash {

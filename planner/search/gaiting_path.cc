@@ -403,21 +403,58 @@ std::optional<std::vector<Vec2>> GaitingSpace::FreePath(Vec2 a, Vec2 b) const {
   return path;
 }
 
+std::vector<std::uint8_t> GaitingSpace::ReachableFrom(Vec2 a) const {
+  const int n = side();
+  std::vector<std::uint8_t> reached(static_cast<std::size_t>(n) * n, 0);
+  if (!PointFree(a)) return reached;
+  std::vector<int> stack;
+  for (const auto& [i, length] : Links(a)) {
+    if (!reached[i]) stack.push_back(i);
+    reached[i] = 1;
+  }
+  while (!stack.empty()) {
+    const int u = stack.back();
+    stack.pop_back();
+    const int ux = u % n, uy = u / n;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if ((dx == 0 && dy == 0) || ux + dx < 0 || ux + dx >= n || uy + dy < 0 || uy + dy >= n) {
+          continue;
+        }
+        const int v = u + dy * n + dx;
+        if (reached[v] || !NodeFree(v)) continue;
+        reached[v] = 1;
+        stack.push_back(v);
+      }
+    }
+  }
+  return reached;
+}
+
+bool GaitingSpace::HasFreePath(Vec2 a, Vec2 b, const std::vector<std::uint8_t>& reached) const {
+  // A link of b into a reached node (Links, tested in the order that finds one soonest),
+  // else the straight segment.
+  const int n = side();
+  const auto [cx, cy] = NearestCell(b);
+  for (int iy = std::max(0, cy - kLinkCells); iy <= std::min(n - 1, cy + kLinkCells); ++iy) {
+    for (int ix = std::max(0, cx - kLinkCells); ix <= std::min(n - 1, cx + kLinkCells); ++ix) {
+      const int index = iy * n + ix;
+      if (reached[index] && SegmentFree(b, Node(index))) return true;
+    }
+  }
+  return SegmentFree(a, b);
+}
+
 }  // namespace internal
 
 namespace {
 
-// docs/model.md section 7: the detach (or attach) segment c -> c + 2 r n. The disc may
-// touch the object but never enter it, and never overlaps another finger's disc.
-bool ContactSegmentFree(const SampledContour& sampled, const HandModel& hand,
-                        const internal::GaitingSpace& space, int finger, double theta_rad, Vec2 c,
-                        Vec2 a, std::span<const Vec2> others) {
+// The object part of the detach segment test below: the disc moving from c to a never
+// enters the object. It does not depend on the rotation.
+bool SegmentClearOfObject(const SampledContour& sampled, const internal::GaitingSpace& space,
+                          Vec2 c, Vec2 a) {
   const double r = sampled.radius_um();
   const Contour& contour = sampled.contour();
-  if (!hand.Reaches(finger, c, theta_rad) || !hand.Reaches(finger, a, theta_rad)) return false;
-  for (Vec2 o : others) {
-    if (internal::SegmentPointDistance(a, c, o) < 2 * r * (1 - 1e-9)) return false;
-  }
   constexpr int kPieces = 32;
   const double limit = r * (1 - 1e-6);
   for (int i = 0; i <= kPieces; ++i) {
@@ -426,6 +463,19 @@ bool ContactSegmentFree(const SampledContour& sampled, const HandModel& hand,
     if (contour.Contains(p) || contour.DistanceTo(p) < limit) return false;
   }
   return true;
+}
+
+// docs/model.md section 7: the detach (or attach) segment c -> c + 2 r n. The disc may
+// touch the object but never enter it, and never overlaps another finger's disc.
+bool ContactSegmentFree(const SampledContour& sampled, const HandModel& hand,
+                        const internal::GaitingSpace& space, int finger, double theta_rad, Vec2 c,
+                        Vec2 a, std::span<const Vec2> others) {
+  const double r = sampled.radius_um();
+  if (!hand.Reaches(finger, c, theta_rad) || !hand.Reaches(finger, a, theta_rad)) return false;
+  for (Vec2 o : others) {
+    if (internal::SegmentPointDistance(a, c, o) < 2 * r * (1 - 1e-9)) return false;
+  }
+  return SegmentClearOfObject(sampled, space, c, a);
 }
 
 }  // namespace
@@ -478,6 +528,33 @@ std::optional<std::vector<Vec2>> PlanGaitingPath(const SampledContour& sampled,
     if (world.empty() || !(world.back() == w)) world.push_back(w);
   }
   return world;
+}
+
+std::vector<std::uint8_t> AloneGaitingPaths(const SampledContour& sampled, const HandModel& hand,
+                                            int finger, double theta_rad, double clearance_um,
+                                            std::vector<std::uint8_t>& detach_clear) {
+  const internal::GaitingSpace space(sampled, hand, finger, theta_rad, {}, clearance_um);
+  const Vec2 home = hand.ToObject(hand.HomeWorld(finger), theta_rad);
+  std::vector<std::uint8_t> has_path(sampled.size(), 0);
+  if (!space.PointFree(home)) return has_path;
+  const std::vector<std::uint8_t> reached = space.ReachableFrom(home);
+  detach_clear.resize(sampled.size(), kDetachClearUnknown);
+  const double r = sampled.radius_um();
+  for (int j = 0; j < sampled.size(); ++j) {
+    const Sample& s = sampled.sample(j);
+    const Vec2 away = s.centre_um + 2 * r * s.normal;
+    if (!hand.Reaches(finger, s.centre_um, theta_rad) || !hand.Reaches(finger, away, theta_rad)) {
+      continue;
+    }
+    if (detach_clear[j] == kDetachClearUnknown) {
+      const bool clear = SegmentClearOfObject(sampled, space, s.centre_um, away) &&
+                         !sampled.contour().Contains(away) &&
+                         sampled.contour().DistanceTo(away) >= r + clearance_um;
+      detach_clear[j] = clear ? 1 : 0;
+    }
+    has_path[j] = detach_clear[j] == 1 && space.HasFreePath(home, away, reached);
+  }
+  return has_path;
 }
 
 double PathLength(std::span<const Vec2> path) {

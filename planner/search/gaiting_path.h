@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
@@ -42,6 +43,21 @@ std::optional<std::vector<Vec2>> PlanGaitingPath(const SampledContour& sampled,
                                                  double theta_rad, GaitingEnd from, GaitingEnd to,
                                                  std::span<const Vec2> other_centres_object_um,
                                                  double clearance_um);
+
+/// For every sample of `sampled`: whether finger `finger` alone (no other finger
+/// engaged) has a gaiting path between its home and the sample at rotation `theta_rad`,
+/// 1 or 0. The same answer as `PlanGaitingPath` from the home to each sample with no
+/// other centres (and, as the free space is the same, from each sample to the home),
+/// from one flood fill of the gaiting grid instead of one search per sample.
+/// `detach_clear` keeps, per sample, whether its detach segment and detach point keep
+/// clear of the object (1, 0, or `kDetachClearUnknown` before it is needed): that part
+/// depends on neither the finger nor the rotation, so the calls of one plan share it.
+std::vector<std::uint8_t> AloneGaitingPaths(const SampledContour& sampled, const HandModel& hand,
+                                            int finger, double theta_rad, double clearance_um,
+                                            std::vector<std::uint8_t>& detach_clear);
+
+/// An entry of `AloneGaitingPaths`' `detach_clear` not computed yet.
+inline constexpr std::uint8_t kDetachClearUnknown = 2;
 
 /// The length of a polyline, in the units of its points.
 double PathLength(std::span<const Vec2> path);
@@ -90,6 +106,12 @@ class GaitingSpace {
   std::optional<std::vector<Vec2>> GridPath(Vec2 a, Vec2 b) const;
   /// The straight segment if free, else `GridPath` shortened by shortcuts.
   std::optional<std::vector<Vec2>> FreePath(Vec2 a, Vec2 b) const;
+  /// The nodes that `GridPath` from `a` can reach (1 per node, 0 else), all empty when
+  /// `a` is not free.
+  std::vector<std::uint8_t> ReachableFrom(Vec2 a) const;
+  /// Whether `FreePath(a, b)` has a path, given `reached = ReachableFrom(a)`, for free
+  /// points `a` and `b` (`PointFree`).
+  bool HasFreePath(Vec2 a, Vec2 b, const std::vector<std::uint8_t>& reached) const;
 
  private:
   std::pair<int, int> NearestCell(Vec2 q) const;

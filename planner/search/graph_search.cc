@@ -416,7 +416,8 @@ class Search {
       std::vector<std::uint8_t> admissible(s_);
       for (int j = 0; j < s_; ++j) admissible[j] = model_.sampled().sample(j).admissible;
       coverage_.emplace(admissible, n_, problem_.grid.t_min, problem_.grid.t_max, goal_,
-                        internal::CoverageBound::StepCosts{ca_, car_, cr_}, problem_.hooks.reaches);
+                        internal::CoverageBound::StepCosts{ca_, car_, cr_}, problem_.hooks.reaches,
+                        problem_.hooks.may_gait);
     }
     return *coverage_;
   }
@@ -437,6 +438,9 @@ class Search {
   // The coverage bound's least gaiting from `s` (with `added_end` as in RunEnds).
   Gaiting CoverageCost(const GraphState& s, bool has_last_removed,
                        std::optional<int> added_end = {}) {
+    for (int f = 0; f < n_; ++f) {
+      if (s.sample[f] >= 0 && Coverage().Stuck(f, s.sample[f], s.t)) return {kInfinity, 0};
+    }
     std::array<int, kF> ends{};
     const int k = RunEnds(s, ends, added_end);
     return Coverage().GaitingCost(s.t, std::span<const int>(ends.data(), k), has_last_removed);
@@ -710,8 +714,16 @@ class Search {
     return EdgeKey(finger, alone_from, alone_to);
   }
 
+  // The cheap necessary condition of a gaiting path of a step (SearchHooks::may_gait).
+  bool MayGait(int finger, const GraphState& from, const GraphState& to) const {
+    if (!problem_.hooks.may_gait) return true;
+    const int moved = to.sample[finger] >= 0 ? to.sample[finger] : from.sample[finger];
+    return problem_.hooks.may_gait(finger, moved, to.t);
+  }
+
   // Asks the gaiting hook about an edge (memoized); on a failure, also about its class.
   bool CheckGaiting(int finger, const GraphState& from, const GraphState& to) {
+    if (!MayGait(finger, from, to)) return false;
     const auto key = EdgeKey(finger, from, to);
     if (const auto it = gaiting_known_.find(key); it != gaiting_known_.end()) return it->second;
     const bool valid = problem_.hooks.gaiting(finger, from, to);
@@ -727,6 +739,7 @@ class Search {
   // Whether a popped gaiting edge may be taken: its known answer, else false when its
   // class has no gaiting path, else (during path validation rounds) true.
   bool GaitingAllowed(int finger, const GraphState& from, const GraphState& to) {
+    if (!MayGait(finger, from, to)) return false;
     if (const auto it = gaiting_known_.find(EdgeKey(finger, from, to));
         it != gaiting_known_.end()) {
       return it->second;

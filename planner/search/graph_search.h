@@ -83,6 +83,11 @@ struct SearchHooks {
   /// other engaged fingers from `from` and `to` must never turn true into false (they
   /// are obstacles).
   std::function<bool(int finger, const GraphState& from, const GraphState& to)> gaiting;
+  /// A necessary condition of `gaiting` that ignores the other fingers: false only when
+  /// no add or remove of finger `finger` at `sample` at rotation index `t` has a gaiting
+  /// path, whatever the other engaged fingers. Cheaper than `gaiting`; the search drops
+  /// such steps without asking `gaiting`, and its heuristic uses it. Empty: no such test.
+  std::function<bool(int finger, int sample, int t)> may_gait;
 };
 
 /// A search over the manipulation graph.

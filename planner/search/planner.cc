@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "planner/search/gaiting_path.h"
+#include "planner/search/gaiting_reach.h"
 #include "planner/search/graph_search.h"
 #include "planner/search/initial_grasp.h"
 #include "planner/search/plan_builder.h"
@@ -78,6 +79,13 @@ SearchHooks HooksFor(const SampledContour& sampled, const HandModel& hand, const
   }
   if (!request.check_gaiting) return hooks;
   const double clearance_um = request.gaiting_clearance_um;
+  if (!hand.unlimited()) {
+    auto reach = std::make_shared<GaitingReach>(sampled, hand, grid.dtheta_rad, grid.t_min,
+                                                grid.t_max, clearance_um);
+    hooks.may_gait = [reach](int finger, int sample, int t) {
+      return reach->MayGait(finger, sample, t);
+    };
+  }
   hooks.gaiting = [&sampled, &hand, grid, clearance_um](int finger, const GraphState& from,
                                                         const GraphState& to) {
     const bool add = to.sample[finger] >= 0;

@@ -277,5 +277,45 @@ TEST(GaitingPathTest, RejectsABadFingerSampleOrClearance) {
   EXPECT_EQ(error(0, 0, -1), "clearance_um must be non-negative, got -1");
 }
 
+// Verifies the flood-fill answers of AloneGaitingPaths against a path search per
+// sample (PlanGaitingPath, with no other finger) on the built-in objects with their
+// travel-limited scenario hands, every finger, at rotations around the circle, both
+// ways (add from the home, remove to it), with and without clearance.
+TEST(AloneGaitingPathsTest, EqualsAPathSearchPerSample) {
+  int with_path = 0, without_path = 0;
+  for (const char* object : {"arbitrary", "polygon"}) {
+    const ModelParams params = BuiltinScenarioParams(object);
+    const SampledContour sampled(Contour::Make(BuiltinObject(object)), params);
+    const HandModel hand(params.hand, params.fingers, sampled.contour(), params.radius_um,
+                         params.object_position_um);
+    ASSERT_FALSE(hand.unlimited()) << object;
+    std::vector<std::uint8_t> detach_clear;  // shared by every call, as in a plan
+    for (double clearance : {0.0, 1.5}) {
+      for (int f = 0; f < hand.fingers(); ++f) {
+        for (int step = 0; step < 12; ++step) {
+          const double theta = step * std::numbers::pi / 6 + 0.1;
+          const std::vector<std::uint8_t> alone =
+              AloneGaitingPaths(sampled, hand, f, theta, clearance, detach_clear);
+          ASSERT_EQ(alone.size(), static_cast<std::size_t>(sampled.size()));
+          for (int j = 0; j < sampled.size(); j += 3) {
+            const GaitingEnd home{false, 0}, contact{true, j};
+            const bool add = PlanGaitingPath(sampled, hand, f, theta, home, contact, {}, clearance)
+                                 .has_value();
+            const bool remove =
+                PlanGaitingPath(sampled, hand, f, theta, contact, home, {}, clearance).has_value();
+            ASSERT_EQ(add, remove) << object << " finger " << f << " sample " << j;
+            ASSERT_EQ(alone[j] != 0, add) << object << " finger " << f << " theta " << theta
+                                          << " sample " << j << " clearance " << clearance;
+            (add ? with_path : without_path)++;
+          }
+        }
+      }
+    }
+  }
+  // Both answers occur often: the travel regions cut off much of each object.
+  EXPECT_GT(with_path, 1000);
+  EXPECT_GT(without_path, 1000);
+}
+
 }  // namespace
 }  // namespace microdex

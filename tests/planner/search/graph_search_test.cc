@@ -184,7 +184,7 @@ TEST(GraphSearchTest, EdgesWithoutGaitingPathAreNotTaken) {
     for (double deg : {206.0, -135.0}) {
       test::BruteForceGraph brute(
           *c.model, 3, GridFor(*c.model, deg), {},
-          [&](int, int sample, const std::vector<int>&) { return allowed(sample); });
+          [&](int, int sample, int, const std::vector<int>&) { return allowed(sample); });
       const test::BruteForceOptimum optimum = brute.Solve({});
       with_gaiting += optimum.found && optimum.counts.gaiting() > 0;
       SearchProblem problem = Problem(*c.model, deg, true);
@@ -348,20 +348,104 @@ TEST(GraphSearchTest, RandomStartsWithTravelRegionsEqualBruteForce) {
   EXPECT_GE(without_path + with_gaiting, 5);
 }
 
+// A gaiting answer that depends on the finger, the sample and the rotation and on the
+// other fingers (an engaged sample next to the moved one blocks it), with `may_gait`
+// the alone part: a strict necessary condition, as the planner's is. Alone, a fixed
+// pseudo-random quarter of the (finger, sample, t) have no path, and so has a quarter
+// of each finger's rolling lines (j + t constant modulo S) as a whole: there a finger
+// can never be removed, the dead ends that may_gait proves.
+struct SyntheticGaiting {
+  static bool Quarter(std::uint64_t key) {
+    key ^= key >> 13;
+    key *= 0x9E3779B97F4A7C15ull;
+    return (key >> 62) == 0;
+  }
+  int samples;
+  bool Alone(int finger, int sample, int t) const {
+    const int line = ((sample + t) % samples + samples) % samples;
+    return !Quarter(static_cast<std::uint64_t>(finger * 7919 + line * 104729)) &&
+           !Quarter(static_cast<std::uint64_t>(finger * 7919 + sample * 104729 + (t + 1000) * 1299709));
+  }
+  static bool WithOthers(int sample, const std::vector<int>& others, int samples) {
+    for (int o : others) {
+      const int gap = std::abs(o - sample);
+      if (std::min(gap, samples - gap) == 1) return false;
+    }
+    return true;
+  }
+  test::BruteForceGraph::Gaiting Oracle() const {
+    return [*this](int f, int j, int t, const std::vector<int>& others) {
+      return Alone(f, j, t) && WithOthers(j, others, samples);
+    };
+  }
+  void Install(SearchHooks& hooks) const {
+    hooks.may_gait = [*this](int f, int j, int t) { return Alone(f, j, t); };
+    hooks.gaiting = [*this](int f, const GraphState& from, const GraphState& to) {
+      const bool add = to.sample[f] >= 0;
+      const GraphState& rest = add ? from : to;
+      std::vector<int> others;
+      for (int g = 0; g < kMaxPlanFingers; ++g) {
+        if (g != f && rest.sample[g] >= 0) others.push_back(rest.sample[g]);
+      }
+      const int j = add ? to.sample[f] : from.sample[f];
+      return Alone(f, j, to.t) && WithOthers(j, others, samples);
+    };
+  }
+};
+
+// Verifies A* against the brute force from random starts with travel regions and
+// gaiting paths that fail alone (proven at once through may_gait: dead ends, left-out
+// adds) and next to other fingers (found by the lazy checks).
+TEST(GraphSearchTest, RandomStartsWithGaitingFailuresEqualBruteForce) {
+  int with_gaiting = 0, without_path = 0;
+  for (const HandCase& hand_case : kHandCases) {
+    const SmallCase c = MakeCase(hand_case.config);
+    const SampledContour& sampled = c.model->sampled();
+    HandSpec spec;
+    spec.preset = hand_case.hand;
+    const HandModel hand(spec, 3, sampled.contour(), sampled.radius_um(), {});
+    const RotationGrid grid = GridFor(*c.model, 180.0);
+    const auto reaches = [&](int f, int j, int t) {
+      return hand.Reaches(f, sampled.sample(j).centre_um, t * grid.dtheta_rad);
+    };
+    const SyntheticGaiting gaiting{sampled.size()};
+    for (std::uint64_t seed = 0; seed < 12; ++seed) {
+      const std::optional<GraphState> start = DrawRandomStart(*c.maps, hand, seed);
+      if (!start) continue;
+      test::BruteForceGraph brute(*c.model, 3, grid, reaches, gaiting.Oracle());
+      const test::BruteForceOptimum optimum = brute.Solve({*start});
+      with_gaiting += optimum.found && optimum.counts.gaiting() > 0;
+      without_path += !optimum.found;
+      SearchProblem problem = Problem(*c.model, 180.0, false);
+      problem.hooks.reaches = reaches;
+      gaiting.Install(problem.hooks);
+      problem.starts = {*start};
+      ExpectSameOptimum(SearchManipulationGraph(*c.maps, problem, StopCondition()), optimum,
+                        Describe(hand_case.config, 180.0) + " " + hand_case.hand + " seed " +
+                            std::to_string(seed));
+    }
+  }
+  EXPECT_GE(with_gaiting, 3);
+  EXPECT_GE(without_path, 3);
+}
+
 // Counts of HeuristicChecks.
 struct HeuristicTally {
   int finite_checked = 0;  // nodes with a path, checked for admissibility and consistency
   int proven_dead = 0;     // nodes the heuristic proves dead (infinite)
   int dead = 0;            // nodes without a path that it does not prove dead
+  int dead_by_may_gait = 0;  // proven dead only with SearchHooks::may_gait
 };
 
 // Holds the heuristic against exact costs-to-go from a backward Dijkstra over every
 // node reachable from every named initial grasp.
 void CheckHeuristic(const SmallCase& c, int fingers, double deg,
-                    const test::BruteForceGraph::Reaches& reaches, HeuristicTally& tally) {
+                    const test::BruteForceGraph::Reaches& reaches, HeuristicTally& tally,
+                    const SyntheticGaiting* gaiting = nullptr) {
   const SampledContour& sampled = c.model->sampled();
   const RotationGrid grid = GridFor(*c.model, deg);
-  test::BruteForceGraph brute(*c.model, fingers, grid, reaches);
+  test::BruteForceGraph brute(*c.model, fingers, grid, reaches,
+                              gaiting ? gaiting->Oracle() : test::BruteForceGraph::Gaiting{});
   std::vector<GraphState> starts;
   for (int a = 0; a < sampled.size(); ++a) {
     for (int b = 0; b < sampled.size(); ++b) {
@@ -379,9 +463,14 @@ void CheckHeuristic(const SmallCase& c, int fingers, double deg,
   SearchProblem problem = Problem(*c.model, deg, false);
   problem.fingers = fingers;
   problem.hooks.reaches = reaches;
+  internal::SearchHeuristic without_may_gait(*c.maps, problem);
+  if (gaiting) gaiting->Install(problem.hooks);
   internal::SearchHeuristic heuristic(*c.maps, problem);
   std::vector<double> h(graph.nodes.size());
-  for (std::size_t i = 0; i < graph.nodes.size(); ++i) h[i] = heuristic(graph.nodes[i]);
+  for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
+    h[i] = heuristic(graph.nodes[i]);
+    tally.dead_by_may_gait += std::isinf(h[i]) && !std::isinf(without_may_gait(graph.nodes[i]));
+  }
   for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
     const double exact = graph.cost_to_goal[i];
     if (std::isinf(h[i])) {
@@ -421,6 +510,23 @@ TEST(GraphSearchTest, HeuristicIsAdmissibleConsistentAndInfiniteOnlyAtDeadEnds) 
       }, tally);
     }
   }
+  HeuristicTally gaiting_tally;
+  for (const HandCase& hand_case : kHandCases) {
+    const SmallCase c = MakeCase(hand_case.config);
+    const SampledContour& sampled = c.model->sampled();
+    HandSpec spec;
+    spec.preset = hand_case.hand;
+    const HandModel hand(spec, 3, sampled.contour(), sampled.radius_um(), {});
+    const SyntheticGaiting gaiting{sampled.size()};
+    SCOPED_TRACE(Describe(hand_case.config, 180.0) + " " + hand_case.hand + " with gaiting");
+    const double dtheta = GridFor(*c.model, 180.0).dtheta_rad;
+    CheckHeuristic(c, 3, 180.0, [&, dtheta](int f, int j, int t) {
+      return hand.Reaches(f, sampled.sample(j).centre_um, t * dtheta);
+    }, gaiting_tally, &gaiting);
+  }
+  EXPECT_GT(gaiting_tally.finite_checked, 1000);
+  EXPECT_GT(gaiting_tally.proven_dead, 0);
+  RecordProperty("dead_by_may_gait", gaiting_tally.dead_by_may_gait);
   for (const Config& config : {kPolygon, kStickyPolygon}) {
     SCOPED_TRACE(Describe(config, 360.0) + " two fingers");
     CheckHeuristic(MakeCase(config, 8.0, /*fingers=*/2), 2, 360.0, {}, tally);

@@ -35,9 +35,10 @@ struct BruteForceOptimum {
 class BruteForceGraph {
  public:
   using Reaches = std::function<bool(int finger, int sample, int t)>;
-  /// Whether a gaiting step of `finger` attaching or detaching at `sample` with the
-  /// other engaged samples `others` is allowed (empty: always).
-  using Gaiting = std::function<bool(int finger, int sample, const std::vector<int>& others)>;
+  /// Whether a gaiting step of `finger` attaching or detaching at `sample` at rotation
+  /// index `t` with the other engaged samples `others` is allowed (empty: always).
+  using Gaiting =
+      std::function<bool(int finger, int sample, int t, const std::vector<int>& others)>;
 
   BruteForceGraph(const GraspModel& model, int fingers, RotationGrid grid, Reaches reaches = {},
                   Gaiting gaiting = {})
@@ -273,7 +274,7 @@ class BruteForceGraph {
         bigger.push_back(j);
         if (!Admissible(bigger) || !InM(bigger)) continue;
         if (reaches_ && !reaches_(f, j, s.t)) continue;
-        if (gaiting_ && !gaiting_(f, j, set)) continue;
+        if (gaiting_ && !gaiting_(f, j, s.t, set)) continue;
         GraphState a = s;
         a.sample[f] = j;
         a.last_removed = -1;
@@ -289,7 +290,7 @@ class BruteForceGraph {
       for (int g = 0; g < n_; ++g) {
         if (g != f && s.sample[g] >= 0) rest.push_back(s.sample[g]);
       }
-      if (gaiting_ && !gaiting_(f, s.sample[f], rest)) continue;
+      if (gaiting_ && !gaiting_(f, s.sample[f], s.t, rest)) continue;
       GraphState r = s;
       r.sample[f] = -1;
       r.last_removed = f;

@@ -1,0 +1,36 @@
+#include "planner/search/gaiting_reach.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/search/gaiting_path.h"
+
+namespace microdex {
+GaitingReach::GaitingReach(const SampledContour& sampled, const HandModel& hand,
+                           double dtheta_rad, int t_min, int t_max, double clearance_um)
+    : sampled_(sampled),
+      hand_(hand),
+      dtheta_rad_(dtheta_rad),
+      t_min_(t_min),
+      t_max_(t_max),
+      clearance_um_(clearance_um),
+      rows_(static_cast<std::size_t>(hand.fingers()) * (static_cast<std::size_t>(t_max) - t_min + 1)) {
+  bytes_ = rows_.capacity() * sizeof(std::vector<std::uint8_t>);
+}
+
+bool GaitingReach::MayGait(int finger, int sample, int t) {
+  if (hand_.unlimited()) return true;
+  std::vector<std::uint8_t>& row =
+      rows_[static_cast<std::size_t>(finger) * (t_max_ - t_min_ + 1) + (t - t_min_)];
+  if (row.empty()) {
+    row = Flood(finger, t);
+    bytes_ += row.capacity();
+  }
+  return row[sample] != 0;
+}
+
+std::vector<std::uint8_t> GaitingReach::Flood(int finger, int t) {
+  return AloneGaitingPaths(sampled_, hand_, finger, t * dtheta_rad_, clearance_um_, detach_clear_);
+}
+
+}  // namespace microdex
