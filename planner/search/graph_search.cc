@@ -100,7 +100,6 @@ using internal::StateTable;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kCostTolerance = 1e-9;  // docs/model.md section 6
 constexpr int kPollEvery = 64;
-constexpr int kF = kMaxPlanFingers;
 
 // a < b by more than the relative tolerance.
 bool CostLess(double a, double b) {
@@ -121,6 +120,15 @@ constexpr int kNormalBuckets = 32;
 // Searches whose found path is checked for gaiting paths before the search checks
 // every gaiting edge when it is popped.
 constexpr int kPathValidationRounds = 3;
+// The expansions after which a search with SearchHooks::may_gait starts again using it.
+// Its answers cost a flood fill of the gaiting grid per finger and rotation (about a
+// millisecond each), more than a plan that ends within a few thousand expansions
+// takes in all; the plans that run longer are those it shortens (proofs of no path
+// above all). Every round is a complete A* with a consistent heuristic, so the
+// restart leaves the result exact.
+constexpr std::uint64_t kMayGaitAfterExpansions = 4096;
+// Loop's answer when it stops to start again with may_gait.
+constexpr int kRestartWithMayGait = -2;
 
 // A heap entry: a child (parent node + step) or an iterator over adds or starts.
 struct Entry {
@@ -128,10 +136,14 @@ struct Entry {
   double g = 0;              // cost so far (ties: deeper first)
   std::int32_t gait = 0;     // gaiting steps so far plus a lower bound of those to come
   std::int32_t parent = -1;  // node index; -1 for a start
-  // Child: roll direction, added sample, or start (entries a, b; -1 - i for starts[i]).
-  // Add iterator: position * kF + finger.
-  std::int32_t a = 0;
-  std::int32_t b = 0;
+  // What the step is, one field per kind of entry (kind and action tell which holds).
+  union {
+    std::int32_t roll_direction = 0;  // roll child: +1 or -1
+    std::int32_t added_sample;        // add child
+    std::int32_t start;               // start child: a source index, or -1 - i for starts[i]
+    std::int32_t next_candidate;      // add iterator: its position in the add order
+  };
+  std::int32_t start_partner = 0;  // best-mode start child: the other finger's source index
   std::int8_t finger = -1;  // child: added or removed finger; add iterator: the finger
   StepAction action = StepAction::kStart;
   Kind kind = Kind::kChild;
@@ -171,21 +183,21 @@ class Search {
         model_(maps.model()),
         problem_(problem),
         stop_(stop),
-        s_(model_.samples()),
-        n_(problem.fingers),
+        samples_(model_.samples()),
+        fingers_(problem.fingers),
         goal_(problem.grid.goal_index),
         canonical_(problem.canonical && !problem.hooks.reaches),
-        d_(model_.sampled().step_um()),
-        ca_(model_.params().cost_add_um),
-        car_(model_.params().cost_readd_um),
-        cr_(model_.params().cost_remove_um) {
-    if (n_ < 2 || n_ > kF) {
-      throw std::invalid_argument("fingers must be in [2, " + std::to_string(kF) + "], got " +
-                                  std::to_string(n_));
+        roll_um_(model_.sampled().step_um()),
+        add_um_(model_.params().cost_add_um),
+        readd_um_(model_.params().cost_readd_um),
+        remove_um_(model_.params().cost_remove_um) {
+    if (fingers_ < 2 || fingers_ > kMaxPlanFingers) {
+      throw std::invalid_argument("fingers must be in [2, " + std::to_string(kMaxPlanFingers) + "], got " +
+                                  std::to_string(fingers_));
     }
-    if (s_ > 65534) {
+    if (samples_ > 65534) {
       throw std::invalid_argument("the search handles at most 65534 samples, got " +
-                                  std::to_string(s_));
+                                  std::to_string(samples_));
     }
     const RotationGrid& grid = problem.grid;
     if (grid.t_min > std::min(0, goal_) || grid.t_max < std::max(0, goal_)) {
@@ -204,8 +216,15 @@ class Search {
   // asking about every popped gaiting edge (a grid search each), but when many edges
   // fail (or no path exists) rounds multiply, so after `kPathValidationRounds` the
   // search asks about each gaiting edge when it is popped (plain lazy A*).
+  // From now on, asks SearchHooks::may_gait (the steps it rules out are dropped, the
+  // coverage bound knows them); see kMayGaitAfterExpansions.
+  void UseMayGait() {
+    use_may_gait_ = true;
+    coverage_.reset();
+  }
+
   // The heuristic of the node `s` (see the top of this file).
-  double Heuristic(const GraphState& s) { return d_ * Delta(s.t) + GaitTerm(s).cost_um; }
+  double Heuristic(const GraphState& s) { return roll_um_ * Delta(s.t) + GaitTerm(s).cost_um; }
 
   SearchResult Run() {
     const auto started = std::chrono::steady_clock::now();
@@ -213,6 +232,10 @@ class Search {
     for (int round = 1;; ++round) {
       validate_at_pop_ = round > kPathValidationRounds;
       const int goal_node = Loop(result);
+      if (goal_node == kRestartWithMayGait) {
+        --round;  // not a validation round
+        continue;
+      }
       if (goal_node < 0) break;
       Reconstruct(goal_node, result);
       if (PathGaitingValid(result)) {
@@ -233,17 +256,17 @@ class Search {
   // --- keys, costs, states -------------------------------------------------------
 
   double Cost(const StepCounts& c) const {
-    return d_ * c.roll + ca_ * c.add + car_ * c.readd + cr_ * c.remove;
+    return roll_um_ * c.roll + add_um_ * c.add + readd_um_ * c.readd + remove_um_ * c.remove;
   }
   int Delta(int t) const { return std::abs(goal_ - t); }
   // Roll direction toward the goal: +1 raises t (samples move to lower indices).
   int TowardGoal(int t) const { return goal_ >= t ? 1 : -1; }
   static int DirIndex(int dir) { return dir > 0 ? 0 : 1; }
-  int Wrap(int j) const { return j < 0 ? j + s_ : (j >= s_ ? j - s_ : j); }
+  int Wrap(int j) const { return j < 0 ? j + samples_ : (j >= samples_ ? j - samples_ : j); }
 
-  int EngagedSet(const GraphState& s, std::array<int, kF>& set) const {
+  int EngagedSet(const GraphState& s, std::array<int, kMaxPlanFingers>& set) const {
     int k = 0;
-    for (int f = 0; f < n_; ++f) {
+    for (int f = 0; f < fingers_; ++f) {
       if (s.sample[f] >= 0) set[k++] = s.sample[f];
     }
     return k;
@@ -252,32 +275,32 @@ class Search {
   // The cheapest gaiting step a node with k engaged fingers may take next.
   double Cheapest(int k, bool has_last_removed) const {
     double best = kInfinity;
-    if (k >= 3) best = std::min(best, cr_);
-    if (k < n_) best = std::min(best, ca_);
-    if (k < n_ && has_last_removed) best = std::min(best, car_);
+    if (k >= 3) best = std::min(best, remove_um_);
+    if (k < fingers_) best = std::min(best, add_um_);
+    if (k < fingers_ && has_last_removed) best = std::min(best, readd_um_);
     return best;
   }
 
   // Layout: lo = four 16-bit fields (sample + 1, 0 when empty); hi = the fifth field,
   // the last-removed field (8 bits) and a 32-bit t field. Canonical: sorted engaged
   // samples, last_removed set or not, and the side of T (0 at T, 1 below, 2 above).
-  StateKey Pack(const std::array<std::uint64_t, kF>& fields, std::uint64_t lr,
+  StateKey Pack(const std::array<std::uint64_t, kMaxPlanFingers>& fields, std::uint64_t lr,
                 std::uint32_t t_field) const {
     return {fields[0] | fields[1] << 16 | fields[2] << 32 | fields[3] << 48,
             fields[4] | lr << 16 | static_cast<std::uint64_t>(t_field) << 32};
   }
 
-  std::array<std::uint64_t, kF> Fields(const GraphState& s) const {
-    std::array<std::uint64_t, kF> fields{};
+  std::array<std::uint64_t, kMaxPlanFingers> Fields(const GraphState& s) const {
+    std::array<std::uint64_t, kMaxPlanFingers> fields{};
     if (canonical_) {
-      std::array<int, kF> set{};
+      std::array<int, kMaxPlanFingers> set{};
       const int k = EngagedSet(s, set);
       for (int i = 1; i < k; ++i) {  // insertion sort of at most five samples
         for (int j = i; j > 0 && set[j - 1] > set[j]; --j) std::swap(set[j - 1], set[j]);
       }
       for (int i = 0; i < k; ++i) fields[i] = static_cast<std::uint64_t>(set[i] + 1);
     } else {
-      for (int f = 0; f < n_; ++f) fields[f] = static_cast<std::uint64_t>(s.sample[f] + 1);
+      for (int f = 0; f < fingers_; ++f) fields[f] = static_cast<std::uint64_t>(s.sample[f] + 1);
     }
     return fields;
   }
@@ -299,7 +322,7 @@ class Search {
 
   GraphState Rolled(GraphState s, int dir) const {
     s.t += dir;
-    for (int f = 0; f < n_; ++f) {
+    for (int f = 0; f < fingers_; ++f) {
       if (s.sample[f] >= 0) s.sample[f] = Wrap(s.sample[f] - dir);
     }
     s.last_removed = -1;
@@ -316,7 +339,7 @@ class Search {
 
   bool AllReach(const GraphState& s) const {
     if (!problem_.hooks.reaches) return true;
-    for (int f = 0; f < n_; ++f) {
+    for (int f = 0; f < fingers_; ++f) {
       if (s.sample[f] >= 0 && !problem_.hooks.reaches(f, s.sample[f], s.t)) return false;
     }
     return true;
@@ -324,13 +347,13 @@ class Search {
 
   // A rolled state is a node: its set is in M_k and every finger reaches.
   bool RollValid(const GraphState& s) const {
-    std::array<int, kF> set{};
+    std::array<int, kMaxPlanFingers> set{};
     const int k = EngagedSet(s, set);
     return maps_.InM(std::span<const int>(set.data(), k)) && AllReach(s);
   }
 
   bool DiscsClearOfEngaged(const GraphState& s, int x) const {
-    for (int f = 0; f < n_; ++f) {
+    for (int f = 0; f < fingers_; ++f) {
       if (s.sample[f] == x || (s.sample[f] >= 0 && !model_.DiscsClear(s.sample[f], x))) {
         return false;
       }
@@ -346,14 +369,14 @@ class Search {
     for (int di = 0; di < 2; ++di) {
       const int step = di == 0 ? -1 : 1;  // the sample a contact rolls onto
       std::vector<int>& run = run_[di];
-      run.assign(s_, s_);
+      run.assign(samples_, samples_);
       int blocked = -1;
-      for (int j = 0; j < s_; ++j) {
+      for (int j = 0; j < samples_; ++j) {
         if (!model_.sampled().sample(j).admissible) blocked = j;
       }
       if (blocked >= 0) {
         // Walk against the rolling direction from a blocked sample.
-        for (int i = 1; i <= s_; ++i) {
+        for (int i = 1; i <= samples_; ++i) {
           const int j = Wrap(blocked - step * i);
           const int next = Wrap(j + step);
           run[j] = model_.sampled().sample(next).admissible ? run[next] + 1 : 0;
@@ -361,7 +384,7 @@ class Search {
       }
       std::vector<int>& order = order_[di];
       order.clear();
-      for (int j = 0; j < s_; ++j) {
+      for (int j = 0; j < samples_; ++j) {
         if (model_.sampled().sample(j).admissible) order.push_back(j);
       }
       std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return run[a] > run[b]; });
@@ -413,22 +436,23 @@ class Search {
   // never need it).
   internal::CoverageBound& Coverage() {
     if (!coverage_) {
-      std::vector<std::uint8_t> admissible(s_);
-      for (int j = 0; j < s_; ++j) admissible[j] = model_.sampled().sample(j).admissible;
-      coverage_.emplace(admissible, n_, problem_.grid.t_min, problem_.grid.t_max, goal_,
-                        internal::CoverageBound::StepCosts{ca_, car_, cr_}, problem_.hooks.reaches,
-                        problem_.hooks.may_gait);
+      std::vector<std::uint8_t> admissible(samples_);
+      for (int j = 0; j < samples_; ++j) admissible[j] = model_.sampled().sample(j).admissible;
+      coverage_.emplace(admissible, fingers_, problem_.grid.t_min, problem_.grid.t_max, goal_,
+                        internal::CoverageBound::StepCosts{add_um_, readd_um_, remove_um_},
+                        problem_.hooks.reaches,
+                        use_may_gait_ ? problem_.hooks.may_gait : internal::CoverageBound::MayGaitFn{});
     }
     return *coverage_;
   }
 
   // The rotations at which the engaged fingers of `s` end their runs toward T, plus
   // `added_end` when a finger is about to be added with that end.
-  int RunEnds(const GraphState& s, std::array<int, kF>& ends, std::optional<int> added_end = {}) {
+  int RunEnds(const GraphState& s, std::array<int, kMaxPlanFingers>& ends, std::optional<int> added_end = {}) {
     const int dir = TowardGoal(s.t);
     const int di = DirIndex(dir);
     int k = 0;
-    for (int f = 0; f < n_; ++f) {
+    for (int f = 0; f < fingers_; ++f) {
       if (s.sample[f] >= 0) ends[k++] = s.t + dir * Coverage().Steps(f, di, s.sample[f], s.t);
     }
     if (added_end) ends[k++] = *added_end;
@@ -438,10 +462,10 @@ class Search {
   // The coverage bound's least gaiting from `s` (with `added_end` as in RunEnds).
   Gaiting CoverageCost(const GraphState& s, bool has_last_removed,
                        std::optional<int> added_end = {}) {
-    for (int f = 0; f < n_; ++f) {
+    for (int f = 0; f < fingers_; ++f) {
       if (s.sample[f] >= 0 && Coverage().Stuck(f, s.sample[f], s.t)) return {kInfinity, 0};
     }
-    std::array<int, kF> ends{};
+    std::array<int, kMaxPlanFingers> ends{};
     const int k = RunEnds(s, ends, added_end);
     return Coverage().GaitingCost(s.t, std::span<const int>(ends.data(), k), has_last_removed);
   }
@@ -453,7 +477,7 @@ class Search {
     const int need = Delta(s.t);
     if (need == 0 || Reach(s, TowardGoal(s.t), need) >= need) return {};
     const bool has_last_removed = s.last_removed >= 0;
-    return Later(Gaiting{Cheapest(s.Engaged(n_), has_last_removed), 1},
+    return Later(Gaiting{Cheapest(s.Engaged(fingers_), has_last_removed), 1},
                  CoverageCost(s, has_last_removed));
   }
 
@@ -477,7 +501,7 @@ class Search {
     Entry e;
     e.parent = parent;
     e.g = Cost(counts);
-    e.f = e.g + d_ * Delta(t);
+    e.f = e.g + roll_um_ * Delta(t);
     e.gait = counts.gaiting();
     e.action = action;
     return e;
@@ -489,7 +513,7 @@ class Search {
     if (!problem_.starts.empty()) {
       for (std::size_t i = 0; i < problem_.starts.size(); ++i) {
         Entry e = ChildOf(-1, {}, problem_.starts[i].t, StepAction::kStart);
-        e.a = -1 - static_cast<int>(i);
+        e.start = -1 - static_cast<int>(i);
         Push(e);
       }
       return;
@@ -501,13 +525,13 @@ class Search {
         sources_.push_back({-1, j});
         continue;
       }
-      for (int f = 0; f < n_; ++f) {
+      for (int f = 0; f < fingers_; ++f) {
         if (Reaches(f, j, 0)) sources_.push_back({f, j});
       }
     }
     std::vector<int> buckets;
     int phase_one = 0;
-    std::vector<int> bucket_of_sample(s_, -1);
+    std::vector<int> bucket_of_sample(samples_, -1);
     for (const SourceEntry& e : sources_) {
       int& bucket = bucket_of_sample[e.sample];
       if (bucket < 0) {
@@ -535,7 +559,7 @@ class Search {
   void PushSourcesPhaseTwo(Entry it) {
     const double extra = Cheapest(2, false);
     if (extra == kInfinity) return;
-    it.f = d_ * Delta(0) + extra;
+    it.f = roll_um_ * Delta(0) + extra;
     it.flags = 0;
     Push(it);
   }
@@ -563,8 +587,8 @@ class Search {
       const SourceEntry& x = sources_[i];
       const SourceEntry& y = sources_[j];
       Entry child = ChildOf(-1, {}, 0, StepAction::kStart);
-      child.a = i;
-      child.b = j;
+      child.start = i;
+      child.start_partner = j;
       if (phase_one && !canonical_ && !SourceRollsInRegion(i)) {
         pairs.SkipFirst();
         continue;
@@ -589,18 +613,18 @@ class Search {
     const GraphState s = nodes_[parent].state;
     const int lr = s.last_removed;
     int other = -1;
-    for (int f = 0; f < n_; ++f) {
+    for (int f = 0; f < fingers_; ++f) {
       if (s.sample[f] < 0 && f != lr) {
         other = f;
         break;
       }
     }
     if (canonical_) {
-      const bool readd = lr >= 0 && (other < 0 || car_ <= ca_);
+      const bool readd = lr >= 0 && (other < 0 || readd_um_ <= add_um_);
       PushAddIterator(parent, readd ? lr : other);
       return;
     }
-    for (int f = 0; f < n_; ++f) {
+    for (int f = 0; f < fingers_; ++f) {
       if (s.sample[f] < 0) PushAddIterator(parent, f);
     }
   }
@@ -614,7 +638,7 @@ class Search {
     Entry it = ChildOf(parent, counts, node.state.t, StepAction::kAdd);
     it.kind = Kind::kAdds;
     it.finger = static_cast<std::int8_t>(finger);
-    it.a = 0;
+    it.next_candidate = 0;
     Push(it);
   }
 
@@ -628,10 +652,10 @@ class Search {
     const int dir = TowardGoal(s.t);
     const int di = DirIndex(dir);
     const std::span<const int> order = Coverage().AddOrder(f, di, s.t);
-    const double base = it.g + d_ * Delta(s.t);
+    const double base = it.g + roll_um_ * Delta(s.t);
     const int gait_so_far = nodes_[it.parent].counts.gaiting() + 1;
     int budget = kYieldBatch;
-    for (int pos = it.a; pos < static_cast<int>(order.size()); ++pos) {
+    for (int pos = it.next_candidate; pos < static_cast<int>(order.size()); ++pos) {
       const int x = order[pos];
       const Gaiting rest = CoverageCost(s, false, s.t + dir * Coverage().Steps(f, di, x, s.t));
       if (rest.cost_um == kInfinity) return;  // so is every later candidate's
@@ -643,16 +667,16 @@ class Search {
           it.f = std::max(it.f, bound);
           it.gait = bound_gait;
         }
-        it.a = pos;
+        it.next_candidate = pos;
         Push(it);
         return;
       }
       if (!DiscsClearOfEngaged(s, x) || !Reaches(f, x, s.t)) continue;
       Entry child = it;
       child.kind = Kind::kChild;
-      child.a = x;
+      child.added_sample = x;
       if (Offer(child, false)) {
-        it.a = pos + 1;
+        it.next_candidate = pos + 1;
         Push(it);
         return;
       }
@@ -675,8 +699,8 @@ class Search {
     const int delta = Delta(s.t);
     const int other_delta = Delta(other.state.t);
     if (other_delta > delta) return false;
-    const double base = Cost(c) + d_ * delta;
-    const double other_base = Cost(other.counts) + d_ * other_delta;
+    const double base = Cost(c) + roll_um_ * delta;
+    const double other_base = Cost(other.counts) + roll_um_ * other_delta;
     if (CostLess(base, other_base)) return false;
     return CostLess(other_base, base) || other.counts.gaiting() <= c.gaiting();
   }
@@ -687,7 +711,7 @@ class Search {
   // sample it attaches or detaches.
   std::array<std::uint64_t, 3> EdgeKey(int finger, const GraphState& from,
                                        const GraphState& to) const {
-    const std::array<std::uint64_t, kF> f = Fields(from);
+    const std::array<std::uint64_t, kMaxPlanFingers> f = Fields(from);
     const bool add = to.sample[finger] >= 0;
     const int moved = add ? to.sample[finger] : from.sample[finger];
     const std::uint64_t where = canonical_ ? 0 : static_cast<std::uint32_t>(from.t);
@@ -716,7 +740,7 @@ class Search {
 
   // The cheap necessary condition of a gaiting path of a step (SearchHooks::may_gait).
   bool MayGait(int finger, const GraphState& from, const GraphState& to) const {
-    if (!problem_.hooks.may_gait) return true;
+    if (!use_may_gait_ || !problem_.hooks.may_gait) return true;
     const int moved = to.sample[finger] >= 0 ? to.sample[finger] : from.sample[finger];
     return problem_.hooks.may_gait(finger, moved, to.t);
   }
@@ -777,7 +801,7 @@ class Search {
     if (!Valid(child, s)) return false;
     const Gaiting gait = GaitTerm(s);
     if (gait.cost_um == kInfinity || (phase_one && gait.steps > 0)) return false;
-    child.f = Cost(c) + d_ * delta + gait.cost_um;
+    child.f = Cost(c) + roll_um_ * delta + gait.cost_um;
     child.gait = c.gaiting() + gait.steps;
     child.flags = kValidated | kExactKey | (gait.steps > 0 ? kBlocked : 0);
     Push(child);
@@ -787,13 +811,13 @@ class Search {
   void Materialize(const Entry& e, GraphState& s, StepCounts& c) const {
     if (e.parent < 0) {
       c = {};
-      if (e.a < 0) {
-        s = problem_.starts[-1 - e.a];
+      if (e.start < 0) {
+        s = problem_.starts[-1 - e.start];
         return;
       }
       s = GraphState{};
-      const SourceEntry& x = sources_[e.a];
-      const SourceEntry& y = sources_[e.b];
+      const SourceEntry& x = sources_[e.start];
+      const SourceEntry& y = sources_[e.start_partner];
       s.sample[canonical_ ? 1 : x.finger] = x.sample;
       s.sample[canonical_ ? 0 : y.finger] = y.sample;
       return;
@@ -803,12 +827,12 @@ class Search {
     c = p.counts;
     switch (e.action) {
       case StepAction::kRoll:
-        s = Rolled(s, e.a);
+        s = Rolled(s, e.roll_direction);
         ++c.roll;
         break;
       case StepAction::kAdd:
         ++(e.finger == s.last_removed ? c.readd : c.add);
-        s.sample[e.finger] = e.a;
+        s.sample[e.finger] = e.added_sample;
         s.last_removed = -1;
         break;
       case StepAction::kRemove:
@@ -823,7 +847,7 @@ class Search {
 
   // The map and hand tests of the step (docs/model.md sections 5 and 6).
   bool Valid(const Entry& e, const GraphState& s) const {
-    std::array<int, kF> set{};
+    std::array<int, kMaxPlanFingers> set{};
     switch (e.action) {
       case StepAction::kStart: {
         const int k = EngagedSet(s, set);
@@ -832,15 +856,16 @@ class Search {
       case StepAction::kRoll:
         return RollValid(s);
       case StepAction::kAdd: {
-        if (!DetachReaches(e.finger, e.a, s.t)) return false;
+        if (!DetachReaches(e.finger, e.added_sample, s.t)) return false;
         const int k = EngagedSet(s, set);
-        return maps_.InM(std::span<const int>(set.data(), k)) && Reaches(e.finger, e.a, s.t);
+        return maps_.InM(std::span<const int>(set.data(), k)) &&
+               Reaches(e.finger, e.added_sample, s.t);
       }
       case StepAction::kRemove: {
         const GraphState& p = nodes_[e.parent].state;
         if (!DetachReaches(e.finger, p.sample[e.finger], s.t)) return false;
         int k = 0, removed = -1;
-        for (int f = 0; f < n_; ++f) {
+        for (int f = 0; f < fingers_; ++f) {
           if (p.sample[f] < 0) continue;
           if (f == e.finger) removed = k;
           set[k++] = p.sample[f];
@@ -866,7 +891,7 @@ class Search {
     if ((e.flags & kExactKey) == 0) {
       const Gaiting gait = GaitTerm(s);
       if (gait.cost_um == kInfinity) return -1;
-      const double exact = Cost(c) + d_ * delta + gait.cost_um;
+      const double exact = Cost(c) + roll_um_ * delta + gait.cost_um;
       const int exact_gait = c.gaiting() + gait.steps;
       e.flags |= kExactKey | (gait.steps > 0 ? kBlocked : 0);
       if (CostLess(e.f, exact) || (!CostLess(exact, e.f) && e.gait < exact_gait)) {
@@ -885,7 +910,7 @@ class Search {
     // Keep the expanded node nearest T for the key (the one that dominates most).
     std::int32_t& slot = closed_.FindOrInsert(key, index);
     if (Delta(nodes_[slot].state.t) > delta) slot = index;
-    if (s.t == goal_ && s.Engaged(n_) >= 2) return index;
+    if (s.t == goal_ && s.Engaged(fingers_) >= 2) return index;
     if (problem_.max_expansions > 0 && expansions_ >= problem_.max_expansions) {
       out_of_expansions_ = true;
       return -1;
@@ -898,7 +923,7 @@ class Search {
   void Expand(int index) {
     const Node node = nodes_[index];
     const GraphState& s = node.state;
-    const int k = s.Engaged(n_);
+    const int k = s.Engaged(fingers_);
     for (int dir : {1, -1}) {
       const int t = s.t + dir;
       if (t < problem_.grid.t_min || t > problem_.grid.t_max) continue;
@@ -906,7 +931,7 @@ class Search {
       ++counts.roll;
       if (Closed(Rolled(s, dir), counts)) continue;
       Entry e = ChildOf(index, counts, t, StepAction::kRoll);
-      e.a = dir;
+      e.roll_direction = dir;
       // A roll stays on the node's rolling run, so the child is blocked exactly when
       // the node is (and its last_removed is reset).
       e.flags = kExactKey;
@@ -922,7 +947,7 @@ class Search {
     if (k >= 3) {
       StepCounts counts = node.counts;
       ++counts.remove;
-      for (int f = 0; f < n_; ++f) {
+      for (int f = 0; f < fingers_; ++f) {
         if (s.sample[f] < 0) continue;
         GraphState removed = s;
         removed.sample[f] = -1;
@@ -933,7 +958,7 @@ class Search {
         Push(e);
       }
     }
-    if (k < n_) PushAdds(index);
+    if (k < fingers_) PushAdds(index);
   }
 
   // --- the loop ------------------------------------------------------------------------
@@ -952,6 +977,10 @@ class Search {
           result.status = stop_.Cancelled() ? PlanStatus::kCancelled : PlanStatus::kTimeout;
           if (result.status == PlanStatus::kTimeout) result.stop_reason = "time";
           return -1;
+        }
+        if (!use_may_gait_ && problem_.hooks.may_gait && expansions_ >= kMayGaitAfterExpansions) {
+          UseMayGait();
+          return kRestartWithMayGait;
         }
         if (!WithinMemoryBound()) {
           result.status = PlanStatus::kTimeout;
@@ -1016,11 +1045,11 @@ class Search {
   const GraspModel& model_;
   const SearchProblem& problem_;
   const StopCondition& stop_;
-  const int s_;
-  const int n_;
+  const int samples_;
+  const int fingers_;
   const int goal_;
   const bool canonical_;
-  const double d_, ca_, car_, cr_;
+  const double roll_um_, add_um_, readd_um_, remove_um_;
 
   std::array<std::vector<int>, 2> run_;                // per direction index, per sample
   std::array<std::vector<int>, 2> order_;              // admissible samples, longest run first
@@ -1036,6 +1065,7 @@ class Search {
   std::map<std::array<std::uint64_t, 3>, bool> gaiting_known_;
   std::optional<internal::CoverageBound> coverage_;
   bool validate_at_pop_ = false;
+  bool use_may_gait_ = false;  // see UseMayGait
   std::uint64_t expansions_ = 0;
   std::uint64_t peak_bytes_ = 0;
   bool out_of_expansions_ = false;
@@ -1051,7 +1081,9 @@ SearchResult SearchManipulationGraph(const LazyMaps& maps, const SearchProblem& 
 struct internal::SearchHeuristic::Impl {
   StopCondition never;
   Search search;
-  Impl(const LazyMaps& maps, const SearchProblem& problem) : search(maps, problem, never) {}
+  Impl(const LazyMaps& maps, const SearchProblem& problem) : search(maps, problem, never) {
+    search.UseMayGait();
+  }
 };
 
 internal::SearchHeuristic::SearchHeuristic(const LazyMaps& maps, const SearchProblem& problem)

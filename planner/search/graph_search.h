@@ -85,8 +85,10 @@ struct SearchHooks {
   std::function<bool(int finger, const GraphState& from, const GraphState& to)> gaiting;
   /// A necessary condition of `gaiting` that ignores the other fingers: false only when
   /// no add or remove of finger `finger` at `sample` at rotation index `t` has a gaiting
-  /// path, whatever the other engaged fingers. Cheaper than `gaiting`; the search drops
-  /// such steps without asking `gaiting`, and its heuristic uses it. Empty: no such test.
+  /// path, whatever the other engaged fingers. Cheaper than `gaiting` per answer but
+  /// not free: a search that runs past a few thousand expansions starts again with it,
+  /// then drops such steps without asking `gaiting`, and its heuristic uses it to prove
+  /// dead ends. Empty: no such test.
   std::function<bool(int finger, int sample, int t)> may_gait;
 };
 
@@ -132,7 +134,8 @@ SearchResult SearchManipulationGraph(const LazyMaps& maps, const SearchProblem& 
 namespace internal {
 
 /// The search's heuristic (graph_search.cc), for tests that hold it against exact
-/// costs-to-go.
+/// costs-to-go; with SearchHooks::may_gait in use from the start (the search itself
+/// takes it up after a few thousand expansions).
 class SearchHeuristic {
  public:
   /// For searches of `problem` over `maps`; both must outlive it.
