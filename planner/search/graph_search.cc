@@ -120,13 +120,13 @@ constexpr int kNormalBuckets = 32;
 // Searches whose found path is checked for gaiting paths before the search checks
 // every gaiting edge when it is popped.
 constexpr int kPathValidationRounds = 3;
-// The expansions after which a search with SearchHooks::may_gait starts again using it.
-// Its answers cost a flood fill of the gaiting grid per finger and rotation (about a
-// millisecond each), more than a plan that ends within a few thousand expansions
-// takes in all; the plans that run longer are those it shortens (proofs of no path
-// above all). Every round is a complete A* with a consistent heuristic, so the
-// restart leaves the result exact.
-constexpr std::uint64_t kMayGaitAfterExpansions = 4096;
+// A search with SearchHooks::may_gait starts using it once a gaiting step turned out to
+// have no path even alone (its class, see CheckGaiting), at the next round or, when
+// the rounds check gaiting edges as they are popped, at once (a restart). Its answers
+// cost a flood fill of the gaiting grid per finger and rotation (about a millisecond
+// each), more than most plans take in all, and they only help where steps fail alone;
+// there they turn long searches and proofs of no path into short ones. Every round is
+// a complete A* with a consistent heuristic, so the switch leaves the result exact.
 // Loop's answer when it stops to start again with may_gait.
 constexpr int kRestartWithMayGait = -2;
 
@@ -217,7 +217,7 @@ class Search {
   // fail (or no path exists) rounds multiply, so after `kPathValidationRounds` the
   // search asks about each gaiting edge when it is popped (plain lazy A*).
   // From now on, asks SearchHooks::may_gait (the steps it rules out are dropped, the
-  // coverage bound knows them); see kMayGaitAfterExpansions.
+  // coverage bound knows them); see kRestartWithMayGait.
   void UseMayGait() {
     use_may_gait_ = true;
     coverage_.reset();
@@ -231,6 +231,7 @@ class Search {
     SearchResult result;
     for (int round = 1;; ++round) {
       validate_at_pop_ = round > kPathValidationRounds;
+      if (failed_alone_ && !use_may_gait_ && problem_.hooks.may_gait) UseMayGait();
       const int goal_node = Loop(result);
       if (goal_node == kRestartWithMayGait) {
         --round;  // not a validation round
@@ -756,6 +757,7 @@ class Search {
     if (!valid && !gaiting_known_.contains(class_key)) {
       const auto [alone_from, alone_to] = Alone(finger, from, to);
       gaiting_known_[class_key] = problem_.hooks.gaiting(finger, alone_from, alone_to);
+      failed_alone_ = failed_alone_ || !gaiting_known_[class_key];
     }
     return valid;
   }
@@ -978,7 +980,7 @@ class Search {
           if (result.status == PlanStatus::kTimeout) result.stop_reason = "time";
           return -1;
         }
-        if (!use_may_gait_ && problem_.hooks.may_gait && expansions_ >= kMayGaitAfterExpansions) {
+        if (failed_alone_ && !use_may_gait_ && problem_.hooks.may_gait) {
           UseMayGait();
           return kRestartWithMayGait;
         }
@@ -1066,6 +1068,7 @@ class Search {
   std::optional<internal::CoverageBound> coverage_;
   bool validate_at_pop_ = false;
   bool use_may_gait_ = false;  // see UseMayGait
+  bool failed_alone_ = false;  // a gaiting step without a path even alone was found
   std::uint64_t expansions_ = 0;
   std::uint64_t peak_bytes_ = 0;
   bool out_of_expansions_ = false;

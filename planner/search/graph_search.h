@@ -86,9 +86,9 @@ struct SearchHooks {
   /// A necessary condition of `gaiting` that ignores the other fingers: false only when
   /// no add or remove of finger `finger` at `sample` at rotation index `t` has a gaiting
   /// path, whatever the other engaged fingers. Cheaper than `gaiting` per answer but
-  /// not free: a search that runs past a few thousand expansions starts again with it,
-  /// then drops such steps without asking `gaiting`, and its heuristic uses it to prove
-  /// dead ends. Empty: no such test.
+  /// not free: a search takes it up once `gaiting` fails for a finger alone, then drops
+  /// such steps without asking `gaiting`, and its heuristic uses it to prove dead ends.
+  /// Empty: no such test.
   std::function<bool(int finger, int sample, int t)> may_gait;
 };
 
@@ -135,7 +135,7 @@ namespace internal {
 
 /// The search's heuristic (graph_search.cc), for tests that hold it against exact
 /// costs-to-go; with SearchHooks::may_gait in use from the start (the search itself
-/// takes it up after a few thousand expansions).
+/// takes it up once a step fails alone).
 class SearchHeuristic {
  public:
   /// For searches of `problem` over `maps`; both must outlive it.
