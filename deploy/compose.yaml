@@ -50,15 +50,18 @@ services:
       CYCLONEDDS_URI: file:///etc/microdex/cyclonedds.xml
     depends_on: [server-a]
 
-  # A gRPC client of server-a. A non-loopback --http also needs the dashboard's TLS and
-  # tokens flags; deploy/README.md says what is pending.
+  # A gRPC client of server-a. Its --http is not loopback inside its container, so it
+  # serves HTTPS (the test certificate names "dashboard" and localhost) and asks the
+  # viewers for a token of the same tokens file as the servers.
   dashboard:
     image: localhost/microdex-dashboard:latest
     profiles: [dashboard]
     command: ["--server", "server-a:50051", "--ca-file", "/run/secrets/ca.crt",
               "--token-file", "/run/secrets/token", "--http", "0.0.0.0:8080",
+              "--tls-cert", "/run/secrets/server.crt", "--tls-key", "/run/secrets/server.key",
+              "--tokens-file", "/run/secrets/tokens",
               "--ready-file", "/run/microdex/dashboard.ready"]
-    secrets: [ca.crt, token]
+    secrets: [ca.crt, token, tokens, server.crt, server.key]
     ports: ["127.0.0.1:8080:8080"]
     depends_on: [server-a]
 

@@ -2,6 +2,8 @@
 // of the server (the CLI's --server, --token-file, --ca-file) that serves the page and
 // its API over HTTP on loopback by default; studies, plans, maps, the stage and the
 // server's state, live through Server-Sent Events. Stops on SIGTERM or SIGINT.
+// `--check-config[=secrets-later]` checks the flags and the files they name and starts
+// nothing, as the server's and the device's do.
 #include <signal.h>
 
 #include <cstdlib>
@@ -20,6 +22,7 @@
 #include "client/dashboard/http_api.h"
 #include "client/dashboard/upstreams.h"
 #include "client/server_flags.h"
+#include "planner/io/check_config.h"
 #include "server/server_config.h"
 #include "server/token_auth.h"
 
@@ -63,6 +66,20 @@ void CheckOptions(const Options& o) {
   }
 }
 
+// The --check-config mode: every file the flags name (all of them secrets but the
+// ready file's directory) checked; nothing connected, nothing served.
+void CheckConfig(const Options& o, SecretFiles secrets) {
+  CheckNamedFiles({{"token file", o.server.token_file.value_or(""), true},
+                   {"CA file", o.server.ca_file.value_or(""), true},
+                   {"TLS certificate", o.tls_cert.value_or(""), true},
+                   {"TLS key", o.tls_key.value_or(""), true},
+                   {"viewers' tokens file", o.tokens_file.value_or(""), true}},
+                  secrets);
+  CheckParentDirectory("the ready file", o.ready_file.value_or(""));
+  std::cout << "microdex-dashboard: config OK (serve on " << o.http << " for " << *o.server.server
+            << (secrets == SecretFiles::kMountedLater ? "; secret files not checked" : "") << ")" << std::endl;
+}
+
 // "HOST:PORT" split; the port checked.
 std::pair<std::string, int> SplitAddress(const std::string& address) {
   const size_t colon = address.rfind(':');
@@ -84,7 +101,8 @@ void WriteReadyFile(const std::string& path, int port) {
   std::filesystem::rename(temporary, path);
 }
 
-int Run(const std::vector<std::string>& args) {
+int Run(std::vector<std::string> args) {
+  const std::optional<SecretFiles> check = TakeCheckConfigFlag(args);
   Options options;
   const cli::FlagParser parser = MakeParser(options);
   const std::vector<std::string> positional = parser.Parse(args);
@@ -92,12 +110,18 @@ int Run(const std::vector<std::string>& args) {
     std::cout << "usage: microdex-dashboard --server ADDR [flags]\n\nServes the lab's live dashboard "
                  "of one microdex-server: studies (jobs), plans, maps, the stage and the server.\n\n"
                  "flags:\n"
-              << parser.Help();
+              << parser.Help()
+              << "  --check-config[=secrets-later]  check the flags and the files they name\n"
+                 "      (secrets-later: not the token, CA, TLS and tokens files), start nothing\n";
     return 0;
   }
   if (!positional.empty()) throw cli::UsageError("unexpected argument '" + positional[0] + "'");
   CheckOptions(options);
   const auto [host, port] = SplitAddress(options.http);
+  if (check) {
+    CheckConfig(options, *check);
+    return 0;
+  }
   const server::TokenAuth viewers =
       options.tokens_file ? server::TokenAuth::FromFile(*options.tokens_file) : server::TokenAuth();
   const std::unique_ptr<client::RemoteClient> remote = cli::ConnectToServer(options.server);

@@ -23,14 +23,6 @@ import stack_processes  # noqa: E402
 BINARIES = {}
 
 
-def dashboard_has_check_config():
-    path = BINARIES.get("microdex-dashboard")
-    if not path:
-        return False
-    result = subprocess.run([path, "--help"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    return "--check-config" in result.stdout
-
-
 class ManifestsTest(unittest.TestCase):
     def check_all(self, commands):
         """Runs every microdex command of `commands`; the ones not run, with why."""
@@ -41,9 +33,8 @@ class ManifestsTest(unittest.TestCase):
                 if name not in host_run.MICRODEX_BINARIES:
                     skipped.append(f"{command.where}: '{name}' is not a microdex binary")
                     continue
-                if name == "microdex-dashboard" and not dashboard_has_check_config():
-                    skipped.append(f"{command.where}: microdex-dashboard is not in this build "
-                                   "(or has no --check-config yet)")
+                if not BINARIES.get(name):
+                    skipped.append(f"{command.where}: {name} is not in this build")
                     continue
                 with self.subTest(command.where):
                     code, output = host_run.run_check_config(command, BINARIES, os.path.join(root, str(i)))
@@ -76,6 +67,18 @@ class ManifestsTest(unittest.TestCase):
             code, output = host_run.run_check_config(commands[0], BINARIES, root)
         self.assertEqual(code, 2, output)
         self.assertIn("--shards", output)
+
+    def test_the_dashboard_off_loopback_without_tls_fails(self):
+        compose = copy.deepcopy(deploy_files.compose_file())
+        command = compose["services"]["dashboard"]["command"]
+        for flag in ("--tls-cert", "--tls-key"):
+            i = command.index(flag)
+            del command[i:i + 2]
+        commands = [c for c in deploy_files.compose_commands(compose) if c.where.endswith("service dashboard")]
+        with tempfile.TemporaryDirectory() as root:
+            code, output = host_run.run_check_config(commands[0], BINARIES, root)
+        self.assertEqual(code, 2, output)
+        self.assertIn("refusing to serve on non-loopback address", output)
 
     def test_a_config_naming_a_missing_file_fails(self):
         docs = copy.deepcopy(deploy_files.k8s_documents())

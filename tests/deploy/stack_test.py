@@ -14,8 +14,11 @@ import re
 import shutil
 import subprocess
 import sys
+import ssl
 import tempfile
 import unittest
+import urllib.error
+import urllib.request
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import compose_stack  # noqa: E402
@@ -92,7 +95,23 @@ class StackTest(unittest.TestCase):
         result = self.cli("server-a", "execute")
         self.assertEqual(result.returncode, 0, result.stdout)
 
-    def test_4_sigterm_drains_and_stops_every_process(self):
+    def test_4_the_dashboard_serves_https_to_viewers_with_a_token(self):
+        if not BINARIES.get("microdex-dashboard"):
+            self.skipTest("microdex-dashboard is not in this build")
+        url = f"https://localhost:{self.stack.published('dashboard')}/api/overview"
+        tls = ssl.create_default_context(cafile=os.path.join(self.stack.secrets, "ca.crt"))
+        with open(os.path.join(self.stack.secrets, "token")) as f:
+            token = f.read().strip()
+        request = urllib.request.Request(url, headers={"Authorization": f"Bearer {token}"})
+        with urllib.request.urlopen(request, context=tls, timeout=60) as reply:
+            overview = json.load(reply)
+        self.assertEqual(overview["health"], "SERVING", overview)
+        self.assertNotIn("error", overview["info"], overview)  # the dashboard reached server-a with TLS and its token
+        with self.assertRaises(urllib.error.HTTPError) as refused:
+            urllib.request.urlopen(url, context=tls, timeout=60)
+        self.assertEqual(refused.exception.code, 401)
+
+    def test_5_sigterm_drains_and_stops_every_process(self):
         for process in reversed(self.processes):
             self.assertEqual(process.stop(), 0, process.log())
         for process in self.processes:
