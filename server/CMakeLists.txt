@@ -5,6 +5,8 @@ add_library(microdex_server_core STATIC
   disk_store.cc experiment_call.cc job.cc job_registry.cc job_store.cc map_cache.cc map_key.cc map_store.cc planner_service.cc
   precompute.cc problem.cc redis_store.cc server_config.cc server_metrics.cc token_auth.cc worker_pool.cc)
 add_library(microdex::server_core ALIAS microdex_server_core)
+# The jobs of every replica in the shared Redis store.
+target_sources(microdex_server_core PRIVATE shared_jobs.cc)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET hiredis)
 target_link_libraries(microdex_server_core

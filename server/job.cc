@@ -140,6 +140,20 @@ void Job::Conclude(bool finished) {
   EndWatchersLocked();
 }
 
+void Job::Follow(const v1::StoredJob& newer) {
+  std::lock_guard lock(mutex_);
+  if (IsFinalState(info_.state())) return;
+  for (int i = static_cast<int>(events_.size()); i < newer.events_size(); ++i) {
+    for (const JobWatcher& watcher : watchers_) watcher.event(newer.events(i));
+    events_.push_back(newer.events(i));
+  }
+  if (newer.info().SerializeAsString() == info_.SerializeAsString()) return;
+  const bool new_state = newer.info().state() != info_.state();
+  info_ = newer.info();
+  PublishStateLocked(new_state);
+  if (IsFinalState(info_.state())) EndWatchersLocked();
+}
+
 void Job::Watch(JobWatcher watcher) {
   std::lock_guard lock(mutex_);
   v1::JobEvent state;

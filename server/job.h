@@ -64,6 +64,10 @@ class Job {
   void Cancel(const std::string& why);
   /// Interrupted (the server is stopping), with what it had finished.
   void Interrupt(const std::string& why);
+  /// For a view of another replica's job (JobRegistry's mirrors): takes the info and
+  /// the events of `newer`, its owner's later snapshot, past those it has, and tells
+  /// the watchers (a final state ends them). Nothing once final.
+  void Follow(const v1::StoredJob& newer);
   /// Adds `watcher`: the state and the log at once, then live events; a final job
   /// ends it at once.
   void Watch(JobWatcher watcher);

@@ -25,6 +25,17 @@ bool IsJobKey(std::string_view key) {
 
 }  // namespace
 
+std::string EncodeJobEntry(const google::protobuf::MessageLite& message) {
+  const std::string payload = message.SerializeAsString();
+  return Sha256Hex(payload) + payload;
+}
+
+bool DecodeJobEntry(std::string_view bytes, google::protobuf::MessageLite& message) {
+  return bytes.size() >= kChecksumDigits &&
+         Sha256Hex(bytes.substr(kChecksumDigits)) == bytes.substr(0, kChecksumDigits) &&
+         message.ParseFromArray(bytes.data() + kChecksumDigits, static_cast<int>(bytes.size() - kChecksumDigits));
+}
+
 JobStore::JobStore(fs::path dir) : dir_(std::move(dir)) {
   std::error_code error;
   fs::create_directories(dir_ / "tmp", error);
@@ -43,8 +54,7 @@ fs::path JobStore::PathOf(std::string_view key) const {
 }
 
 void JobStore::Save(std::string_view key, const v1::StoredJob& job) const {
-  const std::string payload = job.SerializeAsString();
-  WriteFileAtomically(PathOf(key), Sha256Hex(payload) + payload, dir_ / "tmp");
+  WriteFileAtomically(PathOf(key), EncodeJobEntry(job), dir_ / "tmp");
 }
 
 void JobStore::Remove(std::string_view key) const {
@@ -63,11 +73,7 @@ std::vector<v1::StoredJob> JobStore::LoadAll(std::vector<std::string>& discarded
     bytes << file.rdbuf();
     const std::string text = std::move(bytes).str();
     v1::StoredJob job;
-    const bool intact = text.size() >= kChecksumDigits &&
-                        Sha256Hex(std::string_view(text).substr(kChecksumDigits)) ==
-                            text.substr(0, kChecksumDigits) &&
-                        job.ParseFromString(text.substr(kChecksumDigits));
-    if (!intact) {
+    if (!DecodeJobEntry(text, job)) {
       discarded.push_back(it->path().string());
       fs::remove(it->path(), error);
       continue;

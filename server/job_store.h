@@ -9,6 +9,13 @@
 
 namespace microdex::server {
 
+/// `message`'s bytes behind their SHA-256 (64 hex digits): how a job is kept, on disk
+/// and in the shared store.
+std::string EncodeJobEntry(const google::protobuf::MessageLite& message);
+/// Parses EncodeJobEntry's `bytes` into `message`; false when the checksum or the
+/// parse fails (the entry is damaged: never served).
+bool DecodeJobEntry(std::string_view bytes, google::protobuf::MessageLite& message);
+
 /// The jobs of one server on disk, apart from the map cache (its eviction never
 /// touches them): one file per job, `<dir>/<key>.job`, holding the SHA-256 (64 hex
 /// digits) of the StoredJob bytes that follow it. Writes are atomic

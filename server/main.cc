@@ -35,6 +35,7 @@
 #include "server/precompute.h"
 #include "server/problem.h"
 #include "server/redis_store.h"
+#include "server/shared_jobs.h"
 #include "server/server_config.h"
 #include "server/server_metrics.h"
 #include "server/token_auth.h"
@@ -141,8 +142,11 @@ int Serve(const ServerConfig& config) {
   MapCache cache(cache_options, store);
   ProblemBuilder problems(config.limits, disk);
   ServerMetrics metrics(config.metrics, cache, *pool);
+  // With --redis the jobs of every replica are shared there too.
+  const auto redis = std::dynamic_pointer_cast<const RedisStore>(store);
   JobRegistry jobs(config.jobs_dir.empty() ? cache_dir / "jobs" : std::filesystem::path(config.jobs_dir),
-                   {config.jobs_keep, config.jobs_max_age_hours});
+                   {config.jobs_keep, config.jobs_max_age_hours},
+                   redis ? std::make_shared<const SharedJobs>(redis) : nullptr);
   const ServiceDeps deps{pool.get(), &cache, &problems,
                          [&metrics](const std::string& method, grpc::StatusCode code, double s) {
                            metrics.RecordRequest(method, StatusCodeName(code), s);

@@ -627,9 +627,7 @@ grpc::ServerUnaryReactor* PlannerService::CancelJob(grpc::CallbackServerContext*
     return call.get();
   }
   try {
-    const std::shared_ptr<Job> job = deps_.jobs->Find(request->job_id());
-    job->Cancel("cancelled by CancelJob");
-    call->Finish(Status::OK, job->Info());
+    call->Finish(Status::OK, deps_.jobs->Cancel(request->job_id(), "cancelled by CancelJob"));
   } catch (...) {
     call->Finish(CurrentExceptionStatus());
   }

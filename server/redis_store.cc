@@ -184,4 +184,28 @@ std::vector<MapStore::Entry> RedisStore::List() const {
   return entries;
 }
 
+void RedisStore::HashSet(std::string_view hash, std::string_view field, std::string_view value) const {
+  Command({"HSET", hash, field, value});
+}
+
+std::optional<std::string> RedisStore::HashGet(std::string_view hash, std::string_view field) const {
+  const Reply reply = Command({"HGET", hash, field});
+  if (reply->type != REDIS_REPLY_STRING) return std::nullopt;
+  return std::string(Text(*reply));
+}
+
+std::vector<std::pair<std::string, std::string>> RedisStore::HashGetAll(std::string_view hash) const {
+  const Reply reply = Command({"HGETALL", hash});
+  std::vector<std::pair<std::string, std::string>> fields;
+  if (reply->type != REDIS_REPLY_ARRAY) return fields;
+  for (size_t i = 0; i + 1 < reply->elements; i += 2) {
+    fields.emplace_back(Text(*reply->element[i]), Text(*reply->element[i + 1]));
+  }
+  return fields;
+}
+
+void RedisStore::HashDelete(std::string_view hash, std::string_view field) const {
+  Command({"HDEL", hash, field});
+}
+
 }  // namespace microdex::server

@@ -4,8 +4,10 @@
 #include <chrono>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "server/map_store.h"
@@ -55,6 +57,19 @@ class RedisStore final : public MapStore {
 
   /// The Redis key of the entry of `key` (tests corrupt it on purpose).
   static std::string RedisKey(std::string_view key);
+
+  // Hash commands on the same connection, for what the replicas share besides maps
+  // (the jobs: SharedJobs). Each throws like the map calls: Unavailable while Redis
+  // cannot be reached, std::runtime_error on an error reply.
+
+  /// HSET `hash` `field` `value`.
+  void HashSet(std::string_view hash, std::string_view field, std::string_view value) const;
+  /// HGET `hash` `field`; nothing when absent.
+  std::optional<std::string> HashGet(std::string_view hash, std::string_view field) const;
+  /// HGETALL `hash`: every (field, value).
+  std::vector<std::pair<std::string, std::string>> HashGetAll(std::string_view hash) const;
+  /// HDEL `hash` `field`.
+  void HashDelete(std::string_view hash, std::string_view field) const;
 
  private:
   struct ReplyDeleter {

@@ -9,9 +9,13 @@ target_link_libraries(microdex_server_process PUBLIC microdex::client)
 target_compile_definitions(microdex_server_process PRIVATE
   MICRODEX_SERVER_BIN="$<TARGET_FILE:microdex-server>")
 
+# The job calls that the jobs tests share (they check with gtest).
+add_library(microdex_job_calls STATIC job_calls.cc)
+target_link_libraries(microdex_job_calls PUBLIC microdex_server_process GTest::gtest)
+
 add_executable(integration_tests service_test.cc remote_client_test.cc experiment_rpc_test.cc
   map_image_test.cc jobs_test.cc)
-target_link_libraries(integration_tests PRIVATE microdex_server_process GTest::gtest_main)
+target_link_libraries(integration_tests PRIVATE microdex_server_process microdex_job_calls GTest::gtest_main)
 add_dependencies(integration_tests microdex-server)
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
@@ -26,8 +30,9 @@ gtest_discover_tests(cli_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEO
 # Shared deployments: replicas and batch shards sharing a real redis-server on loopback.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET hiredis)
-add_executable(shared_cache_tests shared_cache_test.cc redis_outage_test.cc redis_process.cc)
-target_link_libraries(shared_cache_tests PRIVATE microdex_server_process PkgConfig::HIREDIS
+add_executable(shared_cache_tests shared_cache_test.cc redis_outage_test.cc redis_process.cc
+  shared_jobs_test.cc)
+target_link_libraries(shared_cache_tests PRIVATE microdex_server_process microdex_job_calls PkgConfig::HIREDIS
                       GTest::gtest_main)
 add_dependencies(shared_cache_tests microdex-server)
 gtest_discover_tests(shared_cache_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "client/lib/remote_client.h"
+#include "tests/integration/job_calls.h"
 #include "tests/integration/server_process.h"
 #include "tests/integration/wait_until.h"
 
@@ -26,89 +27,14 @@ using client::RemoteClient;
 using testing::ServerProcess;
 using testing::TempDir;
 using testing::WaitUntil;
-
-constexpr auto kLong = std::chrono::seconds(240);
-
-v1::ExperimentRequest SmallStudy() {
-  v1::ExperimentRequest request;
-  request.add_objects()->mutable_object()->set_builtin("polygon");
-  request.add_rotations_deg(45);
-  request.add_rotations_deg(90);
-  request.set_trials(3);
-  request.set_seed(7);
-  return request;
-}
-
-// A study whose maps take tens of seconds (cancelled long before).
-v1::ExperimentRequest SlowStudy() {
-  v1::ExperimentRequest request = SmallStudy();
-  request.mutable_objects(0)->mutable_object()->set_builtin("disk");
-  request.mutable_objects(0)->mutable_params()->set_step_um(0.3);
-  return request;
-}
-
-v1::JobInfo Start(const RemoteClient& client, const v1::JobSpec& spec) {
-  grpc::ClientContext context;
-  client.Prepare(context, std::chrono::seconds(60));
-  v1::StartJobRequest request;
-  *request.mutable_spec() = spec;
-  v1::JobInfo info;
-  const grpc::Status status = client.stub().StartJob(&context, request, &info);
-  EXPECT_TRUE(status.ok()) << status.error_message();
-  return info;
-}
-
-v1::JobInfo StartStudy(const RemoteClient& client, const v1::ExperimentRequest& study) {
-  v1::JobSpec spec;
-  *spec.mutable_study() = study;
-  return Start(client, spec);
-}
-
-// What a watcher of a job got, to its end.
-struct Watched {
-  grpc::Status status;
-  std::vector<v1::JobEvent> events;
-  int states = 0;
-  int trials = 0;
-  v1::JobInfo last_state;
-  std::vector<std::string> study_events;  // serialized ExperimentEvents, in order
-};
-
-Watched Watch(const RemoteClient& client, const std::string& id,
-              const std::function<bool(const v1::JobEvent&)>& keep_going = nullptr) {
-  grpc::ClientContext context;
-  client.Prepare(context, kLong);
-  v1::JobRequest request;
-  request.set_job_id(id);
-  auto reader = client.stub().WatchJob(&context, request);
-  Watched watched;
-  v1::JobEvent event;
-  while (reader->Read(&event)) {
-    watched.events.push_back(event);
-    if (event.has_state()) {
-      ++watched.states;
-      watched.last_state = event.state();
-    }
-    if (event.has_trial()) ++watched.trials;
-    if (event.has_study() && !event.study().has_progress()) {
-      watched.study_events.push_back(event.study().SerializeAsString());
-    }
-    if (keep_going && !keep_going(event)) {
-      context.TryCancel();
-      break;
-    }
-  }
-  watched.status = reader->Finish();
-  return watched;
-}
-
-std::vector<v1::JobInfo> List(const RemoteClient& client) {
-  grpc::ClientContext context;
-  client.Prepare(context, std::chrono::seconds(30));
-  v1::ListJobsReply reply;
-  EXPECT_TRUE(client.stub().ListJobs(&context, {}, &reply).ok());
-  return {reply.jobs().begin(), reply.jobs().end()};
-}
+using testing::job_calls::kLong;
+using testing::job_calls::List;
+using testing::job_calls::SlowStudy;
+using testing::job_calls::SmallStudy;
+using testing::job_calls::Start;
+using testing::job_calls::StartStudy;
+using testing::job_calls::Watch;
+using testing::job_calls::Watched;
 
 // The non-progress events of RunExperiment for `study`, serialized, in order.
 std::vector<std::string> DirectEvents(const RemoteClient& client, const v1::ExperimentRequest& study) {
