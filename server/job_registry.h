@@ -30,9 +30,10 @@ struct JobRetention {
 ///
 /// With `shared` (replicas sharing a Redis store) every job is also written there, and
 /// the registry lists the jobs of every replica, serves another replica's job as a
-/// mirror that follows the owner's saves (polled every 250 ms, so a watcher of another
-/// replica's job sees its events up to about 1.3 s late), and passes a CancelJob of
-/// another replica's job on to its owner, which polls for them. Thread-safe.
+/// mirror that follows the owner's writes, and passes a CancelJob of another replica's
+/// job on to its owner. The owner writes its changed jobs and reads the cancellations
+/// every 250 ms, and a mirror reads its job as often, so that a watcher of another
+/// replica's job sees an event about 0.5 s after it happened. Thread-safe.
 class JobRegistry {
  public:
   /// Loads the jobs of `dir`.
@@ -78,8 +79,9 @@ class JobRegistry {
   std::shared_ptr<Job> Mirror(const std::string& id) const;
   // The jobs of this replica only, newest first.
   std::vector<v1::JobInfo> ListLocal() const;
-  // Cancels this replica's jobs that other replicas asked to cancel, until `stop`.
-  void ServeCancelRequests(std::stop_token stop);
+  // Until `stop`, every poll interval: writes this replica's running jobs that changed
+  // to the stores, and cancels those that other replicas asked to cancel.
+  void ServeSharedStore(std::stop_token stop);
   // Waits one poll interval; false when `stop` was requested.
   bool Pause(std::stop_token stop) const;
   // Deletes the finished jobs past the retention, oldest first.
