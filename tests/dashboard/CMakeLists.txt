@@ -4,3 +4,10 @@ add_test(NAME dashboard_browser
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_browser_test.py
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
 set_tests_properties(dashboard_browser PROPERTIES TIMEOUT 900)
+
+# Its access rules with the real server and dashboard: HTTPS with the test CA, viewers'
+# tokens, the refusal of a non-loopback --http without TLS and tokens.
+add_test(NAME dashboard_access
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/access_test.py ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR})
+set_tests_properties(dashboard_access PROPERTIES TIMEOUT 300)
