@@ -69,6 +69,17 @@ Watched Watch(const RemoteClient& client, const std::string& id,
   return watched;
 }
 
+v1::JobInfo Cancel(const RemoteClient& client, const std::string& id) {
+  grpc::ClientContext context;
+  client.Prepare(context, std::chrono::seconds(30));
+  v1::JobRequest request;
+  request.set_job_id(id);
+  v1::JobInfo info;
+  const grpc::Status status = client.stub().CancelJob(&context, request, &info);
+  EXPECT_TRUE(status.ok()) << status.error_message();
+  return info;
+}
+
 std::vector<v1::JobInfo> List(const RemoteClient& client) {
   grpc::ClientContext context;
   client.Prepare(context, std::chrono::seconds(30));

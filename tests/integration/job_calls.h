@@ -38,6 +38,9 @@ struct Watched {
 Watched Watch(const client::RemoteClient& client, const std::string& id,
               const std::function<bool(const v1::JobEvent&)>& keep_going = nullptr);
 
+/// CancelJob of `id` (a failure is a test failure); the info it answers.
+v1::JobInfo Cancel(const client::RemoteClient& client, const std::string& id);
+
 /// ListJobs.
 std::vector<v1::JobInfo> List(const client::RemoteClient& client);
 

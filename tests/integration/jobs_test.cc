@@ -27,6 +27,7 @@ using client::RemoteClient;
 using testing::ServerProcess;
 using testing::TempDir;
 using testing::WaitUntil;
+using testing::job_calls::Cancel;
 using testing::job_calls::kLong;
 using testing::job_calls::List;
 using testing::job_calls::SlowStudy;
@@ -160,13 +161,7 @@ TEST(JobsTest, CancelStopsARunningJobAndFreesItsWorker) {
   const std::string id = StartStudy(client, SlowStudy()).job_id();
   // Wait until it runs, then cancel it from another call.
   ASSERT_TRUE(WaitUntil([&] { return List(client).at(0).state() == v1::JOB_STATE_RUNNING; }, kLong));
-  grpc::ClientContext context;
-  client.Prepare(context, std::chrono::seconds(30));
-  v1::JobRequest request;
-  request.set_job_id(id);
-  v1::JobInfo cancelled;
-  ASSERT_TRUE(client.stub().CancelJob(&context, request, &cancelled).ok());
-  EXPECT_EQ(cancelled.state(), v1::JOB_STATE_CANCELLED);
+  EXPECT_EQ(Cancel(client, id).state(), v1::JOB_STATE_CANCELLED);
   ASSERT_TRUE(WaitUntil([&] { return server.Metric("microdex_workers_busy") == 0; }, kLong));
   EXPECT_EQ(Watch(client, id).last_state.state(), v1::JOB_STATE_CANCELLED);
 }

@@ -20,15 +20,7 @@ namespace {
 using client::RemoteClient;
 using testing::RedisProcess;
 using testing::ServerProcess;
-using testing::TempDir;
-using testing::WaitUntil;
-using testing::job_calls::kLong;
-using testing::job_calls::List;
-using testing::job_calls::SlowStudy;
-using testing::job_calls::SmallStudy;
-using testing::job_calls::StartStudy;
-using testing::job_calls::Watch;
-using testing::job_calls::Watched;
+namespace job_calls = testing::job_calls;
 
 std::vector<std::string> Replica(const RedisProcess& redis, const std::string& name) {
   return {"--replica", name, "--workers", "2", "--redis", redis.address(), "--redis-password-file",
@@ -44,7 +36,7 @@ v1::JobInfo Listed(const std::vector<v1::JobInfo>& jobs, const std::string& id) 
 }
 
 TEST(SharedJobsTest, AReplicaListsWatchesAndCancelsTheJobsOfAnother) {
-  TempDir dir;
+  testing::TempDir dir;
   RedisProcess redis;
   ServerProcess a(dir.path() / "a", Replica(redis, "lab-a"));
   ServerProcess b(dir.path() / "b", Replica(redis, "lab-b"));
@@ -53,23 +45,17 @@ TEST(SharedJobsTest, AReplicaListsWatchesAndCancelsTheJobsOfAnother) {
 
   // lab-b lists lab-a's slow study as running, follows it live and cancels it; lab-a
   // stops it, and lab-b's watcher ends on the cancelled state.
-  const std::string slow = StartStudy(on_a, SlowStudy()).job_id();
-  ASSERT_TRUE(WaitUntil([&] { return Listed(List(on_b), slow).state() == v1::JOB_STATE_RUNNING; }, kLong));
-  Watched slow_through_b;
+  const std::string slow = job_calls::StartStudy(on_a, job_calls::SlowStudy()).job_id();
+  const auto running_on_b = [&] { return Listed(job_calls::List(on_b), slow).state() == v1::JOB_STATE_RUNNING; };
+  ASSERT_TRUE(testing::WaitUntil(running_on_b, job_calls::kLong));
+  job_calls::Watched slow_through_b;
   std::atomic<bool> watching{false};
   std::thread watcher([&] {
-    slow_through_b = Watch(on_b, slow, [&](const v1::JobEvent&) { return watching = true; });
+    slow_through_b = job_calls::Watch(on_b, slow, [&](const v1::JobEvent&) { return watching = true; });
   });
-  ASSERT_TRUE(WaitUntil([&] { return watching.load(); }, kLong));  // then cancel: it sees the end live
-  grpc::ClientContext context;
-  on_b.Prepare(context, std::chrono::seconds(30));
-  v1::JobRequest cancel;
-  cancel.set_job_id(slow);
-  v1::JobInfo asked;
-  const grpc::Status status = on_b.stub().CancelJob(&context, cancel, &asked);
-  ASSERT_TRUE(status.ok()) << status.error_message();
-  EXPECT_EQ(asked.job_id(), slow);
-  const Watched cancelled = Watch(on_a, slow);
+  ASSERT_TRUE(testing::WaitUntil([&] { return watching.load(); }, job_calls::kLong));  // then cancel: it sees the end live
+  EXPECT_EQ(job_calls::Cancel(on_b, slow).job_id(), slow);
+  const job_calls::Watched cancelled = job_calls::Watch(on_a, slow);
   EXPECT_EQ(cancelled.last_state.state(), v1::JOB_STATE_CANCELLED);
   EXPECT_NE(cancelled.last_state.error().find("through replica lab-b"), std::string::npos)
       << cancelled.last_state.error();
@@ -82,19 +68,19 @@ TEST(SharedJobsTest, AReplicaListsWatchesAndCancelsTheJobsOfAnother) {
 
   // A study of lab-a watched through lab-b from its start gets what lab-a's own
   // watcher gets, event for event; so does a late watcher on lab-b.
-  const std::string small = StartStudy(on_a, SmallStudy()).job_id();
-  const Watched through_b = Watch(on_b, small);
+  const std::string small = job_calls::StartStudy(on_a, job_calls::SmallStudy()).job_id();
+  const job_calls::Watched through_b = job_calls::Watch(on_b, small);
   ASSERT_TRUE(through_b.status.ok()) << through_b.status.error_message();
   EXPECT_EQ(through_b.last_state.state(), v1::JOB_STATE_SUCCEEDED);
   EXPECT_EQ(through_b.trials, 12);  // 2 amplitudes x 3 trials x 2 conditions
-  const Watched through_a = Watch(on_a, small);
+  const job_calls::Watched through_a = job_calls::Watch(on_a, small);
   EXPECT_EQ(through_b.study_events, through_a.study_events);
   EXPECT_EQ(through_a.trials, 12);
-  EXPECT_EQ(Watch(on_b, small).study_events, through_a.study_events);
+  EXPECT_EQ(job_calls::Watch(on_b, small).study_events, through_a.study_events);
 
   // Both replicas list both jobs, final, and agree.
   for (const RemoteClient* client : {&on_a, &on_b}) {
-    const std::vector<v1::JobInfo> jobs = List(*client);
+    const std::vector<v1::JobInfo> jobs = job_calls::List(*client);
     EXPECT_EQ(Listed(jobs, slow).state(), v1::JOB_STATE_CANCELLED);
     EXPECT_EQ(Listed(jobs, small).state(), v1::JOB_STATE_SUCCEEDED);
     EXPECT_EQ(Listed(jobs, small).trials_done(), 12);
@@ -102,10 +88,10 @@ TEST(SharedJobsTest, AReplicaListsWatchesAndCancelsTheJobsOfAnother) {
 }
 
 TEST(SharedJobsTest, AJobTheStoreDoesNotHoldIsNamedWithItsReplica) {
-  TempDir dir;
+  testing::TempDir dir;
   RedisProcess redis;
   ServerProcess b(dir.path() / "b", Replica(redis, "lab-b"));
-  const Watched unknown = Watch(RemoteClient(b.connect()), "0123456789abcdef@lab-a");
+  const job_calls::Watched unknown = job_calls::Watch(RemoteClient(b.connect()), "0123456789abcdef@lab-a");
   EXPECT_EQ(unknown.status.error_code(), grpc::StatusCode::NOT_FOUND);
   EXPECT_NE(unknown.status.error_message().find("runs on replica lab-a"), std::string::npos)
       << unknown.status.error_message();
