@@ -76,7 +76,6 @@ void Job::Append(v1::JobEvent event) {
     event.set_emitted_unix_us(UnixMicrosNow());
     for (const JobWatcher& watcher : watchers_) watcher.event(event);
     events_.push_back(std::move(event));
-    ++changes_;
     const auto now = std::chrono::steady_clock::now();
     if (now - last_saved_ >= kSaveInterval) {
       last_saved_ = now;
@@ -93,7 +92,6 @@ void Job::Progress(double fraction) {
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   info_.set_eta_seconds(fraction > 0 ? elapsed * (1 - fraction) / fraction : -1);
-  ++changes_;
   PublishStateLocked(false);
 }
 
@@ -140,14 +138,6 @@ void Job::Conclude(bool finished) {
   std::lock_guard lock(mutex_);
   PublishStateLocked(true);
   EndWatchersLocked();
-}
-
-void Job::SaveIfChanged() {
-  {
-    std::lock_guard lock(mutex_);
-    if (changes_ == saved_changes_) return;
-  }
-  Save();
 }
 
 void Job::Follow(const v1::StoredJob& newer) {
@@ -214,10 +204,6 @@ void Job::EndWatchersLocked() {
 
 void Job::Save() {
   std::lock_guard lock(save_mutex_);
-  {
-    std::lock_guard state_lock(mutex_);
-    saved_changes_ = changes_;  // the snapshot that persist_ takes has them all
-  }
   try {
     persist_(*this);
   } catch (const std::exception& e) {

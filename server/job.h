@@ -64,10 +64,6 @@ class Job {
   void Cancel(const std::string& why);
   /// Interrupted (the server is stopping), with what it had finished.
   void Interrupt(const std::string& why);
-  /// Writes the job again when it has changed since its last write (events, progress
-  /// or state): a shared job's owner calls it often, so that other replicas see the
-  /// job soon after each change.
-  void SaveIfChanged();
   /// For a view of another replica's job (JobRegistry's mirrors): takes the info and
   /// the events of `newer`, its owner's later snapshot, past those it has, and tells
   /// the watchers (a final state ends them). Nothing once final.
@@ -97,8 +93,6 @@ class Job {
   std::vector<JobWatcher> watchers_;
   std::chrono::steady_clock::time_point started_;
   std::chrono::steady_clock::time_point last_saved_;
-  std::uint64_t changes_ = 0;        // under mutex_: every change of info or events
-  std::uint64_t saved_changes_ = 0;  // under mutex_: changes_ when last saved
   std::mutex save_mutex_;  // one write at a time, so that a newer snapshot is never overwritten
 };
 

@@ -45,7 +45,7 @@ JobRegistry::JobRegistry(std::filesystem::path dir, JobRetention retention,
     ++loaded_;
   }
   Prune();
-  if (shared_) threads_.emplace_back([this](std::stop_token stop) { ServeSharedStore(stop); });
+  if (shared_) threads_.emplace_back([this](std::stop_token stop) { ServeCancelRequests(stop); });
 }
 
 std::shared_ptr<Job> JobRegistry::Adopt(v1::StoredJob stored,
@@ -167,18 +167,10 @@ v1::JobInfo JobRegistry::Cancel(const std::string& id, const std::string& why) {
   return job->Info();
 }
 
-void JobRegistry::ServeSharedStore(std::stop_token stop) {
+void JobRegistry::ServeCancelRequests(std::stop_token stop) {
   while (Pause(stop)) {
     const std::string self = replica();
     if (self.empty()) continue;
-    std::vector<std::shared_ptr<Job>> jobs;
-    {
-      std::lock_guard lock(mutex_);
-      for (const auto& [id, job] : jobs_) jobs.push_back(job);
-    }
-    for (const std::shared_ptr<Job>& job : jobs) {
-      if (!job->IsFinal()) job->SaveIfChanged();
-    }
     try {
       for (const auto& [id, why] : shared_->CancelRequests(self)) {
         if (const std::shared_ptr<Job> job = Local(id)) job->Cancel(why);

@@ -30,10 +30,10 @@ struct JobRetention {
 ///
 /// With `shared` (replicas sharing a Redis store) every job is also written there, and
 /// the registry lists the jobs of every replica, serves another replica's job as a
-/// mirror that follows the owner's writes, and passes a CancelJob of another replica's
-/// job on to its owner. The owner writes its changed jobs and reads the cancellations
-/// every 250 ms, and a mirror reads its job as often, so that a watcher of another
-/// replica's job sees an event about 0.5 s after it happened. Thread-safe.
+/// mirror that follows the owner's saves (polled every 250 ms; the owner saves at every
+/// change of state and with an event at least 1 s after its last save, so an event
+/// reaches a watcher of another replica with the owner's next save), and passes a CancelJob of
+/// another replica's job on to its owner, which polls for them. Thread-safe.
 class JobRegistry {
  public:
   /// Loads the jobs of `dir`.
@@ -79,9 +79,8 @@ class JobRegistry {
   std::shared_ptr<Job> Mirror(const std::string& id) const;
   // The jobs of this replica only, newest first.
   std::vector<v1::JobInfo> ListLocal() const;
-  // Until `stop`, every poll interval: writes this replica's running jobs that changed
-  // to the stores, and cancels those that other replicas asked to cancel.
-  void ServeSharedStore(std::stop_token stop);
+  // Cancels this replica's jobs that other replicas asked to cancel, until `stop`.
+  void ServeCancelRequests(std::stop_token stop);
   // Waits one poll interval; false when `stop` was requested.
   bool Pause(std::stop_token stop) const;
   // Deletes the finished jobs past the retention, oldest first.
