@@ -14,6 +14,8 @@ add_library(microdex_server_core STATIC
   precompute.cc problem.cc redis_store.cc server_config.cc server_metrics.cc worker_pool.cc)
 add_library(microdex::server_core ALIAS microdex_server_core)
 target_link_libraries(microdex_server_core PUBLIC microdex::server_access)
+# The jobs of every replica in the shared Redis store.
+target_sources(microdex_server_core PRIVATE shared_jobs.cc)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET hiredis)
 target_link_libraries(microdex_server_core

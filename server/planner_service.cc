@@ -527,15 +527,15 @@ grpc::ServerWriteReactor<v1::JobEvent>* PlannerService::WatchJob(
 grpc::ServerUnaryReactor* PlannerService::CancelJob(grpc::CallbackServerContext* context,
                                                     const v1::JobRequest* request,
                                                     v1::JobInfo* reply) {
+  // A cancel of another replica's job goes through the shared Redis store (bounded by
+  // its timeout, but blocking): on a worker, never on gRPC's thread.
   return runner_.Answer(
       context, reply, "CancelJob",
       [this, id = request->job_id()](v1::JobInfo& answer) {
-        const std::shared_ptr<Job> job = deps_.jobs->Find(id);
-        job->Cancel("cancelled by CancelJob");
-        answer = job->Info();
+        answer = deps_.jobs->Cancel(id, "cancelled by CancelJob");
         return Status::OK;
       },
-      RunOn::kHandler);
+      RunOn::kWorker);
 }
 
 grpc::ServerUnaryReactor* PlannerService::GetServerLoad(grpc::CallbackServerContext* context,
