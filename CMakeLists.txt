@@ -25,6 +25,7 @@ find_package(OpenSSL REQUIRED)
 find_package(CycloneDDS REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc video calib3d imgcodecs)
 
+add_subdirectory(flags)
 add_subdirectory(planner)
 add_subdirectory(identity)
 add_subdirectory(vision)

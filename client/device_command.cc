@@ -12,7 +12,6 @@
 #include "client/cli_options.h"
 #include "client/commands.h"
 #include "client/lib/remote_client.h"
-#include "planner/io/flag_value.h"
 #include "planner/io/json_values.h"
 
 namespace microdex::cli {
@@ -20,7 +19,8 @@ namespace {
 
 struct DeviceOptions {
   std::optional<std::string> server, token_file, ca_file;
-  std::optional<std::string> pose, random, object, config;
+  std::optional<std::string> pose, object, config;
+  std::optional<std::uint64_t> random;
   std::optional<double> link_timeout_ms;
   bool json = false;
   bool help = false;
@@ -42,7 +42,7 @@ FlagParser MakeParser(DeviceOptions& o) {
   FlagParser p;
   p.AddString("server", &o.server, "ADDR", "microdex-server started with --device-domain (required)");
   p.AddString("pose", &o.pose, "X,Y,DEG", "reset: place the object here");
-  p.AddString("random", &o.random, "SEED", "reset: place the object at a random pose from SEED");
+  p.AddInt("random", &o.random, "SEED", "reset: place the object at a random pose from SEED");
   p.AddString("object", &o.object, "SPEC", "reset: another object, builtin:NAME or an object file");
   p.AddString("config", &o.config, "FILE", "reset: configuration JSON over the object's defaults");
   p.AddDouble("link-timeout-ms", &o.link_timeout_ms, "X", "halt when the server is silent this long [device's]");
@@ -58,7 +58,7 @@ v1::Placement ParsePose(const std::string& text) {
   std::size_t begin = 0;
   while (true) {
     const std::size_t comma = text.find(',', begin);
-    values.push_back(ParseDoubleFlag("pose", text.substr(begin, comma - begin)));
+    values.push_back(flags::ParseNumberFlag("pose", text.substr(begin, comma - begin)));
     if (comma == std::string::npos) break;
     begin = comma + 1;
   }
@@ -74,11 +74,7 @@ v1::ResetSceneRequest MakeResetRequest(const DeviceOptions& o) {
   if (o.pose && o.random) throw UsageError("--pose and --random exclude each other");
   v1::ResetSceneRequest request;
   if (o.pose) *request.mutable_pose() = ParsePose(*o.pose);
-  if (o.random) {
-    const long long seed = ParseIntegerFlag("random", *o.random);
-    if (seed < 0) throw UsageError("--random must not be negative, got " + *o.random);
-    request.set_random_seed(static_cast<std::uint64_t>(seed));
-  }
+  if (o.random) request.set_random_seed(*o.random);
   if (o.object) *request.mutable_object() = client::ObjectRefFor(*o.object);
   if (o.config) {
     const std::optional<std::string> text = internal::ReadFileText(*o.config);

@@ -8,7 +8,7 @@ add_library(microdex::server_core ALIAS microdex_server_core)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET hiredis)
 target_link_libraries(microdex_server_core
-  PUBLIC microdex::planner microdex::identity microdex::proto_convert microdex::device_dds gRPC::grpc++
+  PUBLIC microdex::flags microdex::planner microdex::identity microdex::proto_convert microdex::device_dds gRPC::grpc++
   PRIVATE prometheus-cpp::pull OpenSSL::Crypto PkgConfig::HIREDIS)
 target_compile_definitions(microdex_server_core PRIVATE MICRODEX_VERSION="${PROJECT_VERSION}")
 target_compile_options(microdex_server_core PRIVATE -Wall -Wextra)

@@ -24,7 +24,9 @@ std::atomic<std::uint64_t> command_counter{0};
 
 double LinkTimeout(bool has, double value) {
   if (has && (!(value >= 0) || !std::isfinite(value))) {
-    throw std::invalid_argument("link_timeout_ms must be positive, got " + std::to_string(value));
+    throw std::invalid_argument(
+        "link_timeout_ms must be 0 (the device's default) or a finite positive number, got " +
+        std::to_string(value));
   }
   return has ? value : 0.0;
 }

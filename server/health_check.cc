@@ -1,8 +1,9 @@
 #include "server/health_check.h"
 
-#include <stdexcept>
+#include <vector>
 
 #include "client/lib/remote_client.h"
+#include "flags/flag_parser.h"
 
 namespace microdex::server {
 
@@ -12,23 +13,14 @@ bool IsHealthCheck(std::span<const std::string> args) {
 
 HealthCheckArgs ParseHealthCheckArgs(std::span<const std::string> args) {
   HealthCheckArgs parsed;
-  for (size_t i = 0; i < args.size(); i += 2) {
-    const std::string& flag = args[i];
-    if (i + 1 >= args.size()) throw std::invalid_argument(flag + " needs a value");
-    const std::string& value = args[i + 1];
-    if (flag == "--health-check") {
-      parsed.address = value;
-    } else if (flag == "--ca-file") {
-      parsed.ca_file = value;
-    } else if (flag == "--tls-server-name") {
-      parsed.tls_server_name = value;
-    } else if (flag == "--service") {
-      parsed.service = value;
-    } else {
-      throw std::invalid_argument("unknown flag '" + flag + "' of --health-check (--ca-file, "
-                                  "--tls-server-name, --service)");
-    }
-  }
+  // The help texts are those of ServerUsage's synopsis line; this parser prints none.
+  flags::FlagParser parser;
+  parser.AddString("health-check", &parsed.address, "ADDR", "the health service to ask");
+  parser.AddString("ca-file", &parsed.ca_file, "FILE", "PEM roots of a TLS server");
+  parser.AddString("tls-server-name", &parsed.tls_server_name, "NAME", "the name its certificate is checked against");
+  parser.AddString("service", &parsed.service, "NAME", "the service asked for (default: the whole server)");
+  const std::vector<std::string> positional = parser.Parse(args);
+  if (!positional.empty()) throw flags::UsageError("unexpected argument '" + positional[0] + "' of --health-check");
   return parsed;
 }
 

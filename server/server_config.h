@@ -84,9 +84,10 @@ ServerConfig ParseServerArgs(std::span<const std::string> args);
 /// The usage text of `microdex-server`.
 std::string ServerUsage();
 
-/// Checks `config` for starting: workers, queue and limits positive, TLS given as a
-/// certificate and key pair, and any non-loopback address (gRPC or metrics) only with
-/// both token authentication and TLS.
+/// Checks `config` for starting, where its values meet one another (each value was
+/// checked by its flag): TLS given as a certificate and key pair, any non-loopback
+/// address (gRPC or metrics) only with both token authentication and TLS, the shard
+/// only with a precompute list, Redis only with a password file.
 /// @throws std::invalid_argument naming the value.
 void ValidateServerConfig(const ServerConfig& config);
 

@@ -20,6 +20,12 @@ target_compile_definitions(planner_tests PRIVATE
   MICRODEX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
 
+# The shared flag parser (flags/).
+add_executable(flags_tests ${CMAKE_CURRENT_SOURCE_DIR}/flags/flag_parser_test.cc)
+target_link_libraries(flags_tests PRIVATE microdex::flags GTest::gtest_main)
+target_compile_options(flags_tests PRIVATE -Wall -Wextra)
+gtest_discover_tests(flags_tests DISCOVERY_TIMEOUT 60)
+
 file(GLOB_RECURSE MICRODEX_VISION_TESTS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/vision/*_test.cc)
 add_executable(vision_tests ${MICRODEX_VISION_TESTS})
@@ -31,9 +37,8 @@ file(GLOB_RECURSE MICRODEX_CLIENT_TESTS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/client/*_test.cc)
 if(MICRODEX_CLIENT_TESTS AND TARGET microdex)
   # progress_bar_test.cc tests the client's progress line directly.
-  add_executable(client_tests ${MICRODEX_CLIENT_TESTS} ${PROJECT_SOURCE_DIR}/client/progress_bar.cc
-                 ${PROJECT_SOURCE_DIR}/client/cli_options.cc)
-  target_link_libraries(client_tests PRIVATE microdex_test_support GTest::gtest_main)
+  add_executable(client_tests ${MICRODEX_CLIENT_TESTS} ${PROJECT_SOURCE_DIR}/client/progress_bar.cc)
+  target_link_libraries(client_tests PRIVATE microdex::flags microdex_test_support GTest::gtest_main)
   target_compile_definitions(client_tests PRIVATE
     MICRODEX_CLI="$<TARGET_FILE:microdex>"
     MICRODEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

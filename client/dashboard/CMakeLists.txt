@@ -19,10 +19,10 @@ add_custom_command(
 # flags), so that a form means what the same flags mean to the CLI.
 set(cli ${PROJECT_SOURCE_DIR}/client)
 add_executable(microdex-dashboard main.cc event_topic.cc http_api.cc requests.cc upstreams.cc
-  ${generated} ${cli}/cli_options.cc ${cli}/object_setup.cc ${cli}/server_flags.cc
+  ${generated} ${cli}/object_setup.cc ${cli}/server_flags.cc
   ${cli}/experiment_command.cc ${cli}/progress_bar.cc ${PROJECT_SOURCE_DIR}/server/token_auth.cc
   ${PROJECT_SOURCE_DIR}/server/server_config.cc)
 target_include_directories(microdex-dashboard PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(microdex-dashboard PRIVATE microdex::planner microdex::client
+target_link_libraries(microdex-dashboard PRIVATE microdex::flags microdex::planner microdex::client
   PkgConfig::HTTPLIB OpenSSL::SSL OpenSSL::Crypto Threads::Threads)
 target_compile_options(microdex-dashboard PRIVATE -Wall -Wextra)

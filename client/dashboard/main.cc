@@ -69,7 +69,7 @@ std::pair<std::string, int> SplitAddress(const std::string& address) {
   if (colon == std::string::npos) throw cli::UsageError("--http expects HOST:PORT, got '" + address + "'");
   std::string host = address.substr(0, colon);
   if (host.size() >= 2 && host.front() == '[') host = host.substr(1, host.size() - 2);
-  const int port = cli::ParseIntFlag("http", address.substr(colon + 1));
+  const int port = flags::ParseIntegerFlag<int>("http", address.substr(colon + 1));
   if (port < 0 || port > 65535) throw cli::UsageError("--http port must be 0..65535, got " + std::to_string(port));
   return {host, port};
 }

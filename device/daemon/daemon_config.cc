@@ -1,120 +1,71 @@
 #include "device/daemon/daemon_config.h"
 
-#include <cmath>
-#include <functional>
-#include <stdexcept>
 #include <vector>
 
-#include "planner/io/flag_value.h"
+#include "flags/flag_parser.h"
 
 namespace microdex::device {
 namespace {
 
-struct Flag {
-  std::string name;
-  std::string value_name;  // empty: a flag without a value
-  std::string help;
-  std::function<void(DaemonConfig&, const std::string&)> set;
-};
+using flags::NonNegative;
+using flags::Positive;
 
-double Positive(const std::string& flag, const std::string& text) {
-  const double value = ParseNumberFlag(flag, text);
-  if (!(value > 0)) throw std::invalid_argument("--" + flag + " must be positive, got " + text);
-  return value;
-}
-
-double NonNegative(const std::string& flag, const std::string& text) {
-  const double value = ParseNumberFlag(flag, text);
-  if (value < 0) throw std::invalid_argument("--" + flag + " must not be negative, got " + text);
-  return value;
-}
-
-const std::vector<Flag>& Flags() {
-  static const std::vector<Flag> flags = {
-      {"domain", "N", "DDS domain id, 0..230 (required)",
-       [](DaemonConfig& c, const std::string& v) { c.domain_id = static_cast<int>(ParseIntegerFlag("domain", v)); }},
-      {"stage", "KIND", "stage driver: sim (the simulated stage) [sim]",
-       [](DaemonConfig& c, const std::string& v) {
-         if (v != "sim") throw std::invalid_argument("--stage must be 'sim', got '" + v + "'");
-         c.stage = v;
-       }},
-      {"rate-hz", "X", "control loop rate [200]",
-       [](DaemonConfig& c, const std::string& v) { c.rate_hz = Positive("rate-hz", v); }},
-      {"camera-hz", "X", "camera frames tracked per second [10]",
-       [](DaemonConfig& c, const std::string& v) { c.camera_hz = Positive("camera-hz", v); }},
-      {"link-timeout-ms", "X", "halt a goal whose executor is silent this long [500]",
-       [](DaemonConfig& c, const std::string& v) { c.link_timeout_ms = Positive("link-timeout-ms", v); }},
-      {"feedback-hz", "X", "feedback and stage state rate [20]",
-       [](DaemonConfig& c, const std::string& v) { c.feedback_hz = Positive("feedback-hz", v); }},
-      {"object", "SPEC", "builtin:NAME or an object file [builtin:arbitrary]",
-       [](DaemonConfig& c, const std::string& v) { c.object = v; }},
-      {"config", "FILE", "configuration JSON over the object's defaults (hand, radius)",
-       [](DaemonConfig& c, const std::string& v) { c.config_file = v; }},
-      {"max-speed-um-s", "X", "the stage's speed limit [1000]",
-       [](DaemonConfig& c, const std::string& v) { c.max_speed_um_per_s = Positive("max-speed-um-s", v); }},
-      {"start-tolerance-um", "X", "largest distance of a goal's first waypoint from the fingers [5]",
-       [](DaemonConfig& c, const std::string& v) { c.start_tolerance_um = NonNegative("start-tolerance-um", v); }},
-      {"radius-scale", "X", "true finger radius over the planned one [1.02]",
-       [](DaemonConfig& c, const std::string& v) { c.errors.finger_radius_scale = Positive("radius-scale", v); }},
-      {"calibration-scale-error", "X", "stage-to-world scale error [0.005]",
-       [](DaemonConfig& c, const std::string& v) { c.errors.calibration_scale_error = ParseNumberFlag("calibration-scale-error", v); }},
-      {"calibration-rotation-deg", "X", "stage-to-world rotation error [0.2]",
-       [](DaemonConfig& c, const std::string& v) { c.errors.calibration_rotation_deg = ParseNumberFlag("calibration-rotation-deg", v); }},
-      {"repeatability", "X", "actuator repeatability, fraction of the radius [0.003]",
-       [](DaemonConfig& c, const std::string& v) {
-         c.errors.repeatability_fraction_of_radius = NonNegative("repeatability", v);
-       }},
-      {"no-errors", "", "simulate without any error source",
-       [](DaemonConfig& c, const std::string&) { c.errors = SimulationErrors::None(); }},
-      {"seed", "N", "seed of the simulation's noise [1]",
-       [](DaemonConfig& c, const std::string& v) { c.errors.seed = static_cast<std::uint64_t>(ParseIntegerFlag("seed", v)); }},
-      {"ready-file", "FILE", "written once serving: 'domain=N'",
-       [](DaemonConfig& c, const std::string& v) { c.ready_file = v; }},
-      {"device-id", "NAME", "the device's name in its device info [microdex-device]",
-       [](DaemonConfig& c, const std::string& v) {
-         if (v.empty()) throw std::invalid_argument("--device-id must not be empty");
-         c.device_id = v;
-       }},
-  };
-  return flags;
+// Every flag of microdex-device, each writing into `c`.
+void AddDaemonFlags(flags::FlagParser& p, DaemonConfig& c) {
+  p.AddInt("domain", &c.domain_id, "N", "DDS domain id, 0..230 (required)", flags::InRange(0, 230));
+  p.AddCustom("stage", "KIND", "stage driver: sim (the simulated stage) [sim]", [&c](const std::string& v) {
+    if (v != "sim") throw flags::UsageError("--stage must be 'sim', got '" + v + "'");
+    c.stage = v;
+  });
+  p.AddDouble("rate-hz", &c.rate_hz, "X", "control loop rate [200]", Positive());
+  p.AddDouble("camera-hz", &c.camera_hz, "X", "camera frames tracked per second [10]", Positive());
+  p.AddDouble("link-timeout-ms", &c.link_timeout_ms, "X", "halt a goal whose executor is silent this long [500]",
+              Positive());
+  p.AddDouble("feedback-hz", &c.feedback_hz, "X", "feedback and stage state rate [20]", Positive());
+  p.AddString("object", &c.object, "SPEC", "builtin:NAME or an object file [builtin:arbitrary]");
+  p.AddString("config", &c.config_file, "FILE", "configuration JSON over the object's defaults (hand, radius)");
+  p.AddDouble("max-speed-um-s", &c.max_speed_um_per_s, "X", "the stage's speed limit [1000]", Positive());
+  p.AddDouble("start-tolerance-um", &c.start_tolerance_um, "X",
+              "largest distance of a goal's first waypoint from the fingers [5]", NonNegative());
+  SimulationErrors& e = c.errors;
+  p.AddDouble("radius-scale", &e.finger_radius_scale, "X", "true finger radius over the planned one [1.02]",
+              Positive());
+  p.AddDouble("calibration-scale-error", &e.calibration_scale_error, "X", "stage-to-world scale error [0.005]");
+  p.AddDouble("calibration-rotation-deg", &e.calibration_rotation_deg, "X", "stage-to-world rotation error [0.2]");
+  p.AddDouble("repeatability", &e.repeatability_fraction_of_radius, "X",
+              "actuator repeatability, fraction of the radius [0.003]", NonNegative());
+  // Resets every error source where it stands: error flags after it still apply.
+  p.AddCustom("no-errors", "", "simulate without any error source",
+              [&c](const std::string&) { c.errors = SimulationErrors::None(); });
+  p.AddInt("seed", &e.seed, "N", "seed of the simulation's noise [1]");
+  p.AddString("ready-file", &c.ready_file, "FILE", "written once serving: 'domain=N'");
+  p.AddCustom("device-id", "NAME", "the device's name in its device info [microdex-device]",
+              [&c](const std::string& v) {
+                if (v.empty()) throw flags::UsageError("--device-id must not be empty");
+                c.device_id = v;
+              });
 }
 
 }  // namespace
 
 DaemonConfig ParseDaemonArgs(std::span<const std::string> args) {
   DaemonConfig config;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (arg.rfind("--", 0) != 0) throw std::invalid_argument("unexpected argument '" + arg + "'");
-    std::string name = arg.substr(2), value;
-    bool has_value = false;
-    if (const size_t eq = name.find('='); eq != std::string::npos) {
-      value = name.substr(eq + 1);
-      name.resize(eq);
-      has_value = true;
-    }
-    const Flag* flag = nullptr;
-    for (const Flag& f : Flags()) flag = f.name == name ? &f : flag;
-    if (flag == nullptr) throw std::invalid_argument("unknown flag '--" + name + "' (see --help)");
-    if (!flag->value_name.empty() && !has_value) {
-      if (i + 1 >= args.size()) throw std::invalid_argument("--" + name + " needs a value");
-      value = args[++i];
-    }
-    flag->set(config, value);
-  }
-  if (config.domain_id < 0) throw std::invalid_argument("--domain N is required");
+  flags::FlagParser parser;
+  AddDaemonFlags(parser, config);
+  const std::vector<std::string> positional = parser.Parse(args);
+  if (!positional.empty()) throw flags::UsageError("unexpected argument '" + positional[0] + "'");
+  if (config.domain_id < 0) throw flags::UsageError("--domain N is required");
   return config;
 }
 
 std::string DaemonUsage() {
-  std::string out =
-      "usage: microdex-device --domain N --stage sim [flags]\n"
-      "  --check-config[=secrets-later]  check the flags, the object and the files named\n"
-      "      (CYCLONEDDS_URI's too), join no domain\n";
-  for (const Flag& f : Flags()) {
-    out += "  --" + f.name + (f.value_name.empty() ? "" : " " + f.value_name) + "  " + f.help + "\n";
-  }
-  return out;
+  DaemonConfig unused;
+  flags::FlagParser parser;
+  AddDaemonFlags(parser, unused);
+  return "usage: microdex-device --domain N --stage sim [flags]\n"
+         "  --check-config[=secrets-later]  check the flags, the object and the files named\n"
+         "      (CYCLONEDDS_URI's too), join no domain\n" +
+         parser.Help();
 }
 
 }  // namespace microdex::device

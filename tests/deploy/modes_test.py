@@ -82,7 +82,7 @@ class ServerCheckConfigTest(unittest.TestCase):
     def test_a_renamed_flag_or_key_fails(self):
         code, out = run([SERVER, "--listen-address", "127.0.0.1:1", "--check-config"])
         self.assertEqual(code, 2, out)
-        self.assertIn("unknown flag '--listen-address'", out)
+        self.assertIn("unknown flag --listen-address (did you mean --listen?)", out)
         code, out = run([SERVER, "--config", self.config(worker=2), "--check-config"])
         self.assertEqual(code, 2, out)
         self.assertIn("unknown key 'worker'", out)
@@ -129,7 +129,7 @@ class DeviceCheckConfigTest(unittest.TestCase):
     def test_a_renamed_flag_fails(self):
         code, out = run([DEVICE, "--domain-id", "7", "--check-config"])
         self.assertEqual(code, 2, out)
-        self.assertIn("unknown flag '--domain-id'", out)
+        self.assertIn("unknown flag --domain-id (did you mean --domain?)", out)
 
 
 class ExperimentCheckConfigTest(unittest.TestCase):

@@ -19,6 +19,16 @@ std::string ValidationError(const ServerConfig& config) {
 
 ServerConfig Parse(std::vector<std::string> args) { return ParseServerArgs(args); }
 
+// The message of the error that parsing `args` throws, or "".
+std::string ParseError(std::vector<std::string> args) {
+  try {
+    Parse(std::move(args));
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(ServerConfigTest, RecognizesLoopbackAddresses) {
   for (const char* address : {"127.0.0.1:50051", "127.1.2.3:1", "localhost:9464", "[::1]:50051"}) {
     EXPECT_TRUE(IsLoopbackAddress(address)) << address;
@@ -67,20 +77,36 @@ TEST(ServerConfigTest, ReadsFlagsAndConfigFileKeys) {
   EXPECT_EQ(config.cache_dir, "/var/cache/x");
 }
 
+// A config file's values go through the flags' own rules.
+TEST(ServerConfigTest, ConfigFileValuesMeetTheFlagsRules) {
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("server-config-rules-" + std::to_string(getpid()) + ".json");
+  std::ofstream(file) << R"({"queue_capacity": 0})";
+  const std::string error = ParseError({"--config", file.string()});
+  std::filesystem::remove(file);
+  EXPECT_EQ(error, "--queue-capacity must be positive, got '0' (key 'queue_capacity' of server config '" +
+                       file.string() + "')");
+}
+
 TEST(ServerConfigTest, RejectsUnknownFlagsAndBadNumbers) {
-  auto error = [](std::vector<std::string> args) {
-    try {
-      Parse(std::move(args));
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  EXPECT_EQ(error({"--colour", "red"}), "unknown flag '--colour' (see --help)");
-  EXPECT_EQ(error({"--workers", "two"}), "--workers expects a number, got 'two'");
-  EXPECT_EQ(error({"--workers", "1.5"}), "--workers expects an integer, got '1.5'");
-  EXPECT_EQ(error({"--listen"}), "--listen needs a value");
-  EXPECT_EQ(ValidationError(Parse({"--max-samples", "0"})), "max_samples must be positive, got 0.000000");
+  EXPECT_EQ(ParseError({"--colour", "red"}), "unknown flag --colour");
+  EXPECT_EQ(ParseError({"--worker", "2"}), "unknown flag --worker (did you mean --workers?)");
+  EXPECT_EQ(ParseError({"--workers", "two"}), "--workers expects an integer, got 'two'");
+  EXPECT_EQ(ParseError({"--workers", "1.5"}), "--workers expects an integer, got '1.5'");
+  // The CLI's rule: an integer is digits, so 1e3 is refused here too (issue 14).
+  EXPECT_EQ(ParseError({"--workers", "1e3"}), "--workers expects an integer, got '1e3'");
+  EXPECT_EQ(ParseError({"--workers", "4294967297"}),
+            "--workers expects an integer in -2147483648..2147483647, got '4294967297'");
+  EXPECT_EQ(ParseError({"--listen"}), "flag --listen needs a value (HOST:PORT)");
+  EXPECT_EQ(ParseError({"serve"}), "unexpected argument 'serve'");
+  EXPECT_EQ(ParseError({"--max-samples", "0"}), "--max-samples must be positive, got '0'");
+  EXPECT_EQ(ParseError({"--workers", "-1"}), "--workers must not be negative, got '-1'");
+  EXPECT_EQ(ParseError({"--max-map-mb", "17592186044416"}), "--max-map-mb must be in 1..17592186044415, got '17592186044416'");
+  EXPECT_EQ(ParseError({"--cache-disk-mb", "0"}), "--cache-disk-mb must be in 1..17592186044415, got '0'");
+  EXPECT_EQ(ParseError({"--replica", "a@b"}), "--replica must not contain '@', got 'a@b'");
+  EXPECT_EQ(ParseError({"--device-domain", "231"}), "--device-domain must be in -1..230, got '231'");
+  EXPECT_EQ(Parse({"--max-expansions", "18446744073709551615"}).limits.max_expansions, UINT64_MAX);
+  EXPECT_EQ(Parse({"--max-map-mb", "17592186044415"}).limits.max_map_bytes, UINT64_MAX - 0xFFFFF);
 }
 
 // Verifies the finding "Redis on loopback needs no password": --redis needs a password
@@ -91,11 +117,10 @@ TEST(ServerConfigTest, RedisNeedsAPasswordFileAndBoundsAreChecked) {
   EXPECT_EQ(ValidationError(Parse({"--redis", "127.0.0.1:6379", "--redis-password-file", "none"})), "");
   EXPECT_EQ(ValidationError(Parse({"--redis", "10.0.0.1:6379", "--redis-password-file", "none"})),
             "refusing a non-loopback Redis '10.0.0.1:6379' without a password (--redis-password-file)");
-  EXPECT_EQ(ValidationError(Parse({"--redis-timeout-ms", "0"})), "redis_timeout_ms must be in 1..600000, got 0");
-  EXPECT_EQ(ValidationError(Parse({"--max-message-mb", "4096"})), "max_message_mb must be in 1..1024, got 4096");
-  EXPECT_EQ(ValidationError(Parse({"--map-workers", "-1"})), "map_workers must not be negative, got -1");
-  EXPECT_EQ(ValidationError(Parse({"--max-registered-objects", "0"})),
-            "max_registered_objects must be positive, got 0.000000");
+  EXPECT_EQ(ParseError({"--redis-timeout-ms", "0"}), "--redis-timeout-ms must be in 1..600000, got '0'");
+  EXPECT_EQ(ParseError({"--max-message-mb", "4096"}), "--max-message-mb must be in 1..1024, got '4096'");
+  EXPECT_EQ(ParseError({"--map-workers", "-1"}), "--map-workers must not be negative, got '-1'");
+  EXPECT_EQ(ParseError({"--max-registered-objects", "0"}), "--max-registered-objects must be positive, got '0'");
 }
 
 // Verifies the finding "deeply nested JSON in the server's --config crashes".

@@ -1,11 +1,12 @@
-#include "client/cli_options.h"
+#include "flags/flag_parser.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <string_view>
 
-namespace microdex::cli {
+#include <nlohmann/json.hpp>
+
+namespace microdex::flags {
 namespace {
 
 // The Levenshtein distance between `a` and `b`.
@@ -59,17 +60,20 @@ const std::string& RequireUtf8(const std::string& flag, const std::string& text)
 
 }  // namespace
 
-int ParseIntFlag(const std::string& flag, const std::string& text) {
-  int value = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (text.empty() || ec != std::errc() || ptr != end) {
-    throw UsageError("--" + flag + " expects an integer, got '" + text + "'");
-  }
-  return value;
+Rule Positive() {
+  return {[](long double value) { return value > 0; }, "must be positive"};
 }
 
-double ParseDoubleFlag(const std::string& flag, const std::string& text) {
+Rule NonNegative() {
+  return {[](long double value) { return value >= 0; }, "must not be negative"};
+}
+
+Rule InRange(long long low, long long high) {
+  return {[low, high](long double value) { return value >= low && value <= high; },
+          "must be in " + std::to_string(low) + ".." + std::to_string(high)};
+}
+
+double ParseNumberFlag(const std::string& flag, const std::string& text) {
   double value = 0;
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, value);
@@ -77,6 +81,25 @@ double ParseDoubleFlag(const std::string& flag, const std::string& text) {
     throw UsageError("--" + flag + " expects a number, got '" + text + "'");
   }
   return value;
+}
+
+namespace internal {
+
+void ThrowNotAnInteger(const std::string& flag, const std::string& text, const std::string& low,
+                       const std::string& high) {
+  // Digits (with a '-') that did not fit the type are out of its range.
+  const std::size_t digits = text.rfind('-', 0) == 0 ? 1 : 0;
+  const bool integer = text.size() > digits && std::all_of(text.begin() + digits, text.end(), [](char c) {
+                         return c >= '0' && c <= '9';
+                       });
+  throw UsageError("--" + flag + " expects an integer" + (integer ? " in " + low + ".." + high : "") +
+                   ", got '" + text + "'");
+}
+
+}  // namespace internal
+
+void CheckRule(const std::string& flag, const std::string& text, const Rule& rule, long double value) {
+  if (rule.holds && !rule.holds(value)) throw UsageError("--" + flag + " " + rule.must + ", got '" + text + "'");
 }
 
 void FlagParser::AddString(std::string name, std::string* out, std::string value_name,
@@ -91,21 +114,55 @@ void FlagParser::AddString(std::string name, std::optional<std::string>* out,
                     [out, name](const std::string& value) { *out = RequireUtf8(name, value); }});
 }
 
-void FlagParser::AddInt(std::string name, std::optional<int>* out, std::string value_name,
-                        std::string help) {
-  flags_.push_back({name, std::move(value_name), std::move(help),
-                    [out, name](const std::string& value) { *out = ParseIntFlag(name, value); }});
-}
-
-void FlagParser::AddDouble(std::string name, std::optional<double>* out, std::string value_name,
-                           std::string help) {
-  flags_.push_back({name, std::move(value_name), std::move(help), [out, name](const std::string& value) {
-                      *out = ParseDoubleFlag(name, value);
-                    }});
-}
-
 void FlagParser::AddBool(std::string name, bool* out, std::string help) {
   flags_.push_back({std::move(name), "", std::move(help), [out](const std::string&) { *out = true; }});
+}
+
+void FlagParser::AddCustom(std::string name, std::string value_name, std::string help,
+                           std::function<void(const std::string& value)> set) {
+  flags_.push_back({std::move(name), std::move(value_name), std::move(help), std::move(set)});
+}
+
+void FlagParser::AddConfigFile(std::string name, std::string help, std::string what,
+                               std::function<nlohmann::json(const std::string& path)> read) {
+  flags_.push_back({std::move(name), "FILE", std::move(help), nullptr, std::move(read), std::move(what)});
+}
+
+void FlagParser::Apply(const Flag& flag, const std::string& value) const {
+  if (flag.read_config) {
+    ApplyConfig(flag.read_config(value), flag.config_what + " '" + value + "'");
+  } else {
+    flag.set(value);
+  }
+}
+
+void FlagParser::ApplyConfig(const nlohmann::json& object, const std::string& source) const {
+  if (!object.is_object()) throw UsageError(source + " must be a JSON object");
+  for (const auto& [key, value] : object.items()) {
+    std::string name = key;
+    std::replace(name.begin(), name.end(), '_', '-');
+    const Flag* flag = Find(name);
+    if (flag == nullptr || flag->read_config) {
+      std::string suggestion = flag == nullptr ? Suggest(name) : "";
+      std::replace(suggestion.begin(), suggestion.end(), '-', '_');
+      throw UsageError("unknown key '" + key + "' in " + source +
+                       (suggestion.empty() ? "" : " (did you mean '" + suggestion + "'?)"));
+    }
+    const bool boolean = flag->value_name.empty();
+    if (boolean ? !value.is_boolean() : !value.is_string() && !value.is_number()) {
+      throw UsageError(source + " key '" + key + "' must be " + (boolean ? "true or false" : "a string or number") +
+                       ", got " + value.dump());
+    }
+    if (boolean) {
+      if (value.get<bool>()) flag->set("");
+    } else {
+      try {
+        flag->set(value.is_string() ? value.get<std::string>() : value.dump());
+      } catch (const UsageError& e) {
+        throw UsageError(std::string(e.what()) + " (key '" + key + "' of " + source + ")");
+      }
+    }
+  }
 }
 
 const FlagParser::Flag* FlagParser::Find(const std::string& name) const {
@@ -156,9 +213,9 @@ std::vector<std::string> FlagParser::Parse(std::span<const std::string> args) co
       }
       flag->set("");
     } else if (equals != std::string::npos) {
-      flag->set(arg.substr(equals + 1));
+      Apply(*flag, arg.substr(equals + 1));
     } else if (i + 1 < args.size() && args[i + 1].compare(0, 2, "--") != 0) {
-      flag->set(args[++i]);
+      Apply(*flag, args[++i]);
     } else {
       throw UsageError("flag --" + name + " needs a value (" + flag->value_name + ")");
     }
@@ -180,4 +237,4 @@ std::string FlagParser::Help() const {
   return out;
 }
 
-}  // namespace microdex::cli
+}  // namespace microdex::flags
