@@ -2,7 +2,6 @@
 // paper's section V.D, Fig. 11-14; docs/model.md section 9), sharded runs and their merge.
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -42,9 +41,9 @@ struct ExperimentFlags {
   std::optional<double> step_um;
   std::string rotations = "45,90,135,180";
   std::optional<int> trials;
-  std::string seed = "1";
+  std::uint64_t seed = 1;
   std::string conditions = "sticky,non-sticky";
-  std::optional<std::string> max_expansions;
+  std::optional<std::uint64_t> max_expansions;
   std::optional<int> threads;
   std::optional<std::string> shard;
   std::string out = "microdex-out";
@@ -64,9 +63,9 @@ FlagParser MakeParser(ExperimentFlags& o) {
   parser.AddDouble("step-um", &o.step_um, "X", "sampling step in um (overrides the config)");
   parser.AddString("rotations", &o.rotations, "LIST", "rotation amplitudes in degrees [45,90,135,180]");
   parser.AddInt("trials", &o.trials, "N", "random initial grasps per amplitude [50]");
-  parser.AddString("seed", &o.seed, "N", "seed of the random streams, a 64-bit unsigned integer [1]");
+  parser.AddInt("seed", &o.seed, "N", "seed of the random streams, a 64-bit unsigned integer [1]");
   parser.AddString("conditions", &o.conditions, "LIST", "sticky and/or non-sticky [sticky,non-sticky]");
-  parser.AddString("max-expansions", &o.max_expansions, "N",
+  parser.AddInt("max-expansions", &o.max_expansions, "N",
                    "expansion budget per plan, 0 for none [none]");
   parser.AddInt("threads", &o.threads, "N", "worker threads [all cores]");
   parser.AddString("shard", &o.shard, "i/N", "run only part i of N (merge the parts with 'merge')");
@@ -124,15 +123,6 @@ std::string MergeUsage(const FlagParser& parser) {
          parser.Help() + kCheckConfigHelp + std::string(kExitStatusHelp);
 }
 
-std::uint64_t ParseUnsigned(const std::string& flag, const std::string& text) {
-  std::uint64_t value = 0;
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size()) {
-    throw UsageError("--" + flag + " expects an unsigned 64-bit integer, got '" + text + "'");
-  }
-  return value;
-}
-
 std::vector<std::string> SplitObjects(const std::string& text) {
   std::vector<std::string> out;
   std::stringstream stream(text);
@@ -153,9 +143,9 @@ ExperimentSpec MakeSpec(const ExperimentFlags& o) {
   }
   spec.rotations_deg = ParseRotations(o.rotations);
   if (o.trials) spec.trials = *o.trials;
-  spec.seed = ParseUnsigned("seed", o.seed);
+  spec.seed = o.seed;
   spec.conditions = ParseConditions(o.conditions);
-  if (o.max_expansions) spec.max_expansions = ParseUnsigned("max-expansions", *o.max_expansions);
+  if (o.max_expansions) spec.max_expansions = *o.max_expansions;
   if (o.shard) spec.shard = ParseShard(*o.shard);
   ValidateExperimentSpec(spec);
   return spec;

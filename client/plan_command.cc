@@ -37,7 +37,7 @@ struct PlanOptions {
   std::optional<double> step_um;
   std::optional<double> rotate_deg;
   std::string start = "best";
-  std::optional<int> max_expansions;
+  std::optional<std::uint64_t> max_expansions;
   std::optional<double> time_limit_s;
   bool json = false;
   std::string out = "microdex-out";
@@ -59,8 +59,8 @@ FlagParser MakeParser(PlanOptions& o) {
               "rotation, counter-clockwise positive [the built-in's scenario, else 90]");
   p.AddString("start", &o.start, "SPEC",
               "best | random | random:SEED | finger:sample,finger:sample [best]");
-  p.AddInt("max-expansions", &o.max_expansions, "N", "expansion budget [none]");
-  p.AddDouble("time-limit", &o.time_limit_s, "S", "time budget in seconds [none]");
+  p.AddInt("max-expansions", &o.max_expansions, "N", "expansion budget [none]", flags::Positive());
+  p.AddDouble("time-limit", &o.time_limit_s, "S", "time budget in seconds [none]", flags::Positive());
   p.AddBool("json", &o.json, "print the plan JSON instead of the summary");
   p.AddString("out", &o.out, "DIR", "directory for the storyboard and animation [microdex-out]");
   p.AddBool("no-files", &o.no_files, "write no storyboard or animation into --out");
@@ -199,12 +199,6 @@ int RunPlanCommand(std::span<const std::string> args) {
     return kExitOk;
   }
   if (!positional.empty()) throw UsageError("unexpected argument '" + positional[0] + "'");
-  if (o.max_expansions && *o.max_expansions < 1) {
-    throw UsageError("--max-expansions must be positive, got " + std::to_string(*o.max_expansions));
-  }
-  if (o.time_limit_s && !(*o.time_limit_s > 0)) {
-    throw UsageError("--time-limit must be positive, got " + Format("%g", *o.time_limit_s));
-  }
 
   const ObjectSetup setup = LoadObjectSetup(o.object, o.config, o.step_um, o.drawing.Options());
   const ModelParams& params = setup.params;
@@ -214,7 +208,7 @@ int RunPlanCommand(std::span<const std::string> args) {
   PlanRequest request;
   request.rotate_deg = o.rotate_deg.value_or(DefaultRotationDeg(o.object));
   request.start = ParseStartSpec(o.start);
-  if (o.max_expansions) request.max_expansions = static_cast<std::uint64_t>(*o.max_expansions);
+  if (o.max_expansions) request.max_expansions = *o.max_expansions;
   const StopCondition stop = o.time_limit_s ? StopCondition::After(*o.time_limit_s) : StopCondition();
 
   Plan plan;

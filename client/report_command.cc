@@ -260,7 +260,7 @@ int RunReportCommand(std::span<const std::string> args) {
   FlagParser parser;
   parser.AddBool("json", &o.json, "print the report as JSON instead of the table");
   parser.AddString("out", &o.out, "DIR", "also write report.txt and report.json here");
-  parser.AddInt("seed", &o.seed, "N", "seed of the simulated noise [1]");
+  parser.AddInt("seed", &o.seed, "N", "seed of the simulated noise [1]", flags::NonNegative());
   parser.AddString("pose", &o.pose, "SOURCE",
                    "vision (rendered frames, ECC tracking) or noisy (truth + noise) [vision]");
   AddQuietFlag(parser, &o.quiet);
@@ -276,9 +276,6 @@ int RunReportCommand(std::span<const std::string> args) {
     return kExitOk;
   }
   if (!positional.empty()) throw UsageError("unexpected argument '" + positional[0] + "'");
-  if (o.seed && *o.seed < 0) {
-    throw UsageError("--seed must not be negative, got " + std::to_string(*o.seed));
-  }
   if (o.pose != "vision" && o.pose != "noisy") {
     throw UsageError("--pose must be vision or noisy, got '" + o.pose + "'");
   }

@@ -79,25 +79,22 @@ PlanCall PlanCallFromArgs(const std::vector<std::string>& args) {
   std::string object = "builtin:arbitrary", start = "best";
   std::optional<std::string> config;
   std::optional<double> step_um, rotate_deg;
-  std::optional<int> max_expansions;
+  std::optional<std::uint64_t> max_expansions;
   cli::FlagParser parser;
   parser.AddString("object", &object, "SPEC", "");
   parser.AddString("config", &config, "FILE", "");
   parser.AddDouble("step-um", &step_um, "X", "");
   parser.AddDouble("rotate", &rotate_deg, "DEG", "");
   parser.AddString("start", &start, "SPEC", "");
-  parser.AddInt("max-expansions", &max_expansions, "N", "");
+  parser.AddInt("max-expansions", &max_expansions, "N", "", flags::Positive());
   const std::vector<std::string> positional = parser.Parse(args);
   if (!positional.empty()) throw cli::UsageError("unexpected argument '" + positional[0] + "'");
-  if (max_expansions && *max_expansions < 1) {
-    throw cli::UsageError("--max-expansions must be positive, got " + std::to_string(*max_expansions));
-  }
   PlanCall call{cli::LoadObjectSetup(object, config, step_um), client::ObjectRefFor(object), {}};
   const bool builtin = object.starts_with(kBuiltinPrefix);
   call.request.rotate_deg = rotate_deg.value_or(
       builtin ? BuiltinDefaultRotationDeg(object.substr(kBuiltinPrefix.size())) : 90.0);
   call.request.start = ParseStartSpec(start);
-  if (max_expansions) call.request.max_expansions = static_cast<std::uint64_t>(*max_expansions);
+  if (max_expansions) call.request.max_expansions = *max_expansions;
   return call;
 }
 

@@ -65,7 +65,7 @@ TEST(ExperimentCliTest, RejectsStickyWithoutAPullOffForce) {
 
 TEST(ExperimentCliTest, RejectsABadSeed) {
   ExpectBadInput(RunCli(TestDir(), kSmall + " --seed -3"),
-                 "--seed expects an unsigned 64-bit integer, got '-3'");
+                 "--seed expects an integer in 0..18446744073709551615, got '-3'");
 }
 
 TEST(ExperimentCliTest, WritesJsonCsvAndFigures) {
