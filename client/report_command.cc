@@ -281,7 +281,7 @@ int RunReportCommand(std::span<const std::string> args) {
                    "also write report.txt, report.json and each execution's figure "
                    "(SCENARIO_MODE_execution.svg, .png: rotation and position over time, "
                    "planned and tracked) here");
-  parser.AddInt("seed", &o.seed, "N", "seed of the simulated noise [1]");
+  parser.AddInt("seed", &o.seed, "N", "seed of the simulated noise [1]", flags::NonNegative());
   parser.AddString("pose", &o.pose, "SOURCE",
                    "vision (rendered frames, ECC tracking) or noisy (truth + noise) [vision]");
   AddQuietFlag(parser, &o.quiet);
@@ -297,9 +297,6 @@ int RunReportCommand(std::span<const std::string> args) {
     return kExitOk;
   }
   if (!positional.empty()) throw UsageError("unexpected argument '" + positional[0] + "'");
-  if (o.seed && *o.seed < 0) {
-    throw UsageError("--seed must not be negative, got " + std::to_string(*o.seed));
-  }
   if (o.pose != "vision" && o.pose != "noisy") {
     throw UsageError("--pose must be vision or noisy, got '" + o.pose + "'");
   }
