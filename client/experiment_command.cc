@@ -28,7 +28,7 @@
 #include "planner/io/check_config.h"
 #include "planner/io/file_problem.h"
 #include "planner/io/json_values.h"
-#include "planner/io/map_figures.h"
+#include "planner/figures/map_figures.h"
 
 namespace microdex::cli {
 namespace {

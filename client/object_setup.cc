@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "planner/io/config_file.h"
-#include "planner/object_warnings.h"
+#include "planner/io/object_warnings.h"
 
 namespace microdex::cli {
 

@@ -6,7 +6,7 @@
 #include "client/cli_options.h"
 #include "planner/geometry/contour.h"
 #include "planner/io/object_file.h"
-#include "planner/params.h"
+#include "planner/contact/params.h"
 
 namespace microdex::cli {
 

@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "client/cli_options.h"
-#include "planner/stop_condition.h"
+#include "planner/maps/stop_condition.h"
 
 namespace microdex::cli {
 

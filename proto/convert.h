@@ -4,7 +4,7 @@
 
 #include "microdex/v1/microdex.pb.h"
 #include "planner/geometry/contour.h"
-#include "planner/params.h"
+#include "planner/contact/params.h"
 #include "planner/search/plan.h"
 #include "planner/search/start_spec.h"
 

@@ -12,7 +12,7 @@
 
 #include <grpcpp/grpcpp.h>
 
-#include "planner/stop_condition.h"
+#include "planner/maps/stop_condition.h"
 
 namespace microdex::server {
 

@@ -7,7 +7,7 @@
 #include "microdex/v1/microdex.pb.h"
 #include "planner/experiment/experiment_spec.h"
 #include "planner/experiment/trial_record.h"
-#include "planner/stop_condition.h"
+#include "planner/maps/stop_condition.h"
 #include "server/problem.h"
 #include "server/server_config.h"
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "planner/maps/full_maps.h"
-#include "planner/stop_condition.h"
+#include "planner/maps/stop_condition.h"
 #include "server/map_store.h"
 
 namespace microdex::server {

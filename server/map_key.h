@@ -5,8 +5,8 @@
 
 #include "identity/content_id.h"
 #include "planner/geometry/contour.h"
-#include "planner/model_version.h"
-#include "planner/params.h"
+#include "planner/maps/model_version.h"
+#include "planner/contact/params.h"
 
 namespace microdex::server {
 

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "planner/io/builtin_objects.h"
-#include "planner/io/map_figures.h"
+#include "planner/figures/map_figures.h"
 #include "planner/experiment/run_experiment.h"
 #include "planner/maps/map_sizes.h"
 #include "planner/search/planner.h"

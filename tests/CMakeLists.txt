@@ -51,6 +51,17 @@ add_executable(device_tests ${MICRODEX_DEVICE_CORE_TESTS})
 target_link_libraries(device_tests PRIVATE microdex::device_core GTest::gtest_main)
 gtest_discover_tests(device_tests DISCOVERY_TIMEOUT 60)
 
+# The planner's include layering: the check on the tree (the build runs it too), and the
+# check itself on small good and bad trees (the bad ones must fail).
+string(REPLACE ";" "," layer_order "${MICRODEX_PLANNER_LAYERS}")
+add_test(NAME layers_planner_tree
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DLAYERS=${layer_order}
+                 -P ${PROJECT_SOURCE_DIR}/scripts/check_layers.cmake)
+add_test(NAME layers_check_catches_higher_includes
+         COMMAND ${CMAKE_COMMAND} -DCHECK=${PROJECT_SOURCE_DIR}/scripts/check_layers.cmake
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layers_check_test
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_test.cmake)
+
 add_subdirectory(bench)
 if(TARGET microdex)
   add_subdirectory(docs)

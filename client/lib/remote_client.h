@@ -14,7 +14,7 @@
 #include "planner/experiment/experiment_spec.h"
 #include "planner/io/object_file.h"
 #include "planner/maps/full_maps.h"
-#include "planner/params.h"
+#include "planner/contact/params.h"
 #include "planner/search/plan.h"
 #include "planner/search/planner.h"
 

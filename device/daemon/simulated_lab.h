@@ -6,7 +6,7 @@
 #include "device/core/simulated_world.h"
 #include "device/daemon/daemon_config.h"
 #include "planner/geometry/contour.h"
-#include "planner/params.h"
+#include "planner/contact/params.h"
 #include "planner/search/hand_model.h"
 
 namespace microdex::device {

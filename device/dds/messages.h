@@ -9,7 +9,7 @@
 #include "device/core/trajectory.h"
 #include "planner/geometry/pose.h"
 #include "planner/geometry/vec.h"
-#include "planner/params.h"
+#include "planner/contact/params.h"
 
 namespace microdex::dds {
 

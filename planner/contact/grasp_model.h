@@ -7,7 +7,7 @@
 
 #include "planner/contact/polar_cone.h"
 #include "planner/geometry/sampling.h"
-#include "planner/params.h"
+#include "planner/contact/params.h"
 
 namespace microdex {
 

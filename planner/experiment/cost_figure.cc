@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "planner/io/figure_colours.h"
-#include "planner/io/plot_axes.h"
+#include "planner/figures/figure_colours.h"
+#include "planner/figures/plot_axes.h"
 
 namespace microdex {
 namespace {

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "planner/experiment/experiment_report.h"
-#include "planner/io/canvas.h"
+#include "planner/figures/canvas.h"
 
 namespace microdex {
 

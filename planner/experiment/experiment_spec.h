@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "planner/geometry/contour.h"
-#include "planner/params.h"
+#include "planner/contact/params.h"
 
 namespace microdex {
 

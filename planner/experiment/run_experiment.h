@@ -10,7 +10,7 @@
 #include "planner/experiment/experiment_spec.h"
 #include "planner/experiment/study_object.h"
 #include "planner/experiment/trial_record.h"
-#include "planner/stop_condition.h"
+#include "planner/maps/stop_condition.h"
 
 namespace microdex {
 

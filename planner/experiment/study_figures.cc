@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "planner/io/map_figures.h"
+#include "planner/figures/map_figures.h"
 
 namespace microdex {
 namespace {

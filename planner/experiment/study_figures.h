@@ -5,7 +5,7 @@
 
 #include "planner/experiment/experiment_spec.h"
 #include "planner/experiment/run_experiment.h"
-#include "planner/io/canvas.h"
+#include "planner/figures/canvas.h"
 
 namespace microdex {
 

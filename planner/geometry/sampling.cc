@@ -16,42 +16,42 @@ int NearestSample(double s_um, double step_um, int count) {
   return nearest % count;
 }
 
-void MarkVertexSamples(const Contour& contour, const ModelParams& params, double step_um,
+void MarkVertexSamples(const Contour& contour, const SamplingSpec& spec, double step_um,
                        std::vector<Sample>& samples) {
   const int count = static_cast<int>(samples.size());
   const double perimeter = contour.perimeter_um();
-  for (int corner : contour.CornerIndices(params.corner_deg)) {
+  for (int corner : contour.CornerIndices(spec.corner_deg)) {
     const double s_corner = contour.vertex_abscissa_um(corner);
     samples[NearestSample(s_corner, step_um, count)].vertex = true;
-    if (params.corner_clearance_um <= 0) continue;
+    if (spec.corner_clearance_um <= 0) continue;
     for (Sample& sample : samples) {
       double along = std::abs(sample.s_um - s_corner);
       along = std::min(along, perimeter - along);
-      if (along <= params.corner_clearance_um) sample.vertex = true;
+      if (along <= spec.corner_clearance_um) sample.vertex = true;
     }
   }
 }
 
 }  // namespace
 
-SampledContour::SampledContour(Contour contour, const ModelParams& params,
+SampledContour::SampledContour(Contour contour, const SamplingSpec& spec,
                                const ContourLimits& limits)
-    : contour_(std::move(contour)), radius_um_(params.radius_um) {
-  if (!(params.step_um > 0) || !std::isfinite(params.step_um)) {
+    : contour_(std::move(contour)), radius_um_(spec.radius_um) {
+  if (!(spec.step_um > 0) || !std::isfinite(spec.step_um)) {
     std::ostringstream out;
-    out << "step_um must be positive, got " << params.step_um;
+    out << "step_um must be positive, got " << spec.step_um;
     throw std::invalid_argument(out.str());
   }
-  if (!(params.radius_um > 0) || !std::isfinite(params.radius_um)) {
+  if (!(spec.radius_um > 0) || !std::isfinite(spec.radius_um)) {
     std::ostringstream out;
-    out << "radius_um must be positive, got " << params.radius_um;
+    out << "radius_um must be positive, got " << spec.radius_um;
     throw std::invalid_argument(out.str());
   }
   const double perimeter = contour_.perimeter_um();
-  const double wanted = std::round(perimeter / params.step_um);
+  const double wanted = std::round(perimeter / spec.step_um);
   if (wanted > limits.max_samples) {
     std::ostringstream out;
-    out << "step_um " << params.step_um << " gives " << wanted << " samples on a perimeter of "
+    out << "step_um " << spec.step_um << " gives " << wanted << " samples on a perimeter of "
         << perimeter << " um, more than the limit of " << limits.max_samples;
     throw std::invalid_argument(out.str());
   }
@@ -68,7 +68,7 @@ SampledContour::SampledContour(Contour contour, const ModelParams& params,
     sample.normal = {sample.tangent.y, -sample.tangent.x};
     sample.centre_um = sample.point_um + radius_um_ * sample.normal;
   }
-  MarkVertexSamples(contour_, params, step_um_, samples_);
+  MarkVertexSamples(contour_, spec, step_um_, samples_);
   // docs/model.md section 3: the disc must not enter the object (no second contact).
   for (Sample& sample : samples_) {
     sample.admissible = !sample.vertex && !contour_.Contains(sample.centre_um) &&

@@ -4,7 +4,6 @@
 
 #include "planner/geometry/contour.h"
 #include "planner/geometry/vec.h"
-#include "planner/params.h"
 
 namespace microdex {
 
@@ -20,14 +19,24 @@ struct Sample {
   bool admissible = false;  ///< not a vertex sample and the finger disc stays outside
 };
 
+/// What the sampling of a contour takes from the model's parameters (ModelParams
+/// converts to it): the requested step, the finger radius, and which vertices are
+/// corners and how far around them no finger may touch.
+struct SamplingSpec {
+  double step_um = 0;              ///< requested step; the actual one is L / S
+  double radius_um = 0;            ///< finger radius r
+  double corner_deg = 0;           ///< a vertex turning more than this is a corner
+  double corner_clearance_um = 0;  ///< samples this close to a corner are vertex samples
+};
+
 /// The sampled contour: S samples at step d = L / S, with the finger radius that
 /// decided their admissibility.
 class SampledContour {
  public:
-  /// Samples `contour` with the step, radius, corner angle and clearance of `params`.
+  /// Samples `contour` with the step, radius, corner angle and clearance of `spec`.
   /// @throws std::invalid_argument when the step gives more than `limits.max_samples`
   /// samples, naming the step and the count.
-  SampledContour(Contour contour, const ModelParams& params, const ContourLimits& limits = {});
+  SampledContour(Contour contour, const SamplingSpec& spec, const ContourLimits& limits = {});
 
   const Contour& contour() const { return contour_; }
   const std::vector<Sample>& samples() const { return samples_; }

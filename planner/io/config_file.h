@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "planner/params.h"
+#include "planner/contact/params.h"
 
 namespace microdex {
 

@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
-#include "planner/io/map_figures.h"
+#include "planner/maps/d3_share.h"
 #include "planner/maps/map_sizes.h"
-#include "planner/params.h"
+#include "planner/contact/params.h"
 
 namespace microdex {
 

@@ -7,7 +7,7 @@
 
 #include "planner/contact/grasp_model.h"
 #include "planner/maps/bit_vector.h"
-#include "planner/stop_condition.h"
+#include "planner/maps/stop_condition.h"
 
 namespace microdex {
 

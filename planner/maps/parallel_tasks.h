@@ -7,7 +7,7 @@
 #include <thread>
 #include <vector>
 
-#include "planner/stop_condition.h"
+#include "planner/maps/stop_condition.h"
 
 namespace microdex::internal {
 

@@ -9,7 +9,7 @@
 
 #include "planner/maps/lazy_maps.h"
 #include "planner/search/plan.h"
-#include "planner/stop_condition.h"
+#include "planner/maps/stop_condition.h"
 
 namespace microdex {
 

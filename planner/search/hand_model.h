@@ -4,7 +4,7 @@
 
 #include "planner/geometry/contour.h"
 #include "planner/geometry/vec.h"
-#include "planner/params.h"
+#include "planner/contact/params.h"
 
 namespace microdex {
 

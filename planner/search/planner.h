@@ -7,7 +7,7 @@
 #include "planner/search/hand_model.h"
 #include "planner/search/plan.h"
 #include "planner/search/start_spec.h"
-#include "planner/stop_condition.h"
+#include "planner/maps/stop_condition.h"
 
 namespace microdex {
 

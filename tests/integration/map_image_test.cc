@@ -12,7 +12,8 @@
 #include "planner/geometry/sampling.h"
 #include "planner/io/builtin_objects.h"
 #include "planner/io/config_file.h"
-#include "planner/io/map_figures.h"
+#include "planner/figures/map_figures.h"
+#include "planner/maps/d3_share.h"
 #include "planner/maps/full_maps.h"
 #include "tests/integration/server_process.h"
 

@@ -7,7 +7,7 @@
 #include "planner/contact/grasp_model.h"
 #include "planner/geometry/contour.h"
 #include "planner/geometry/sampling.h"
-#include "planner/params.h"
+#include "planner/contact/params.h"
 
 namespace microdex::test {
 

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "planner/io/png_image.h"
+#include "planner/figures/png_image.h"
 
 namespace microdex {
 namespace {

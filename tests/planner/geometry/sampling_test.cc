@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "planner/contact/params.h"
+
 namespace microdex {
 namespace {
 

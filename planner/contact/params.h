@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/geometry/sampling.h"
 #include "planner/geometry/vec.h"
 
 namespace microdex {
@@ -47,6 +48,16 @@ struct ModelParams {
   double cost_remove_um = 10.0;
   HandSpec hand;
   Vec2 object_position_um;  ///< where the object frame origin sits in the world
+
+  /// The part of the parameters that samples a contour. Implicit so that a
+  /// SampledContour is built from the model's parameters directly, while the geometry
+  /// layer below stays free of them.
+  operator SamplingSpec() const {  // NOLINT(google-explicit-constructor)
+    return {.step_um = step_um,
+            .radius_um = radius_um,
+            .corner_deg = corner_deg,
+            .corner_clearance_um = corner_clearance_um};
+  }
 };
 
 /// The most rotation steps (of step_um / radius_um radians) one full turn may take.

@@ -1,4 +1,4 @@
-#include "planner/io/svg_document.h"
+#include "planner/figures/svg_document.h"
 
 #include <string>
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "planner/geometry/vec.h"
-#include "planner/io/canvas.h"
+#include "planner/figures/canvas.h"
 
 namespace microdex {
 

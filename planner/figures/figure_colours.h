@@ -1,6 +1,6 @@
 #pragma once
 
-#include "planner/io/png_image.h"
+#include "planner/figures/png_image.h"
 
 namespace microdex {
 

@@ -1,4 +1,4 @@
-#include "planner/params.h"
+#include "planner/contact/params.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

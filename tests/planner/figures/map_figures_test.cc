@@ -1,4 +1,5 @@
-#include "planner/io/map_figures.h"
+#include "planner/figures/map_figures.h"
+#include "planner/maps/d3_share.h"
 
 #include <algorithm>
 #include <array>

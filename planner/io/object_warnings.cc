@@ -1,4 +1,4 @@
-#include "planner/object_warnings.h"
+#include "planner/io/object_warnings.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "planner/io/canvas.h"
+#include "planner/figures/canvas.h"
 
 #include <algorithm>
 #include <cmath>

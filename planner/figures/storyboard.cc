@@ -1,4 +1,4 @@
-#include "planner/io/storyboard.h"
+#include "planner/figures/storyboard.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "planner/io/plot_axes.h"
+#include "planner/figures/plot_axes.h"
 #include "planner/trajectory/plan_geometry.h"
 
 namespace microdex {

@@ -1,4 +1,4 @@
-#include "planner/io/animation_html.h"
+#include "planner/figures/animation_html.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "planner/io/canvas.h"
-#include "planner/io/storyboard.h"
-#include "planner/io/svg_document.h"
+#include "planner/figures/canvas.h"
+#include "planner/figures/storyboard.h"
+#include "planner/figures/svg_document.h"
 #include "planner/trajectory/plan_geometry.h"
 
 namespace microdex {

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "planner/geometry/sampling.h"
-#include "planner/io/canvas.h"
+#include "planner/figures/canvas.h"
 #include "planner/search/hand_model.h"
 #include "planner/search/plan.h"
 

@@ -1,4 +1,4 @@
-#include "planner/io/animation_html.h"
+#include "planner/figures/animation_html.h"
 
 #include <gtest/gtest.h>
 

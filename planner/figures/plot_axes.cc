@@ -1,4 +1,4 @@
-#include "planner/io/plot_axes.h"
+#include "planner/figures/plot_axes.h"
 
 #include <algorithm>
 #include <cmath>

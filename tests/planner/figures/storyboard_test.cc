@@ -1,4 +1,4 @@
-#include "planner/io/storyboard.h"
+#include "planner/figures/storyboard.h"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "planner/io/builtin_objects.h"
-#include "planner/io/png_image.h"
-#include "planner/io/svg_document.h"
+#include "planner/figures/png_image.h"
+#include "planner/figures/svg_document.h"
 
 namespace microdex {
 namespace {

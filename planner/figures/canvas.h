@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "planner/geometry/vec.h"
-#include "planner/io/png_image.h"
-#include "planner/io/svg_document.h"
+#include "planner/figures/png_image.h"
+#include "planner/figures/svg_document.h"
 
 namespace microdex {
 

@@ -1,4 +1,4 @@
-#include "planner/io/png_image.h"
+#include "planner/figures/png_image.h"
 
 #include <cstdint>
 #include <string>
