@@ -82,16 +82,6 @@ namespace {
 
 constexpr double kSqrt2 = 1.4142135623730951;
 constexpr int kLinkCells = 3;
-constexpr std::size_t kCachedGrids = 4;
-
-struct GridKey {
-  std::size_t contour_hash;
-  std::size_t points;
-  double half_extent_um;
-  double cell_um;
-  double exact_within_um;
-  friend bool operator==(const GridKey&, const GridKey&) = default;
-};
 
 std::size_t HashPoints(const std::vector<Vec2>& points) {
   std::size_t h = 1469598103934665603ull;
@@ -106,28 +96,28 @@ std::size_t HashPoints(const std::vector<Vec2>& points) {
   return h;
 }
 
-// A few recent grids per thread: a plan's queries share one contour and hand.
-std::shared_ptr<const ObjectDistanceGrid> CachedGrid(const Contour& contour, const GridKey& key) {
-  thread_local std::vector<std::pair<GridKey, std::shared_ptr<const ObjectDistanceGrid>>> cache;
-  for (std::size_t i = 0; i < cache.size(); ++i) {
-    if (cache[i].first == key) {
-      std::rotate(cache.begin(), cache.begin() + i, cache.begin() + i + 1);
-      return cache.front().second;
-    }
-  }
-  auto grid = std::make_shared<const ObjectDistanceGrid>(contour, key.half_extent_um, key.cell_um,
-                                                         key.exact_within_um);
-  cache.insert(cache.begin(), {key, grid});
-  if (cache.size() > kCachedGrids) cache.pop_back();
-  return grid;
-}
-
 double SegmentPointDistance(Vec2 a, Vec2 b, Vec2 q) {
   const Vec2 ab = b - a, aq = q - a;
   const double len_sq = Dot(ab, ab);
   const double f = len_sq > 0 ? std::clamp(Dot(aq, ab) / len_sq, 0.0, 1.0) : 0.0;
   return Length(aq - f * ab);
 }
+
+}  // namespace
+
+// What a GaitingCache keeps: the last few distance grids, each under the identity of
+// its contour and layout, and the last few searches.
+constexpr std::size_t kCachedGrids = 4;
+constexpr std::size_t kCachedSearches = 4;
+
+struct GridKey {
+  std::size_t contour_hash;
+  std::size_t points;
+  double half_extent_um;
+  double cell_um;
+  double exact_within_um;
+  friend bool operator==(const GridKey&, const GridKey&) = default;
+};
 
 // The identity of a gaiting space: everything its free space depends on.
 struct SpaceKey {
@@ -162,14 +152,42 @@ struct SourceSearch {
   Vec2 keyed_for;                            // the goal whose heuristic `open` holds
 };
 
-constexpr std::size_t kCachedSearches = 4;
+}  // namespace internal
 
-}  // namespace
+struct GaitingCache::Entries {
+  // The most recently used first.
+  std::vector<std::pair<internal::GridKey, std::shared_ptr<const internal::ObjectDistanceGrid>>>
+      grids;
+  std::vector<std::unique_ptr<internal::SourceSearch>> searches;
+
+  // The grid of `key`, built from `contour` when it is not among the recent ones.
+  std::shared_ptr<const internal::ObjectDistanceGrid> Grid(const Contour& contour,
+                                                           const internal::GridKey& key) {
+    for (std::size_t i = 0; i < grids.size(); ++i) {
+      if (grids[i].first == key) {
+        std::rotate(grids.begin(), grids.begin() + i, grids.begin() + i + 1);
+        return grids.front().second;
+      }
+    }
+    auto grid = std::make_shared<const internal::ObjectDistanceGrid>(
+        contour, key.half_extent_um, key.cell_um, key.exact_within_um);
+    grids.insert(grids.begin(), {key, grid});
+    if (grids.size() > internal::kCachedGrids) grids.pop_back();
+    return grid;
+  }
+};
+
+GaitingCache::GaitingCache() : entries_(std::make_unique<Entries>()) {}
+
+GaitingCache::~GaitingCache() = default;
+
+namespace internal {
 
 GaitingSpace::GaitingSpace(const SampledContour& sampled, const HandModel& hand, int finger,
                            double theta_rad, std::span<const Vec2> other_centres_object_um,
-                           double clearance_um)
-    : sampled_(sampled),
+                           double clearance_um, GaitingCache& cache)
+    : cache_(*cache.entries_),
+      sampled_(sampled),
       hand_(hand),
       finger_(finger),
       theta_rad_(theta_rad),
@@ -199,7 +217,7 @@ GaitingSpace::GaitingSpace(const SampledContour& sampled, const HandModel& hand,
   const double cell = std::max(r / 2, 2 * half_extent / max_side);
   const GridKey key{HashPoints(contour.points()), contour.points().size(), half_extent, cell,
                     object_clear_um_ + 2 * cell};
-  grid_ = CachedGrid(contour, key);
+  grid_ = cache_.Grid(contour, key);
 }
 
 GaitingSpace::~GaitingSpace() = default;
@@ -285,49 +303,63 @@ std::optional<std::vector<Vec2>> GaitingSpace::GridPath(Vec2 a, Vec2 b) const {
   if (!PointFree(a) || !PointFree(b)) return std::nullopt;
   const std::vector<std::pair<int, double>> goal_links = Links(b);
   if (goal_links.empty()) return std::nullopt;
+  SourceSearch& search = SearchFrom(a);
+  AimAt(search, b);
+  const int last_node = SearchToward(search, b, goal_links);
+  if (last_node < 0) return std::nullopt;
+  return TracePath(search, last_node, a, b);
+}
 
+SourceSearch& GaitingSpace::SearchFrom(Vec2 a) const {
   const FingerBase& base = hand_.bases()[finger_];
   SpaceKey key{grid_.get(),        finger_,
                theta_rad_,         others_,
                object_clear_um_,   finger_clear_um_,
                hand_.unlimited(),  base.region_min_um,
                base.region_max_um, hand_.object_position_um()};
-  thread_local std::vector<std::unique_ptr<SourceSearch>> cache;
-  auto it = std::find_if(cache.begin(), cache.end(), [&](const auto& entry) {
+  std::vector<std::unique_ptr<SourceSearch>>& searches = cache_.searches;
+  auto it = std::find_if(searches.begin(), searches.end(), [&](const auto& entry) {
     return entry->source == a && entry->key == key;
   });
-  if (it == cache.end()) {
-    auto search = std::make_unique<SourceSearch>();
-    const std::size_t nodes = static_cast<std::size_t>(side()) * side();
-    search->key = std::move(key);
-    search->source = a;
-    search->grid = grid_;
-    search->dist_um.assign(nodes, std::numeric_limits<double>::infinity());
-    search->parent.assign(nodes, -1);
-    search->status.assign(nodes, 0);
-    for (const auto& [i, length] : Links(a)) {
-      search->dist_um[i] = length;
-      search->parent[i] = SourceSearch::kFromSource;
-      search->open.emplace_back(length, i);
-    }
-    search->keyed_for = Vec2{std::numeric_limits<double>::quiet_NaN(), 0};
-    cache.insert(cache.begin(), std::move(search));
-    if (cache.size() > kCachedSearches) cache.pop_back();
-  } else {
-    std::rotate(cache.begin(), it, it + 1);
+  if (it != searches.end()) {
+    std::rotate(searches.begin(), it, it + 1);
+    return *searches.front();
   }
-  SourceSearch& search = *cache.front();
+  auto search = std::make_unique<SourceSearch>();
+  const std::size_t nodes = static_cast<std::size_t>(side()) * side();
+  search->key = std::move(key);
+  search->source = a;
+  search->grid = grid_;
+  search->dist_um.assign(nodes, std::numeric_limits<double>::infinity());
+  search->parent.assign(nodes, -1);
+  search->status.assign(nodes, 0);
+  for (const auto& [i, length] : Links(a)) {
+    search->dist_um[i] = length;
+    search->parent[i] = SourceSearch::kFromSource;
+    search->open.emplace_back(length, i);
+  }
+  search->keyed_for = Vec2{std::numeric_limits<double>::quiet_NaN(), 0};
+  searches.insert(searches.begin(), std::move(search));
+  if (searches.size() > kCachedSearches) searches.pop_back();
+  return *searches.front();
+}
 
+void GaitingSpace::AimAt(SourceSearch& search, Vec2 b) const {
+  if (search.keyed_for == b) return;
+  for (auto& entry : search.open) {
+    entry.first = search.dist_um[entry.second] + Length(Node(entry.second) - b);
+  }
+  std::make_heap(search.open.begin(), search.open.end(), std::greater<>());
+  search.keyed_for = b;
+}
+
+int GaitingSpace::SearchToward(SourceSearch& search, Vec2 b,
+                               const std::vector<std::pair<int, double>>& goal_links) const {
   // docs/model.md section 7: A* on the grid, Euclidean costs and heuristic. It stops when
   // no open node can improve the best way into the goal found so far: a link costs
   // exactly the heuristic of its node.
   const auto heuristic = [&](int i) { return Length(Node(i) - b); };
   std::vector<std::pair<double, int>>& open = search.open;
-  if (!(search.keyed_for == b)) {
-    for (auto& entry : open) entry.first = search.dist_um[entry.second] + heuristic(entry.second);
-    std::make_heap(open.begin(), open.end(), std::greater<>());
-    search.keyed_for = b;
-  }
   double best = std::numeric_limits<double>::infinity();
   int best_node = -1;
   const auto consider = [&](int i) {
@@ -376,9 +408,13 @@ std::optional<std::vector<Vec2>> GaitingSpace::GridPath(Vec2 a, Vec2 b) const {
       }
     }
   }
-  if (best_node < 0) return std::nullopt;
+  return best_node;
+}
+
+std::vector<Vec2> GaitingSpace::TracePath(const SourceSearch& search, int last_node, Vec2 a,
+                                          Vec2 b) const {
   std::vector<Vec2> path{b};
-  for (int i = best_node; i != SourceSearch::kFromSource; i = search.parent[i]) {
+  for (int i = last_node; i != SourceSearch::kFromSource; i = search.parent[i]) {
     path.push_back(Node(i));
   }
   path.push_back(a);
@@ -434,9 +470,9 @@ std::optional<std::vector<Vec2>> PlanGaitingPath(const SampledContour& sampled,
                                                  const HandModel& hand, int finger,
                                                  double theta_rad, GaitingEnd from, GaitingEnd to,
                                                  std::span<const Vec2> other_centres_object_um,
-                                                 double clearance_um) {
+                                                 double clearance_um, GaitingCache& cache) {
   const internal::GaitingSpace space(sampled, hand, finger, theta_rad, other_centres_object_um,
-                                     clearance_um);
+                                     clearance_um, cache);
   const double r = sampled.radius_um();
   // The contact centre (if any) and the point where the free part starts or ends.
   struct End {

@@ -19,6 +19,31 @@ struct GaitingEnd {
   int sample;
 };
 
+namespace internal {
+class GaitingSpace;
+class ObjectDistanceGrid;
+struct SourceSearch;
+}  // namespace internal
+
+/// What gaiting queries reuse, kept by their caller: the object's distance field on the
+/// grid (it does not depend on the rotation) for the last few grids, and the last few
+/// A* searches from a home, resumed by later queries with the same rotation, finger
+/// and engaged fingers (the adds the graph search checks from one node). The queries
+/// of one plan share one contour and hand, so one cache per plan serves them. Not safe
+/// to use from two threads at once.
+class GaitingCache {
+ public:
+  GaitingCache();
+  ~GaitingCache();
+  GaitingCache(const GaitingCache&) = delete;
+  GaitingCache& operator=(const GaitingCache&) = delete;
+
+ private:
+  friend class internal::GaitingSpace;
+  struct Entries;
+  std::unique_ptr<Entries> entries_;
+};
+
 /// The free-space path of finger `finger` at object rotation theta from `from` to
 /// `to`, avoiding the object and `other_centres_object_um` (engaged fingers), inside
 /// the finger's travel region; world-frame waypoints including the detach/attach
@@ -33,15 +58,13 @@ struct GaitingEnd {
 /// by a shortcut pass that never lengthens it. The
 /// grid is a square about the object origin that holds the object and every home
 /// with a margin; its cell is `r / 2`, coarsened to at most
-/// `internal::kMaxGridCells` nodes. Per thread, the object's distance field on the
-/// grid is cached (it does not depend on the rotation) and so are the last few
-/// searches from a home, resumed by later queries with the same rotation, finger and
-/// engaged fingers (the adds the graph search checks from one node).
+/// `internal::kMaxGridCells` nodes. `cache` keeps the work that later queries reuse
+/// (see GaitingCache).
 std::optional<std::vector<Vec2>> PlanGaitingPath(const SampledContour& sampled,
                                                  const HandModel& hand, int finger,
                                                  double theta_rad, GaitingEnd from, GaitingEnd to,
                                                  std::span<const Vec2> other_centres_object_um,
-                                                 double clearance_um);
+                                                 double clearance_um, GaitingCache& cache);
 
 /// The length of a polyline, in the units of its points.
 double PathLength(std::span<const Vec2> path);
@@ -51,8 +74,6 @@ namespace internal {
 /// The largest number of nodes of a gaiting grid.
 inline constexpr int kMaxGridCells = 250000;
 
-class ObjectDistanceGrid;
-
 /// The free space of one gaiting query in the object frame (docs/model.md section 7) and
 /// the grid that `PlanGaitingPath` searches: node `i` is at `Node(i)`, its 8
 /// neighbours are the adjacent nodes. Tests use it to compare with a brute-force
@@ -60,10 +81,11 @@ class ObjectDistanceGrid;
 class GaitingSpace {
  public:
   /// The free space of `finger` at rotation `theta_rad` with the other engaged
-  /// centres `other_centres_object_um`; `sampled` and `hand` must outlive it.
+  /// centres `other_centres_object_um`; `sampled`, `hand` and `cache` must outlive it.
   /// @throws std::invalid_argument for a finger out of range or a negative clearance.
   GaitingSpace(const SampledContour& sampled, const HandModel& hand, int finger, double theta_rad,
-               std::span<const Vec2> other_centres_object_um, double clearance_um);
+               std::span<const Vec2> other_centres_object_um, double clearance_um,
+               GaitingCache& cache);
   ~GaitingSpace();
 
   /// Nodes per side of the square grid.
@@ -86,16 +108,27 @@ class GaitingSpace {
   std::vector<std::pair<int, double>> Links(Vec2 q) const;
   /// The shortest path from `a` to `b` over the links and the grid, both included;
   /// nullopt when there is none or an end is not free. An A* search from `a`, kept
-  /// per thread and resumed by the next query from `a` in the same space.
+  /// in the cache and resumed by the next query from `a` in the same space.
   std::optional<std::vector<Vec2>> GridPath(Vec2 a, Vec2 b) const;
   /// The straight segment if free, else `GridPath` shortened by shortcuts.
   std::optional<std::vector<Vec2>> FreePath(Vec2 a, Vec2 b) const;
 
  private:
+  // The steps of GridPath: the cached search from `a` (a new one when none matches),
+  // its open list keyed by the heuristic toward `b`, the A* run until no open node can
+  // beat the best way into `b` (returning the last grid node of that way, -1 when
+  // none), and the path that leads there.
+  SourceSearch& SearchFrom(Vec2 a) const;
+  void AimAt(SourceSearch& search, Vec2 b) const;
+  int SearchToward(SourceSearch& search, Vec2 b,
+                   const std::vector<std::pair<int, double>>& goal_links) const;
+  std::vector<Vec2> TracePath(const SourceSearch& search, int last_node, Vec2 a, Vec2 b) const;
+
   std::pair<int, int> NearestCell(Vec2 q) const;
   bool InRegion(Vec2 q) const;
   bool ClearOfFingers(Vec2 q, double margin_um) const;
 
+  GaitingCache::Entries& cache_;
   std::shared_ptr<const ObjectDistanceGrid> grid_;
   const SampledContour& sampled_;
   const HandModel& hand_;

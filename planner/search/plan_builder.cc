@@ -31,7 +31,8 @@ double StepCost(StepAction action, int finger, const GraphState& before, const M
 }  // namespace
 
 void FillPlanFromPath(const SearchResult& path, const GraspModel& model, const HandModel& hand,
-                      const RotationGrid& grid, double gaiting_clearance_um, Plan& plan) {
+                      const RotationGrid& grid, double gaiting_clearance_um,
+                      GaitingCache& gaiting_cache, Plan& plan) {
   const SampledContour& sampled = model.sampled();
   const ModelParams& params = model.params();
   const int fingers = hand.fingers();
@@ -83,7 +84,7 @@ void FillPlanFromPath(const SearchResult& path, const GraspModel& model, const H
       const GaitingEnd at_contact{true, contact}, home{false, 0};
       const auto gaiting =
           PlanGaitingPath(sampled, hand, step.finger, theta, add ? home : at_contact,
-                          add ? at_contact : home, others, gaiting_clearance_um);
+                          add ? at_contact : home, others, gaiting_clearance_um, gaiting_cache);
       if (gaiting) out.path_world_um = *gaiting;
       drift[step.finger] = 0;
     } else if (step.action == StepAction::kRoll) {

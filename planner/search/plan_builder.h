@@ -1,6 +1,7 @@
 #pragma once
 
 #include "planner/contact/grasp_model.h"
+#include "planner/search/gaiting_path.h"
 #include "planner/search/graph_search.h"
 #include "planner/search/hand_model.h"
 #include "planner/search/plan.h"
@@ -13,8 +14,10 @@ namespace microdex {
 /// the hand), the gaiting path of adds and removes (docs/model.md section 7; empty when none
 /// exists) and the step cost; the totals, the smallest grasp margin along the plan and
 /// the largest contact drift (each contact's accumulated difference between its true
-/// rolling advance and d, over its stay on the object).
+/// rolling advance and d, over its stay on the object). The gaiting paths reuse
+/// `gaiting_cache`.
 void FillPlanFromPath(const SearchResult& path, const GraspModel& model, const HandModel& hand,
-                      const RotationGrid& grid, double gaiting_clearance_um, Plan& plan);
+                      const RotationGrid& grid, double gaiting_clearance_um,
+                      GaitingCache& gaiting_cache, Plan& plan);
 
 }  // namespace microdex

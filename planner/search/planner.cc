@@ -62,7 +62,7 @@ class RegionTest {
 // The travel-region tests of `hand` (none for the default hand) and, when the request
 // checks them, the gaiting paths (docs/model.md section 7).
 SearchHooks HooksFor(const SampledContour& sampled, const HandModel& hand, const RotationGrid& grid,
-                     const PlanRequest& request) {
+                     const PlanRequest& request, GaitingCache& gaiting_cache) {
   SearchHooks hooks;
   if (!hand.unlimited()) {
     std::vector<Vec2> centres, detach_points;
@@ -78,8 +78,8 @@ SearchHooks HooksFor(const SampledContour& sampled, const HandModel& hand, const
   }
   if (!request.check_gaiting) return hooks;
   const double clearance_um = request.gaiting_clearance_um;
-  hooks.gaiting = [&sampled, &hand, grid, clearance_um](int finger, const GraphState& from,
-                                                        const GraphState& to) {
+  hooks.gaiting = [&sampled, &hand, grid, clearance_um, &gaiting_cache](
+                      int finger, const GraphState& from, const GraphState& to) {
     const bool add = to.sample[finger] >= 0;
     const GraphState& engaged = add ? from : to;
     std::vector<Vec2> others;
@@ -89,7 +89,7 @@ SearchHooks HooksFor(const SampledContour& sampled, const HandModel& hand, const
     const GaitingEnd contact{true, add ? to.sample[finger] : from.sample[finger]};
     const GaitingEnd home{false, 0};
     return PlanGaitingPath(sampled, hand, finger, to.t * grid.dtheta_rad, add ? home : contact,
-                           add ? contact : home, others, clearance_um)
+                           add ? contact : home, others, clearance_um, gaiting_cache)
         .has_value();
   };
   return hooks;
@@ -162,14 +162,15 @@ Plan internal::PlanRotationWith(GraphSearchFn search, const LazyMaps& maps, cons
     case StartMode::kBest:
       break;
   }
-  problem.hooks = HooksFor(sampled, hand, grid, request);
+  GaitingCache gaiting_cache;  // shared by the search's checks and the plan's paths
+  problem.hooks = HooksFor(sampled, hand, grid, request, gaiting_cache);
   const SearchResult result = search(maps, problem, stop);
   plan.status = result.status;
   plan.stop_reason = result.stop_reason;
   plan.expansions = result.expansions;
   plan.search_peak_bytes = result.peak_bytes;
   if (result.status == PlanStatus::kFound) {
-    FillPlanFromPath(result, model, hand, grid, request.gaiting_clearance_um, plan);
+    FillPlanFromPath(result, model, hand, grid, request.gaiting_clearance_um, gaiting_cache, plan);
   }
   return finish();
 }

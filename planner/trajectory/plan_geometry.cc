@@ -46,6 +46,7 @@ double RotationRad(const SampledContour& sampled, int rotation_index) {
 void FillPlanGeometry(Plan& plan, const SampledContour& sampled, const HandModel& hand,
                       double clearance_um) {
   const int fingers = hand.fingers();
+  GaitingCache gaiting_cache;
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
     PlanStep& step = plan.steps[k];
     for (const PlanContact& c : step.contacts) {
@@ -86,7 +87,8 @@ void FillPlanGeometry(Plan& plan, const SampledContour& sampled, const HandModel
     const GaitingEnd contact{true, sample}, home{false, 0};
     const std::vector<Vec2> others = OtherCentres(step.contacts, f, sampled);
     std::optional<std::vector<Vec2>> path = PlanGaitingPath(
-        sampled, hand, f, theta, add ? home : contact, add ? contact : home, others, clearance_um);
+        sampled, hand, f, theta, add ? home : contact, add ? contact : home, others, clearance_um,
+        gaiting_cache);
     if (path) step.path_world_um = std::move(*path);
   }
 }

@@ -104,11 +104,12 @@ double DijkstraLength(const internal::GaitingSpace& space, Vec2 a, Vec2 b) {
 }
 
 TEST(GaitingPathTest, RemoveStartsAtTheContactDetachesAlongTheNormalAndEndsAtHome) {
+  GaitingCache cache;
   const SampledContour sampled = Square();
   const HandModel hand = DefaultHand(sampled, {30, -10});
   const double theta = 0.7;
   const int j = 10;  // on the bottom edge, normal (0, -1)
-  const auto path = PlanGaitingPath(sampled, hand, 0, theta, {true, j}, {false, 0}, {}, 1.0);
+  const auto path = PlanGaitingPath(sampled, hand, 0, theta, {true, j}, {false, 0}, {}, 1.0, cache);
   ASSERT_TRUE(path.has_value());
   ASSERT_GE(path->size(), 3u);
   const Vec2 c = sampled.sample(j).centre_um;
@@ -123,11 +124,12 @@ TEST(GaitingPathTest, RemoveStartsAtTheContactDetachesAlongTheNormalAndEndsAtHom
 }
 
 TEST(GaitingPathTest, ContactToContactAcrossTheObjectGoesAroundIt) {
+  GaitingCache cache;
   const SampledContour sampled = Square();
   const HandModel hand = DefaultHand(sampled);
   const int from = 20, to = 100;  // bottom edge middle, top edge middle
   const std::vector<Vec2> others{sampled.sample(60).centre_um};  // right edge middle
-  const auto path = PlanGaitingPath(sampled, hand, 1, 0.0, {true, from}, {true, to}, others, 0.5);
+  const auto path = PlanGaitingPath(sampled, hand, 1, 0.0, {true, from}, {true, to}, others, 0.5, cache);
   ASSERT_TRUE(path.has_value());
   EXPECT_NEAR(Norm(path->front() - sampled.sample(from).centre_um), 0, 1e-9);
   EXPECT_NEAR(Norm(path->back() - sampled.sample(to).centre_um), 0, 1e-9);
@@ -143,43 +145,47 @@ TEST(GaitingPathTest, ContactToContactAcrossTheObjectGoesAroundIt) {
 }
 
 TEST(GaitingPathTest, NoPathWhenOtherFingersEncloseTheHome) {
+  GaitingCache cache;
   const SampledContour sampled = Square();
   const HandModel hand = DefaultHand(sampled);
   const Vec2 home = hand.HomeWorld(0);
   std::vector<Vec2> ring;
   for (int k = 0; k < 12; ++k)
     ring.push_back(home + 3 * kRadius * Vec2{std::cos(k * kPi / 6), std::sin(k * kPi / 6)});
-  EXPECT_FALSE(PlanGaitingPath(sampled, hand, 0, 0.0, {true, 100}, {false, 0}, ring, 0.0));
+  EXPECT_FALSE(PlanGaitingPath(sampled, hand, 0, 0.0, {true, 100}, {false, 0}, ring, 0.0, cache));
   // With three neighbours gone (a gap wider than 4 r), the home is reachable again.
   ring.erase(ring.begin() + 8, ring.begin() + 11);  // the side facing the object
-  const auto path = PlanGaitingPath(sampled, hand, 0, 0.0, {true, 100}, {false, 0}, ring, 0.0);
+  const auto path = PlanGaitingPath(sampled, hand, 0, 0.0, {true, 100}, {false, 0}, ring, 0.0, cache);
   ASSERT_TRUE(path.has_value());
   ExpectCollisionFree(*path, sampled, hand, 0, 0.0, true, false, ring, 0.0);
 }
 
 TEST(GaitingPathTest, NoPathWhenTheTravelRegionForbidsGoingAround) {
+  GaitingCache cache;
   const SampledContour sampled = Square();
   // Home above the object, target on the bottom edge: the way around needs |x| >= 25.
   const HandModel narrow = CustomHand(sampled, {{0, 60}, {-10, -40}, {10, 70}});
-  EXPECT_FALSE(PlanGaitingPath(sampled, narrow, 0, 0.0, {false, 0}, {true, 20}, {}, 0.0));
+  EXPECT_FALSE(PlanGaitingPath(sampled, narrow, 0, 0.0, {false, 0}, {true, 20}, {}, 0.0, cache));
   const HandModel wide = CustomHand(sampled, {{0, 60}, {-40, -40}, {40, 70}});
-  const auto path = PlanGaitingPath(sampled, wide, 0, 0.0, {false, 0}, {true, 20}, {}, 0.0);
+  const auto path = PlanGaitingPath(sampled, wide, 0, 0.0, {false, 0}, {true, 20}, {}, 0.0, cache);
   ASSERT_TRUE(path.has_value());
   ExpectCollisionFree(*path, sampled, wide, 0, 0.0, false, true, {}, 0.0);
 }
 
 TEST(GaitingPathTest, NoPathWhenTheDetachSegmentLeavesTheRegion) {
+  GaitingCache cache;
   const SampledContour sampled = Square();
   // Sample 20 has centre (0, -25) and detaches to (0, -35), below the region.
   const HandModel hand = CustomHand(sampled, {{0, 60}, {-40, -30}, {40, 70}});
-  EXPECT_FALSE(PlanGaitingPath(sampled, hand, 0, 0.0, {true, 20}, {false, 0}, {}, 0.0));
+  EXPECT_FALSE(PlanGaitingPath(sampled, hand, 0, 0.0, {true, 20}, {false, 0}, {}, 0.0, cache));
 }
 
 TEST(GaitingPathTest, StraightPathWhenNothingIsInTheWay) {
+  GaitingCache cache;
   const SampledContour sampled = Square();
   const HandModel hand = DefaultHand(sampled);
   // Sample 100 is the top middle (centre (0, 25)); home 0 is straight above it.
-  const auto path = PlanGaitingPath(sampled, hand, 0, 0.0, {false, 0}, {true, 100}, {}, 0.0);
+  const auto path = PlanGaitingPath(sampled, hand, 0, 0.0, {false, 0}, {true, 100}, {}, 0.0, cache);
   ASSERT_TRUE(path.has_value());
   ASSERT_EQ(path->size(), 3u);
   EXPECT_NEAR(PathLength(*path), Norm(hand.HomeWorld(0) - Vec2{0, 25}), 1e-9);
@@ -189,6 +195,7 @@ TEST(GaitingPathTest, StraightPathWhenNothingIsInTheWay) {
 // collision-free, that the grid A* is as short as a brute-force Dijkstra on the same
 // graph, and that the shortcut path is never longer than either.
 TEST(GaitingPathTest, PathsAreFreeAndNoLongerThanTheGridOptimum) {
+  GaitingCache cache;
   const SampledContour sampled(Contour::Make(BuiltinObject("polygon")), Params());
   const HandModel hand(HandSpec{.preset = "triangular"}, 3, sampled.contour(), kRadius, {});
   std::mt19937_64 rng(7);
@@ -201,13 +208,13 @@ TEST(GaitingPathTest, PathsAreFreeAndNoLongerThanTheGridOptimum) {
     const std::vector<Vec2> others{sampled.sample(sample(rng)).centre_um};
     const double clearance = trial % 2 == 0 ? 0.0 : 1.0;
     const auto path = PlanGaitingPath(sampled, hand, finger, theta, {true, from},
-                                      {trial % 4 == 0 ? false : true, to}, others, clearance);
+                                      {trial % 4 == 0 ? false : true, to}, others, clearance, cache);
     if (path) {
       ++found;
       ExpectCollisionFree(*path, sampled, hand, finger, theta, true, trial % 4 != 0, others,
                           clearance);
     }
-    const internal::GaitingSpace space(sampled, hand, finger, theta, others, clearance);
+    const internal::GaitingSpace space(sampled, hand, finger, theta, others, clearance, cache);
     const Sample& s = sampled.sample(from);
     const Vec2 a = s.centre_um + 2 * kRadius * s.normal;
     const Vec2 b = hand.ToObject(hand.HomeWorld(finger), theta);
@@ -230,6 +237,7 @@ TEST(GaitingPathTest, PathsAreFreeAndNoLongerThanTheGridOptimum) {
 // resumed from query to query, stay exact: each equals a fresh brute-force Dijkstra,
 // also after a query that exhausted the search (a goal walled in by other fingers).
 TEST(GaitingPathTest, SearchesSharingAHomeStayOptimal) {
+  GaitingCache cache;
   const SampledContour sampled(Contour::Make(BuiltinObject("polygon")), Params());
   const HandModel hand(HandSpec{.preset = "rectangular"}, 3, sampled.contour(), kRadius, {});
   const double theta = 2.0;
@@ -238,7 +246,7 @@ TEST(GaitingPathTest, SearchesSharingAHomeStayOptimal) {
   for (int k = 0; k < 12; ++k) {
     others.push_back(walled + 3 * kRadius * Vec2{std::cos(k * kPi / 6), std::sin(k * kPi / 6)});
   }
-  const internal::GaitingSpace space(sampled, hand, 2, theta, others, 0.5);
+  const internal::GaitingSpace space(sampled, hand, 2, theta, others, 0.5, cache);
   const Vec2 home = hand.ToObject(hand.HomeWorld(2), theta);
   ASSERT_TRUE(space.PointFree(walled));
   std::mt19937_64 rng(11);
@@ -262,11 +270,12 @@ TEST(GaitingPathTest, SearchesSharingAHomeStayOptimal) {
 }
 
 TEST(GaitingPathTest, RejectsABadFingerSampleOrClearance) {
+  GaitingCache cache;
   const SampledContour sampled = Square();
   const HandModel hand = DefaultHand(sampled);
   const auto error = [&](int finger, int sample, double clearance) -> std::string {
     try {
-      PlanGaitingPath(sampled, hand, finger, 0.0, {true, sample}, {false, 0}, {}, clearance);
+      PlanGaitingPath(sampled, hand, finger, 0.0, {true, sample}, {false, 0}, {}, clearance, cache);
     } catch (const std::invalid_argument& e) {
       return e.what();
     }
