@@ -1,7 +1,6 @@
 #include "planner/figures/animation_html.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <stdexcept>
@@ -14,12 +13,6 @@
 
 namespace microdex {
 namespace {
-
-std::string Num(double v) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.4f", v);
-  return text;
-}
 
 // The script that plays the frames: interpolates between frames by time.
 constexpr const char* kPlayer = R"JS(
@@ -74,22 +67,19 @@ constexpr const char* kPlayer = R"JS(
 })();
 )JS";
 
-}  // namespace
+// The world square the stage shows, the object at any pose and every finger position
+// with a margin, and its mapping to pixels: x' = scale x + tx, y' = -scale y + ty.
+struct StageView {
+  Vec2 centre;
+  double half = 0;
+  double scale = 0;
+  double tx = 0;
+  double ty = 0;
+};
 
-std::string AnimationHtml(const Plan& plan, const SampledContour& sampled, const HandModel& hand,
-                          const AnimationOptions& options) {
-  if (options.size_px < 100 || options.size_px > 4000) {
-    throw std::invalid_argument("size_px must be in [100, 4000], got " +
-                                std::to_string(options.size_px));
-  }
-  const std::vector<TrajectoryFrame> frames =
-      BuildTrajectory(plan, sampled, hand, options.trajectory);
-  Plan filled = plan;
-  FillPlanGeometry(filled, sampled, hand, options.trajectory.clearance_um);
-  const int fingers = hand.fingers();
+StageView ViewOf(const std::vector<TrajectoryFrame>& frames, const SampledContour& sampled,
+                 const HandModel& hand, int size_px) {
   const double r = sampled.radius_um();
-
-  // The world square shown: the object at any pose and every finger position.
   const Vec2 o = hand.object_position_um();
   const double lc = sampled.contour().characteristic_length_um();
   Vec2 lo = o - Vec2{lc, lc}, hi = o + Vec2{lc, lc};
@@ -99,11 +89,19 @@ std::string AnimationHtml(const Plan& plan, const SampledContour& sampled, const
       hi = {std::max(hi.x, p.x + r), std::max(hi.y, p.y + r)};
     }
   }
-  const double half = 0.5 * std::max(hi.x - lo.x, hi.y - lo.y) + 2 * r;
-  const Vec2 centre = 0.5 * (lo + hi);
-  const double size = options.size_px, scale = size / (2 * half);
-  const double tx = size / 2 - scale * centre.x, ty = size / 2 + scale * centre.y;
+  StageView view;
+  view.half = 0.5 * std::max(hi.x - lo.x, hi.y - lo.y) + 2 * r;
+  view.centre = 0.5 * (lo + hi);
+  const double size = size_px;
+  view.scale = size / (2 * view.half);
+  view.tx = size / 2 - view.scale * view.centre.x;
+  view.ty = size / 2 + view.scale * view.centre.y;
+  return view;
+}
 
+// The frames JSON that the player reads (see AnimationHtml), escaped for a <script>.
+std::string FramesJson(const Plan& filled, const std::vector<TrajectoryFrame>& frames,
+                       int fingers) {
   nlohmann::json data;
   data["fingers"] = fingers;
   data["captions"] = nlohmann::json::array();
@@ -130,66 +128,94 @@ std::string AnimationHtml(const Plan& plan, const SampledContour& sampled, const
   for (std::size_t at = json.find("</"); at != std::string::npos; at = json.find("</", at + 2)) {
     json.replace(at, 2, "<\\/");
   }
+  return json;
+}
 
-  const std::string title = options.title.empty() ? "microdex plan" : options.title;
-  std::string html =
-      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
-      XmlEscape(title) +
-      "</title>\n<style>body{font-family:sans-serif;margin:16px}"
-      "svg{border:1px solid #ccc;background:#fff}#slider{width:" +
-      std::to_string(options.size_px - 80) + "px}</style>\n</head>\n<body>\n<h1>" +
-      XmlEscape(title) + "</h1>\n";
-  const std::string side = std::to_string(options.size_px);
-  html += "<svg id=\"microdex-stage\" xmlns=\"http://www.w3.org/2000/svg\" width=\"" + side +
-          "\" height=\"" + side + "\" viewBox=\"0 0 " + side + " " + side + "\" data-scale=\"" +
-          Num(scale) + "\" data-tx=\"" + Num(tx) + "\" data-ty=\"" + Num(ty) + "\" data-ox=\"" +
-          Num(o.x) + "\" data-oy=\"" + Num(o.y) + "\" data-radius=\"" + Num(r) + "\">\n";
-  // World coordinates, y up.
-  html += "<g transform=\"matrix(" + Num(scale) + " 0 0 " + Num(-scale) + " " + Num(tx) + " " +
-          Num(ty) + ")\">\n";
+// The stage at the first frame: travel regions, object, gaiting path (empty), finger
+// discs in world coordinates, then the finger labels and the caption in pixels. The
+// player moves them by their ids and reads the mapping from the data-* attributes.
+std::string StageSvg(const StageView& view, const std::vector<TrajectoryFrame>& frames,
+                     const SampledContour& sampled, const HandModel& hand, int size_px) {
+  const int fingers = hand.fingers();
+  const double r = sampled.radius_um();
+  SvgDocument stage(size_px, size_px);
+  stage.BeginMappedGroup({view.scale, -view.scale}, {view.tx, view.ty});
   if (!hand.unlimited()) {
     for (int f = 0; f < fingers; ++f) {
       const FingerBase& base = hand.bases()[f];
-      const Vec2 a{std::max(base.region_min_um.x, centre.x - half),
-                   std::max(base.region_min_um.y, centre.y - half)};
-      const Vec2 b{std::min(base.region_max_um.x, centre.x + half),
-                   std::min(base.region_max_um.y, centre.y + half)};
+      const Vec2 a{std::max(base.region_min_um.x, view.centre.x - view.half),
+                   std::max(base.region_min_um.y, view.centre.y - view.half)};
+      const Vec2 b{std::min(base.region_max_um.x, view.centre.x + view.half),
+                   std::min(base.region_max_um.y, view.centre.y + view.half)};
       if (a.x >= b.x || a.y >= b.y) continue;
-      html += "<rect class=\"region\" x=\"" + Num(a.x) + "\" y=\"" + Num(a.y) + "\" width=\"" +
-              Num(b.x - a.x) + "\" height=\"" + Num(b.y - a.y) + "\" fill=\"none\" stroke=\"" +
-              SvgColour(FingerColour(f)) +
-              "\" stroke-opacity=\"0.35\" vector-effect=\"non-scaling-stroke\"/>\n";
+      stage.Rect(a, b,
+                 {.stroke = SvgColour(FingerColour(f)),
+                  .stroke_opacity = 0.35,
+                  .non_scaling_stroke = true},
+                 {.class_name = "region"});
     }
   }
-  html += "<polygon id=\"object\" points=\"";
-  for (Vec2 p : sampled.contour().points()) html += Num(p.x) + "," + Num(p.y) + " ";
-  html +=
-      "\" fill=\"#e1e1e1\" stroke=\"#3c3c3c\" stroke-width=\"1.5\" "
-      "vector-effect=\"non-scaling-stroke\"/>\n";
-  html +=
-      "<polyline id=\"gaiting-path\" points=\"\" fill=\"none\" stroke=\"none\" "
-      "stroke-width=\"2\" vector-effect=\"non-scaling-stroke\"/>\n";
+  stage.Polygon(sampled.contour().points(),
+                {.fill = "#e1e1e1", .stroke = "#3c3c3c", .stroke_width = 1.5,
+                 .non_scaling_stroke = true},
+                {.id = "object"});
+  // Empty until the player gives it a step's waypoints and the mover's colour.
+  stage.Polyline({}, {.stroke = SvgColour(FingerColour(0)), .stroke_width = 2,
+                      .non_scaling_stroke = true},
+                 {.id = "gaiting-path"});
   for (int f = 0; f < fingers; ++f) {
     const std::string colour = SvgColour(FingerColour(f));
     const Vec2 p = frames.empty() ? hand.HomeWorld(f) : frames.front().fingers_world_um[f];
-    html += "<circle id=\"finger-" + std::to_string(f) + "\" data-colour=\"" + colour + "\" cx=\"" +
-            Num(p.x) + "\" cy=\"" + Num(p.y) + "\" r=\"" + Num(r) + "\" fill=\"" + colour +
-            "\" stroke=\"" + colour +
-            "\" stroke-width=\"2\" vector-effect=\"non-scaling-stroke\"/>\n";
+    stage.Circle(p, r,
+                 {.fill = colour, .stroke = colour, .stroke_width = 2, .non_scaling_stroke = true},
+                 {.id = "finger-" + std::to_string(f), .data = {{"colour", colour}}});
   }
-  html += "</g>\n";
+  stage.EndGroup();
+  constexpr double kLabelPx = 12, kCaptionPx = 14;
   for (int f = 0; f < fingers; ++f) {
-    html += "<text id=\"label-" + std::to_string(f) +
-            "\" x=\"0\" y=\"0\" dy=\"0.35em\" text-anchor=\"middle\" font-size=\"12\" "
-            "fill=\"#000000\">" +
-            std::to_string(f) + "</text>\n";
+    stage.Text({0, 0}, std::to_string(f), kLabelPx, SvgTextAnchor::kMiddle, false, "#000000",
+               {.id = "label-" + std::to_string(f)});
   }
-  html += "<text id=\"caption\" x=\"8\" y=\"" + std::to_string(options.size_px - 10) +
-          "\" font-size=\"14\" fill=\"#000000\"></text>\n</svg>\n";
+  // Its baseline 10 px above the bottom (the text is centred on its anchor).
+  stage.Text({8, size_px - 10 - 0.35 * kCaptionPx}, "", kCaptionPx, SvgTextAnchor::kStart, false,
+             "#000000", {.id = "caption"});
+  const Vec2 o = hand.object_position_um();
+  return stage.ElementString({.id = "microdex-stage",
+                              .data = {{"scale", SvgNumber(view.scale)},
+                                       {"tx", SvgNumber(view.tx)},
+                                       {"ty", SvgNumber(view.ty)},
+                                       {"ox", SvgNumber(o.x)},
+                                       {"oy", SvgNumber(o.y)},
+                                       {"radius", SvgNumber(r)}}});
+}
+
+}  // namespace
+
+std::string AnimationHtml(const Plan& plan, const SampledContour& sampled, const HandModel& hand,
+                          const AnimationOptions& options) {
+  if (options.size_px < 100 || options.size_px > 4000) {
+    throw std::invalid_argument("size_px must be in [100, 4000], got " +
+                                std::to_string(options.size_px));
+  }
+  const std::vector<TrajectoryFrame> frames =
+      BuildTrajectory(plan, sampled, hand, options.trajectory);
+  Plan filled = plan;
+  FillPlanGeometry(filled, sampled, hand, options.trajectory.clearance_um);
+  const StageView view = ViewOf(frames, sampled, hand, options.size_px);
+
+  const std::string title = XmlEscape(options.title.empty() ? "microdex plan" : options.title);
+  std::string html =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + title +
+      "</title>\n<style>body{font-family:sans-serif;margin:16px}"
+      "svg{border:1px solid #ccc;background:#fff}#slider{width:" +
+      std::to_string(options.size_px - 80) + "px}</style>\n</head>\n<body>\n<h1>" + title +
+      "</h1>\n";
+  html += StageSvg(view, frames, sampled, hand, options.size_px);
   html +=
       "<div><button id=\"play\">Pause</button> <input id=\"slider\" type=\"range\" min=\"0\" "
       "step=\"any\" value=\"0\"></div>\n";
-  html += "<script type=\"application/json\" id=\"microdex-frames\">" + json + "</script>\n";
+  html += "<script type=\"application/json\" id=\"microdex-frames\">" +
+          FramesJson(filled, frames, hand.fingers()) + "</script>\n";
   html += std::string("<script>") + kPlayer + "</script>\n</body>\n</html>\n";
   return html;
 }

@@ -8,20 +8,24 @@
 namespace microdex {
 namespace {
 
-// Rounded to 0.001 user units, so that equal geometry gives equal text.
-std::string Num(double v) {
-  std::ostringstream out;
-  out.precision(10);
-  const double rounded = std::round(v * 1000.0) / 1000.0;
-  out << (rounded == 0.0 ? 0.0 : rounded);
-  return out.str();
-}
-
 std::string StyleAttributes(const SvgStyle& style) {
   std::string out = " fill=\"" + XmlEscape(style.fill) + "\" stroke=\"" + XmlEscape(style.stroke) + "\"";
-  if (style.stroke != "none") out += " stroke-width=\"" + Num(style.stroke_width) + "\"";
-  if (style.opacity != 1.0) out += " opacity=\"" + Num(style.opacity) + "\"";
+  if (style.stroke != "none") out += " stroke-width=\"" + SvgNumber(style.stroke_width) + "\"";
+  if (style.opacity != 1.0) out += " opacity=\"" + SvgNumber(style.opacity) + "\"";
   if (style.crisp_edges) out += " shape-rendering=\"crispEdges\"";
+  if (style.stroke_opacity != 1.0) out += " stroke-opacity=\"" + SvgNumber(style.stroke_opacity) + "\"";
+  if (style.non_scaling_stroke) out += " vector-effect=\"non-scaling-stroke\"";
+  return out;
+}
+
+// The attributes of `tags`, each with its leading space.
+std::string TagAttributes(const SvgTags& tags) {
+  std::string out;
+  if (!tags.id.empty()) out += " id=\"" + XmlEscape(tags.id) + "\"";
+  if (!tags.class_name.empty()) out += " class=\"" + XmlEscape(tags.class_name) + "\"";
+  for (const auto& [name, value] : tags.data) {
+    out += " data-" + XmlEscape(name) + "=\"" + XmlEscape(value) + "\"";
+  }
   return out;
 }
 
@@ -29,12 +33,21 @@ std::string PointList(std::span<const Vec2> points) {
   std::string out;
   for (const Vec2& p : points) {
     if (!out.empty()) out += ' ';
-    out += Num(p.x) + "," + Num(p.y);
+    out += SvgNumber(p.x) + "," + SvgNumber(p.y);
   }
   return out;
 }
 
 }  // namespace
+
+// Rounded to 0.001 user units, so that equal geometry gives equal text.
+std::string SvgNumber(double v) {
+  std::ostringstream out;
+  out.precision(10);
+  const double rounded = std::round(v * 1000.0) / 1000.0;
+  out << (rounded == 0.0 ? 0.0 : rounded);
+  return out.str();
+}
 
 std::string XmlEscape(std::string_view text) {
   std::string out;
@@ -54,45 +67,50 @@ std::string XmlEscape(std::string_view text) {
 
 SvgDocument::SvgDocument(double width, double height) : width_(width), height_(height) {
   if (!(width > 0) || !std::isfinite(width)) {
-    throw std::invalid_argument("SVG width must be positive, got " + Num(width));
+    throw std::invalid_argument("SVG width must be positive, got " + SvgNumber(width));
   }
   if (!(height > 0) || !std::isfinite(height)) {
-    throw std::invalid_argument("SVG height must be positive, got " + Num(height));
+    throw std::invalid_argument("SVG height must be positive, got " + SvgNumber(height));
   }
 }
 
 void SvgDocument::Line(Vec2 a, Vec2 b, const SvgStyle& style) {
-  body_ += "<line x1=\"" + Num(a.x) + "\" y1=\"" + Num(a.y) + "\" x2=\"" + Num(b.x) +
-           "\" y2=\"" + Num(b.y) + "\"" + StyleAttributes(style) + "/>\n";
+  body_ += "<line x1=\"" + SvgNumber(a.x) + "\" y1=\"" + SvgNumber(a.y) + "\" x2=\"" + SvgNumber(b.x) +
+           "\" y2=\"" + SvgNumber(b.y) + "\"" + StyleAttributes(style) + "/>\n";
 }
 
-void SvgDocument::Polyline(std::span<const Vec2> points, const SvgStyle& style) {
-  body_ += "<polyline points=\"" + PointList(points) + "\"" + StyleAttributes(style) + "/>\n";
+void SvgDocument::Polyline(std::span<const Vec2> points, const SvgStyle& style,
+                           const SvgTags& tags) {
+  body_ += "<polyline" + TagAttributes(tags) + " points=\"" + PointList(points) + "\"" +
+           StyleAttributes(style) + "/>\n";
 }
 
-void SvgDocument::Polygon(std::span<const Vec2> points, const SvgStyle& style) {
-  body_ += "<polygon points=\"" + PointList(points) + "\"" + StyleAttributes(style) + "/>\n";
+void SvgDocument::Polygon(std::span<const Vec2> points, const SvgStyle& style,
+                          const SvgTags& tags) {
+  body_ += "<polygon" + TagAttributes(tags) + " points=\"" + PointList(points) + "\"" +
+           StyleAttributes(style) + "/>\n";
 }
 
-void SvgDocument::Circle(Vec2 centre, double radius, const SvgStyle& style) {
-  body_ += "<circle cx=\"" + Num(centre.x) + "\" cy=\"" + Num(centre.y) + "\" r=\"" +
-           Num(radius) + "\"" + StyleAttributes(style) + "/>\n";
+void SvgDocument::Circle(Vec2 centre, double radius, const SvgStyle& style, const SvgTags& tags) {
+  body_ += "<circle" + TagAttributes(tags) + " cx=\"" + SvgNumber(centre.x) + "\" cy=\"" +
+           SvgNumber(centre.y) + "\" r=\"" + SvgNumber(radius) + "\"" + StyleAttributes(style) + "/>\n";
 }
 
-void SvgDocument::Rect(Vec2 min, Vec2 max, const SvgStyle& style) {
-  body_ += "<rect x=\"" + Num(min.x) + "\" y=\"" + Num(min.y) + "\" width=\"" +
-           Num(max.x - min.x) + "\" height=\"" + Num(max.y - min.y) + "\"" +
+void SvgDocument::Rect(Vec2 min, Vec2 max, const SvgStyle& style, const SvgTags& tags) {
+  body_ += "<rect" + TagAttributes(tags) + " x=\"" + SvgNumber(min.x) + "\" y=\"" + SvgNumber(min.y) +
+           "\" width=\"" +
+           SvgNumber(max.x - min.x) + "\" height=\"" + SvgNumber(max.y - min.y) + "\"" +
            StyleAttributes(style) + "/>\n";
 }
 
 void SvgDocument::Text(Vec2 anchor, std::string_view text, double size, SvgTextAnchor align,
-                       bool vertical, std::string_view colour) {
+                       bool vertical, std::string_view colour, const SvgTags& tags) {
   static constexpr const char* kAnchors[] = {"start", "middle", "end"};
-  body_ += "<text x=\"" + Num(anchor.x) + "\" y=\"" + Num(anchor.y) +
-           "\" font-family=\"monospace\" font-size=\"" + Num(size) + "\" text-anchor=\"" +
+  body_ += "<text" + TagAttributes(tags) + " x=\"" + SvgNumber(anchor.x) + "\" y=\"" + SvgNumber(anchor.y) +
+           "\" font-family=\"monospace\" font-size=\"" + SvgNumber(size) + "\" text-anchor=\"" +
            kAnchors[static_cast<int>(align)] + "\" dy=\"0.35em\" fill=\"" +
            XmlEscape(colour) + "\"";
-  if (vertical) body_ += " transform=\"rotate(-90 " + Num(anchor.x) + " " + Num(anchor.y) + ")\"";
+  if (vertical) body_ += " transform=\"rotate(-90 " + SvgNumber(anchor.x) + " " + SvgNumber(anchor.y) + ")\"";
   body_ += '>';
   body_ += XmlEscape(text);
   body_ += "</text>\n";
@@ -103,6 +121,12 @@ void SvgDocument::BeginGroup(std::string_view id) {
   ++open_groups_;
 }
 
+void SvgDocument::BeginMappedGroup(Vec2 scale, Vec2 offset) {
+  body_ += "<g transform=\"matrix(" + SvgNumber(scale.x) + " 0 0 " + SvgNumber(scale.y) + " " + SvgNumber(offset.x) +
+           " " + SvgNumber(offset.y) + ")\">\n";
+  ++open_groups_;
+}
+
 void SvgDocument::EndGroup() {
   if (open_groups_ == 0) throw std::logic_error("SvgDocument::EndGroup without an open group");
   body_ += "</g>\n";
@@ -110,10 +134,16 @@ void SvgDocument::EndGroup() {
 }
 
 std::string SvgDocument::ToString() const {
-  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-                    "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" +
-                    Num(width_) + "\" height=\"" + Num(height_) + "\" viewBox=\"0 0 " +
-                    Num(width_) + " " + Num(height_) + "\">\n";
+  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + Root(" version=\"1.1\"", {});
+}
+
+std::string SvgDocument::ElementString(const SvgTags& tags) const { return Root("", tags); }
+
+std::string SvgDocument::Root(std::string_view version, const SvgTags& tags) const {
+  std::string out = "<svg" + TagAttributes(tags) + " xmlns=\"http://www.w3.org/2000/svg\"";
+  out += version;
+  out += " width=\"" + SvgNumber(width_) + "\" height=\"" + SvgNumber(height_) + "\" viewBox=\"0 0 " +
+         SvgNumber(width_) + " " + SvgNumber(height_) + "\">\n";
   out += body_;
   for (int i = 0; i < open_groups_; ++i) out += "</g>\n";
   out += "</svg>\n";

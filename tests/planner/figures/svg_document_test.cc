@@ -77,6 +77,50 @@ TEST(SvgDocumentTest, EndGroupWithoutGroupIsALogicError) {
   EXPECT_THROW(document.EndGroup(), std::logic_error);
 }
 
+// The expected texts are written out by hand from the SVG attribute syntax.
+TEST(SvgDocumentTest, WritesTagsBeforeTheGeometry) {
+  SvgDocument document(10, 10);
+  document.Circle({1, 2}, 3, {}, {.id = "finger-0", .data = {{"colour", "#1f77b4"}}});
+  document.Rect({0, 0}, {1, 1}, {}, {.class_name = "region"});
+  document.Text({0, 0}, "x", 12, SvgTextAnchor::kMiddle, false, "#000000",
+                {.id = "a\"b", .class_name = "c<d"});
+  const std::string svg = document.ToString();
+  EXPECT_THAT(svg, HasSubstr(R"(<circle id="finger-0" data-colour="#1f77b4" cx="1" cy="2" r="3")"));
+  EXPECT_THAT(svg, HasSubstr(R"(<rect class="region" x="0" y="0" width="1" height="1")"));
+  EXPECT_THAT(svg, HasSubstr(R"(<text id="a&quot;b" class="c&lt;d" x="0" y="0")"));
+}
+
+TEST(SvgDocumentTest, WritesStrokeOpacityAndNonScalingStrokes) {
+  SvgDocument document(10, 10);
+  document.Polyline({}, {.stroke = "red", .stroke_opacity = 0.35, .non_scaling_stroke = true});
+  EXPECT_THAT(document.ToString(),
+              HasSubstr(R"(<polyline points="" fill="none" stroke="red" stroke-width="1" )"
+                        R"(stroke-opacity="0.35" vector-effect="non-scaling-stroke"/>)"));
+}
+
+TEST(SvgDocumentTest, MappedGroupWritesItsMatrix) {
+  SvgDocument document(10, 10);
+  document.BeginMappedGroup({2.5, -2.5}, {5, 7.25});
+  document.EndGroup();
+  EXPECT_THAT(document.ToString(), HasSubstr("<g transform=\"matrix(2.5 0 0 -2.5 5 7.25)\">\n</g>\n"));
+}
+
+TEST(SvgDocumentTest, ElementStringIsTheTaggedSvgElementAlone) {
+  SvgDocument document(20, 10);
+  document.BeginGroup();
+  const std::string svg = document.ElementString({.id = "stage", .data = {{"scale", "1.5"}}});
+  EXPECT_EQ(svg,
+            "<svg id=\"stage\" data-scale=\"1.5\" xmlns=\"http://www.w3.org/2000/svg\" "
+            "width=\"20\" height=\"10\" viewBox=\"0 0 20 10\">\n<g>\n</g>\n</svg>\n");
+}
+
+TEST(SvgNumberTest, RoundsToAThousandthInShortestForm) {
+  EXPECT_EQ(SvgNumber(1.23456), "1.235");
+  EXPECT_EQ(SvgNumber(640), "640");
+  EXPECT_EQ(SvgNumber(-0.0001), "0");
+  EXPECT_EQ(SvgNumber(-12.5), "-12.5");
+}
+
 TEST(SvgDocumentTest, NamesAPathThatCannotBeWritten) {
   EXPECT_THAT([] { SvgDocument(1, 1).WriteFile("/nonexistent-dir/x.svg"); },
               ThrowsMessage<std::runtime_error>(HasSubstr("cannot write SVG file '/nonexistent-dir/x.svg'")));
