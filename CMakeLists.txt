@@ -11,6 +11,11 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(MICRODEX_BUILD_TESTS "Build the tests and benchmarks" ON)
+# CI builds with it (scripts/test.sh), so that a change that warns does not land.
+option(MICRODEX_WERROR "Treat compiler warnings as errors" OFF)
+if(MICRODEX_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -19,6 +19,9 @@ foreach(layer ${MICRODEX_PLANNER_LAYERS})
   set(lower_layer ${layer})
 endforeach()
 
+# gcc 12 at -O3 warns that std::sort over the first k of a std::array<int, 5> may index
+# past it (-Warray-bounds, a false positive: k <= 5), which -Werror would make fatal.
+set_source_files_properties(search/coverage_bound.cc PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
 target_link_libraries(microdex_planner_maps PUBLIC Threads::Threads)
 target_link_libraries(microdex_planner_io
   PUBLIC nlohmann_json::nlohmann_json

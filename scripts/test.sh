@@ -3,6 +3,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-bash scripts/build.sh
+MICRODEX_WERROR=ON bash scripts/build.sh  # CI: warnings are errors
 bash scripts/install.sh
 ctest --test-dir build --output-on-failure -j2 --timeout 600

@@ -62,6 +62,14 @@ add_test(NAME layers_check_catches_higher_includes
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layers_check_test
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_test.cmake)
 
+# scripts/lint.sh: the tree is clang-format and clang-tidy clean. clang-tidy takes two
+# cores for several minutes. Disabled until the tree-wide clang-format commit and the
+# clang-tidy fixes of planner/search/ land: delete the DISABLED line then.
+add_test(NAME lint_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/lint.sh format)
+add_test(NAME lint_tidy COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/lint.sh tidy)
+set_tests_properties(lint_tidy PROPERTIES TIMEOUT 3600 PROCESSORS 2)
+set_tests_properties(lint_format lint_tidy PROPERTIES DISABLED TRUE)
+
 add_subdirectory(bench)
 if(TARGET microdex)
   add_subdirectory(docs)

@@ -95,8 +95,9 @@ void DrawPanel(Canvas& canvas, const Scene& scene, int panel) {
   const HandModel& hand = scene.hand;
   const int columns = std::min<int>(scene.options.columns, scene.keys.size());
   const double side = scene.options.panel_px;
-  const Vec2 origin{kMarginPx + (panel % columns) * (side + kGapPx),
-                    kMarginPx + (panel / columns) * (side + kCaptionPx + kGapPx)};
+  const int row = panel / columns, column = panel % columns;
+  const Vec2 origin{kMarginPx + column * (side + kGapPx),
+                    kMarginPx + row * (side + kCaptionPx + kGapPx)};
   PlotArea area = scene.view;
   area.min_px = origin;
   area.max_px = origin + Vec2{side, side};
