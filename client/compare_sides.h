@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "planner/params.h"
+#include "planner/contact/params.h"
 
 namespace microdex::cli {
 

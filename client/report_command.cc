@@ -19,7 +19,7 @@
 #include "device/core/stage_settle.h"
 #include "planner/contact/grasp_model.h"
 #include "planner/io/builtin_objects.h"
-#include "planner/io/execution_figure.h"
+#include "planner/figures/execution_figure.h"
 #include "planner/io/json_values.h"
 #include "planner/maps/lazy_maps.h"
 #include "planner/search/planner.h"

@@ -8,7 +8,7 @@
 #include "planner/io/config_file.h"
 #include "planner/io/object_file.h"
 #include "planner/maps/map_sizes.h"
-#include "planner/object_warnings.h"
+#include "planner/io/object_warnings.h"
 #include "proto/convert.h"
 #include "server/map_key.h"
 #include "server/sha256.h"

@@ -56,6 +56,25 @@ add_executable(device_tests ${MICRODEX_DEVICE_CORE_TESTS})
 target_link_libraries(device_tests PRIVATE microdex::device_core GTest::gtest_main)
 gtest_discover_tests(device_tests DISCOVERY_TIMEOUT 60)
 
+# The planner's include layering: the check on the tree (the build runs it too), and the
+# check itself on small good and bad trees (the bad ones must fail).
+string(REPLACE ";" "," layer_order "${MICRODEX_PLANNER_LAYERS}")
+add_test(NAME layers_planner_tree
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DLAYERS=${layer_order}
+                 -P ${PROJECT_SOURCE_DIR}/scripts/check_layers.cmake)
+add_test(NAME layers_check_catches_higher_includes
+         COMMAND ${CMAKE_COMMAND} -DCHECK=${PROJECT_SOURCE_DIR}/scripts/check_layers.cmake
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layers_check_test
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_test.cmake)
+
+# scripts/lint.sh: the tree is clang-format and clang-tidy clean. clang-tidy takes two
+# cores for several minutes. Disabled until the tree-wide clang-format commit and the
+# clang-tidy fixes of planner/search/ land: delete the DISABLED line then.
+add_test(NAME lint_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/lint.sh format)
+add_test(NAME lint_tidy COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/lint.sh tidy)
+set_tests_properties(lint_tidy PROPERTIES TIMEOUT 3600 PROCESSORS 2)
+set_tests_properties(lint_format lint_tidy PROPERTIES DISABLED TRUE)
+
 add_subdirectory(bench)
 if(TARGET microdex)
   add_subdirectory(docs)

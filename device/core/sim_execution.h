@@ -9,7 +9,7 @@
 #include "device/core/trajectory_follower.h"
 #include "planner/geometry/pose.h"
 #include "planner/geometry/sampling.h"
-#include "planner/io/execution_figure.h"
+#include "planner/figures/execution_figure.h"
 #include "planner/search/hand_model.h"
 #include "planner/search/plan.h"
 #include "planner/trajectory/finger_trajectory.h"

@@ -2,8 +2,8 @@
 
 #include <cstdio>
 
-#include "planner/io/map_figures.h"
-#include "planner/io/parameters_text.h"
+#include "planner/figures/map_figures.h"
+#include "planner/figures/parameters_text.h"
 
 namespace microdex {
 namespace {

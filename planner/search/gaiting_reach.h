@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "planner/geometry/sampling.h"
+#include "planner/search/gaiting_path.h"
 #include "planner/search/hand_model.h"
 
 namespace microdex {
@@ -24,10 +25,10 @@ namespace microdex {
 /// without a path query, and by its heuristic (coverage_bound.h).
 class GaitingReach {
  public:
-  /// For rotations `t * dtheta_rad`, `t_min <= t <= t_max`; `sampled` and `hand` must
-  /// outlive it.
+  /// For rotations `t * dtheta_rad`, `t_min <= t <= t_max`; `sampled`, `hand` and
+  /// `cache` (the plan's, for the distance grid it shares) must outlive it.
   GaitingReach(const SampledContour& sampled, const HandModel& hand, double dtheta_rad, int t_min,
-               int t_max, double clearance_um);
+               int t_max, double clearance_um, GaitingCache& cache);
 
   /// Whether finger `finger` at `sample` may have an alone gaiting path at rotation
   /// index `t`: false is a proof that it has none. Computes the finger's flood fill at
@@ -46,6 +47,7 @@ class GaitingReach {
   int t_min_;
   int t_max_;
   double clearance_um_;
+  GaitingCache& cache_;
   // Per (finger, t - t_min): one byte per sample (1 may gait), empty until computed.
   std::vector<std::vector<std::uint8_t>> rows_;
   std::vector<std::uint8_t> detach_clear_;  // shared by the rows (AloneGaitingPaths)
