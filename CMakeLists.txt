@@ -11,6 +11,14 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(MICRODEX_BUILD_TESTS "Build the tests and benchmarks" ON)
+# The libFuzzer targets (fuzz/): a clang build of its own (scripts/fuzz.sh), every
+# library instrumented for coverage under ASan and UBSan.
+option(MICRODEX_FUZZ "Build the libFuzzer targets (clang only; see fuzz/README.md)" OFF)
+if(MICRODEX_FUZZ)
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -36,6 +44,9 @@ add_subdirectory(client/lib)
 add_subdirectory(client/dashboard)
 add_subdirectory(client/python)
 
+if(MICRODEX_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(MICRODEX_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

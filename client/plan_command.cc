@@ -17,6 +17,7 @@
 #include "client/progress_bar.h"
 #include "client/server_flags.h"
 #include "planner/contact/grasp_model.h"
+#include "planner/experiment/experiment_spec.h"
 #include "planner/io/animation_html.h"
 #include "planner/io/builtin_objects.h"
 #include "planner/io/json_values.h"
@@ -39,6 +40,7 @@ struct PlanOptions {
   std::string start = "best";
   std::optional<int> max_expansions;
   std::optional<double> time_limit_s;
+  std::optional<int> max_search_mb;
   bool json = false;
   std::string out = "microdex-out";
   bool no_files = false;
@@ -61,6 +63,9 @@ FlagParser MakeParser(PlanOptions& o) {
               "best | random | random:SEED | finger:sample,finger:sample [best]");
   p.AddInt("max-expansions", &o.max_expansions, "N", "expansion budget [none]");
   p.AddDouble("time-limit", &o.time_limit_s, "S", "time budget in seconds [none]");
+  p.AddInt("max-search-mb", &o.max_search_mb, "N",
+           "memory bound of the search in MiB, 0 for none (in-process; a server applies its own) [" +
+               std::to_string(kDefaultMaxSearchBytes >> 20) + "]");
   p.AddBool("json", &o.json, "print the plan JSON instead of the summary");
   p.AddString("out", &o.out, "DIR", "directory for the storyboard and animation [microdex-out]");
   p.AddBool("no-files", &o.no_files, "write no storyboard or animation into --out");
@@ -194,13 +199,20 @@ int RunPlanCommand(std::span<const std::string> args) {
   if (o.help) {
     std::cout << "usage: microdex plan [flags]\n\nPlans the optimal in-hand rotation (A* over "
                  "the maps, docs/model.md section 6).\nExits 0 when a plan is found, 3 for "
-                 "no_path, 4 for a budget stop, 5 for an invalid start.\n\nflags:\n"
+                 "no_path, 4 for a budget stop, 5 for an invalid start.\n\nBy default no budget of time "
+                 "or expansions decides the answer: the search runs to the exact plan,\nbounded "
+                 "only by --max-search-mb, which protects the machine (a search that would\n"
+                 "exceed it stops as timeout, reason memory, exit 4).\n\nflags:\n"
               << parser.Help() << kExitStatusHelp;
     return kExitOk;
   }
   if (!positional.empty()) throw UsageError("unexpected argument '" + positional[0] + "'");
   if (o.max_expansions && *o.max_expansions < 1) {
     throw UsageError("--max-expansions must be positive, got " + std::to_string(*o.max_expansions));
+  }
+  if (o.max_search_mb && *o.max_search_mb < 0) {
+    throw UsageError("--max-search-mb must be 0 (none) or positive, got " +
+                     std::to_string(*o.max_search_mb));
   }
   if (o.time_limit_s && !(*o.time_limit_s > 0)) {
     throw UsageError("--time-limit must be positive, got " + Format("%g", *o.time_limit_s));
@@ -215,6 +227,8 @@ int RunPlanCommand(std::span<const std::string> args) {
   request.rotate_deg = o.rotate_deg.value_or(DefaultRotationDeg(o.object));
   request.start = ParseStartSpec(o.start);
   if (o.max_expansions) request.max_expansions = static_cast<std::uint64_t>(*o.max_expansions);
+  request.max_search_bytes =
+      o.max_search_mb ? static_cast<std::uint64_t>(*o.max_search_mb) << 20 : kDefaultMaxSearchBytes;
   const StopCondition stop = o.time_limit_s ? StopCondition::After(*o.time_limit_s) : StopCondition();
 
   Plan plan;

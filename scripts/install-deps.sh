@@ -7,6 +7,8 @@ packages=(cmake g++ make pkg-config libgtest-dev libgmock-dev libbenchmark-dev l
           libpugixml-dev libcpp-httplib-dev chromium chromium-driver python3-selenium)
 # deploy/'s tests read the manifests (YAML).
 packages+=(python3-yaml)
+# The libFuzzer targets (fuzz/, scripts/fuzz.sh): clang and its fuzzer runtime.
+packages+=(clang-15 libfuzzer-15-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -4,5 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
+# The fuzz targets (clang-15, build-fuzz/), whose corpora ctest replays.
+bash scripts/fuzz.sh build
 bash scripts/install.sh
 ctest --test-dir build --output-on-failure -j2 --timeout 600

@@ -221,6 +221,7 @@ v1::PlanReply PlannerService::Search(const v1::PlanRequest& request, const Probl
   plan_request.max_expansions = request.max_expansions() > 0
                                     ? std::min<std::uint64_t>(request.max_expansions(), max_expansions)
                                     : max_expansions;
+  plan_request.max_search_bytes = kDefaultMaxSearchBytes;  // as offline `plan` and studies
   plan_request.check_gaiting = !request.has_check_gaiting() || request.check_gaiting();
   plan_request.gaiting_clearance_um = request.gaiting_clearance_um();
   double seconds = config_.limits.max_plan_seconds;

@@ -55,3 +55,9 @@ add_subdirectory(bench)
 if(TARGET microdex)
   add_subdirectory(docs)
 endif()
+
+# Every libFuzzer target once over each input of its committed corpus (fuzz/README.md).
+# The targets are a clang build of their own (build-fuzz/, `scripts/fuzz.sh build`,
+# which scripts/test.sh runs before ctest).
+add_test(NAME fuzz_corpus_replay COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh replay)
+set_tests_properties(fuzz_corpus_replay PROPERTIES TIMEOUT 600)

@@ -43,6 +43,25 @@ TEST(PlanCommandTest, StickyPolygonTurns206DegreesByRollingAlone) {
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "polygon_plan.html"));
 }
 
+// Verifies the default limit of an offline plan: the search's memory is bounded (4 GiB
+// unless --max-search-mb says otherwise), and the bound, not a budget of time or
+// expansions, is what a user lifts. Two turns from a random grasp need a search of more
+// than 1 MiB (it stops as timeout, reason memory, exit 4) and far less than the
+// default, under which it finds the plan; 0 lifts the bound.
+TEST(PlanCommandTest, SearchMemoryIsBoundedByDefaultAndTheBoundCanBeChanged) {
+  const std::string plan = "plan --rotate 720 --start random:4 --no-files --json";
+  const CliResult small = RunCli(TestDir(), plan + " --max-search-mb 1");
+  EXPECT_EQ(small.exit_code, 4) << small.err;
+  EXPECT_EQ(nlohmann::json::parse(small.out)["stop_reason"], "memory");
+  for (const std::string bound : {"", " --max-search-mb 0"}) {
+    const CliResult found = RunCli(TestDir(), plan + bound);
+    EXPECT_EQ(found.exit_code, 0) << bound << found.err;
+    EXPECT_EQ(nlohmann::json::parse(found.out)["status"], "found") << bound;
+  }
+  ExpectBadInput(RunCli(TestDir(), "plan --max-search-mb -1"), "--max-search-mb must be 0 (none) or positive, got -1");
+  EXPECT_THAT(RunCli(TestDir(), "plan --help").out, HasSubstr("--max-search-mb N "));
+}
+
 TEST(PlanCommandTest, SummaryNamesStatusCostAndFiles) {
   const auto dir = TestDir();
   const CliResult result = RunCli(dir, "plan --object builtin:polygon --rotate 90 --out out");

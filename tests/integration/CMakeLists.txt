@@ -11,7 +11,7 @@ target_compile_definitions(microdex_server_process PRIVATE
 
 add_executable(integration_tests service_test.cc remote_client_test.cc experiment_rpc_test.cc
   map_image_test.cc jobs_test.cc)
-target_link_libraries(integration_tests PRIVATE microdex_server_process GTest::gtest_main)
+target_link_libraries(integration_tests PRIVATE microdex_server_process microdex::identity GTest::gtest_main)
 add_dependencies(integration_tests microdex-server)
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
@@ -70,3 +70,17 @@ target_compile_definitions(device_day_tests PRIVATE
   MICRODEX_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
 add_dependencies(device_day_tests microdex-device microdex-server)
 gtest_discover_tests(device_day_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# The soak (microdex_soak --minutes N): both kinds of server, Redis and the daemon under
+# mixed traffic and injected faults, checked against offline answers. CI runs two
+# minutes of it; the long run is by hand (tests/bench/README.md).
+add_executable(microdex_soak soak_main.cc soak_oracle.cc soak_rig.cc device_process.cc
+  redis_process.cc)
+target_link_libraries(microdex_soak PRIVATE microdex_server_process microdex::device_dds
+  PkgConfig::HIREDIS)
+target_compile_definitions(microdex_soak PRIVATE
+  MICRODEX_DEVICE_BIN="$<TARGET_FILE:microdex-device>"
+  MICRODEX_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
+add_dependencies(microdex_soak microdex-device microdex-server)
+add_test(NAME soak_2min COMMAND microdex_soak --minutes 2 --fault-every-s 3)
+set_tests_properties(soak_2min PROPERTIES TIMEOUT 900)

@@ -33,6 +33,8 @@ class DeviceProcess {
 
   /// Sends `signal` and waits for the process; its wait status.
   int Stop(int signal);
+  /// The process id (for /proc readings), -1 once stopped.
+  pid_t pid() const { return pid_; }
   /// The daemon's stdout and stderr so far.
   std::string Log() const;
 

@@ -48,6 +48,8 @@ class ServerProcess {
 
   /// Sends `signal` and waits for the process; returns its wait status.
   int Stop(int signal);
+  /// The process id (for /proc readings), -1 once stopped.
+  pid_t pid() const { return pid_; }
   /// The server's stdout and stderr so far.
   std::string Log() const;
 

@@ -15,6 +15,8 @@
 #include <gtest/gtest.h>
 
 #include "client/lib/remote_client.h"
+#include "identity/content_id.h"
+#include "proto/convert.h"
 #include "planner/contact/grasp_model.h"
 #include "planner/geometry/sampling.h"
 #include "planner/io/builtin_objects.h"
@@ -458,6 +460,37 @@ TEST(ServiceTest, MissingOrWrongTokenIsUnauthenticated) {
   // Unauthenticated callers may still ask for health.
   options.token.clear();
   EXPECT_EQ(RemoteClient(options).HealthStatus(), "SERVING");
+}
+
+TEST(ServiceTest, RegistrationNeedsTheTokenWhenTokensAreConfigured) {
+  TempDir dir;
+  const fs::path tokens = dir.path() / "tokens";
+  std::ofstream(tokens) << "lab-token\n";
+  ServerProcess server(dir.path() / "cache", {"--tokens-file", tokens.string()});
+  const ObjectShape shape{"kite", ContourKind::kPolygon, {{0, 0}, {50, -10}, {70, 30}, {10, 40}}};
+  v1::RegisterObjectRequest request;
+  *request.mutable_shape() = ShapeToProto(shape);
+  client::ConnectOptions options = server.connect();
+  for (const std::string token : {"", "lab-token-x"}) {
+    options.token = token;
+    grpc::ClientContext context;
+    RemoteClient(options).Prepare(context);
+    v1::RegisterObjectReply reply;
+    const grpc::Status status = RemoteClient(options).stub().RegisterObject(&context, request, &reply);
+    EXPECT_EQ(status.error_code(), grpc::StatusCode::UNAUTHENTICATED) << "token '" << token << "'";
+    EXPECT_TRUE(reply.object_id().empty());
+  }
+  // Nothing was kept, in memory or on disk: the object's id is unknown to a caller
+  // with the token until that caller registers it.
+  options.token = "lab-token";
+  const RemoteClient client(options);
+  v1::PlanRequest plan;
+  plan.mutable_object()->set_object_id(ObjectId(Contour::Make(shape)));
+  plan.mutable_params()->set_step_um(2);
+  plan.set_rotation_deg(20);
+  EXPECT_EQ(PlanStatus(client, plan).error_code(), grpc::StatusCode::NOT_FOUND);
+  EXPECT_EQ(client.RegisterObject(shape), plan.object().object_id());
+  EXPECT_TRUE(PlanStatus(client, plan).ok());
 }
 
 TEST(ServiceTest, HealthServiceAnswersForTheServerAndThePlanner) {

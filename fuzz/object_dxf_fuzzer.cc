@@ -1,0 +1,13 @@
+// libFuzzer target: the DXF outline reader (--object FILE.dxf), whole and with a
+// selector (#CUT) and a unit override, then the checks every object goes through.
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "fuzz/object_check.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  microdex::fuzz::FuzzDrawing(std::string_view(reinterpret_cast<const char*>(data), size),
+                              microdex::internal::ReadDxfOutline, "CUT");
+  return 0;
+}
