@@ -7,8 +7,10 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <future>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <thread>
 #include <utility>
@@ -315,6 +317,44 @@ TEST_F(DeviceTest, EmergencyStopHaltsAbortsAndLatchesUntilReleased) {
       probe.WaitStatus("after-release", dds::GoalState::kSucceeded, 5s);
   ASSERT_TRUE(done.has_value());
   EXPECT_EQ(done->state, dds::GoalState::kSucceeded) << done->reason;
+}
+
+// Verifies that after an emergency stop mid-roll the execution reports the rotation
+// where the object halted, not the last one tracked before the stop (that was 8-10
+// degrees stale): once the call has ended, the halted object's pose, read through
+// Watch, turns it from the start by what the result says, within the tracker's
+// accuracy (well under a degree with no error sources).
+TEST_F(DeviceTest, EmergencyStopMidRollReportsTheRotationWhereTheObjectHalted) {
+  DeviceProcess device(dir_.path(), domain_, {"--no-errors"});
+  ServerProcess server(dir_.path() / "cache", ServerArgs());
+  const client::RemoteClient remote(server.connect());
+  std::atomic<bool> rolling{false};
+  std::optional<double> start_deg;  // written by the Execute thread only, read after it
+  auto execution = std::async(std::launch::async, [&] {
+    return remote.Execute(Request(v1::EXECUTION_MODE_OPEN_LOOP, 150), [&](const v1::ExecuteEvent& e) {
+      if (!e.has_pose() || !e.pose().tracking_ok()) return;
+      if (!start_deg) start_deg = e.pose().theta_deg();
+      if (std::abs(std::remainder(e.pose().theta_deg() - *start_deg, 360.0)) > 30.0) rolling = true;
+    });
+  });
+  ASSERT_TRUE(testing::WaitUntil([&] { return rolling.load(); }, 120s)) << server.Log() << device.Log();
+  remote.EmergencyStop("halt mid-roll", false);
+  ASSERT_EQ(execution.wait_for(60s), std::future_status::ready);
+  const v1::ExecuteResult result = execution.get();
+  EXPECT_FALSE(result.completed());
+  EXPECT_NE(result.reason().find("halt mid-roll"), std::string::npos) << result.reason();
+
+  std::optional<v1::TrackedPose> halted;
+  remote.Watch([&](const v1::WatchEvent& event) {
+    if (event.has_pose() && event.pose().tracking_ok()) halted = event.pose();
+    return !halted;
+  });
+  ASSERT_TRUE(halted.has_value() && start_deg.has_value());
+  const double turned = std::remainder(halted->theta_deg() - *start_deg, 360.0);
+  EXPECT_GT(turned, 30.0);
+  EXPECT_LT(turned, result.planned_reached_deg() - 5.0) << "the stop came after the roll";
+  EXPECT_NEAR(result.tracked_final_deg(), turned, 1.0) << device.Log();
+  remote.EmergencyStop("", true);
 }
 
 // Verifies that a SIGKILLed server (the executor) stops the stage: the heartbeat is
