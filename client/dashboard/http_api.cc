@@ -83,13 +83,7 @@ void PrepareAsViewer(grpc::ClientContext& context, const httplib::Request& reque
   context.set_deadline(std::chrono::system_clock::now() + kCallTimeout);
 }
 
-json BodyOf(const httplib::Request& request) {
-  try {
-    return json::parse(request.body);
-  } catch (const json::exception& e) {
-    throw std::invalid_argument(std::string("the request body is not valid JSON: ") + e.what());
-  }
-}
+json BodyOf(const httplib::Request& request) { return ParseRequestBody(request.body); }
 
 // Streams `topic` to one browser as Server-Sent Events.
 void ServeEvents(const std::shared_ptr<EventTopic>& topic, httplib::Response& response) {

@@ -8,6 +8,7 @@
 #include "client/cli_options.h"
 #include "client/lib/remote_client.h"
 #include "planner/io/builtin_objects.h"
+#include "planner/io/json_values.h"
 #include "planner/search/start_spec.h"
 
 namespace microdex::dashboard {
@@ -29,6 +30,10 @@ std::string SafeFileName(const std::string& name) {
 }
 
 }  // namespace
+
+nlohmann::json ParseRequestBody(std::string_view body) {
+  return internal::ParseJson(body, "the request body");
+}
 
 Form::Form(const nlohmann::json& body, const fs::path& upload_root) {
   if (!body.is_object() || !body.contains("args") || !body.at("args").is_array()) {

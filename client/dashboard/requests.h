@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -11,6 +12,12 @@
 #include "planner/search/planner.h"
 
 namespace microdex::dashboard {
+
+/// The JSON body of a request, nested at most as deep as any input file may be (a
+/// deeper body would overflow the stack in the messages that quote it).
+/// @throws std::invalid_argument "the request body is not valid JSON: ..." or "... nests
+/// deeper than 64 levels".
+nlohmann::json ParseRequestBody(std::string_view body);
 
 /// A form of the page as the dashboard receives it: the command-line flags of the CLI
 /// command it stands for ("args"), where "@object" and "@config" name the files the
