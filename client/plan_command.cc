@@ -18,6 +18,7 @@
 #include "client/progress_bar.h"
 #include "client/server_flags.h"
 #include "planner/contact/grasp_model.h"
+#include "planner/experiment/experiment_spec.h"
 #include "planner/figures/animation_html.h"
 #include "planner/io/builtin_objects.h"
 #include "planner/io/json_values.h"
@@ -41,6 +42,7 @@ struct PlanOptions {
   std::string start = "best";
   std::optional<std::uint64_t> max_expansions;
   std::optional<double> time_limit_s;
+  std::optional<std::int64_t> max_search_mb;
   bool json = false;
   std::string out = "microdex-out";
   bool no_files = false;
@@ -64,6 +66,10 @@ FlagParser MakeParser(PlanOptions& o) {
               "best | random | random:SEED | finger:sample,finger:sample [best]");
   p.AddInt("max-expansions", &o.max_expansions, "N", "expansion budget [none]", flags::Positive());
   p.AddDouble("time-limit", &o.time_limit_s, "S", "time budget in seconds [none]", flags::Positive());
+  p.AddInt("max-search-mb", &o.max_search_mb, "N",
+           "memory bound of the search in MiB, 0 for none (in-process; a server applies its own) [" +
+               std::to_string(kDefaultMaxSearchBytes >> 20) + "]",
+           flags::NonNegative());
   p.AddBool("json", &o.json, "print the plan JSON instead of the summary");
   p.AddString("out", &o.out, "DIR", "directory for the storyboard and animation [microdex-out]");
   p.AddBool("no-files", &o.no_files, "write no storyboard or animation into --out");
@@ -257,7 +263,10 @@ int RunPlanCommand(std::span<const std::string> args) {
   if (o.help) {
     std::cout << "usage: microdex plan [flags]\n\nPlans the optimal in-hand rotation (A* over "
                  "the maps, docs/model.md section 6).\nExits 0 when a plan is found, 3 for "
-                 "no_path, 4 for a budget stop, 5 for an invalid start.\n\nflags:\n"
+                 "no_path, 4 for a budget stop, 5 for an invalid start.\n\nBy default no budget of time "
+                 "or expansions decides the answer: the search runs to the exact plan,\nbounded "
+                 "only by --max-search-mb, which protects the machine (a search that would\n"
+                 "exceed it stops as timeout, reason memory, exit 4).\n\nflags:\n"
               << parser.Help() << kExitStatusHelp;
     return kExitOk;
   }
@@ -273,6 +282,8 @@ int RunPlanCommand(std::span<const std::string> args) {
   request.rotate_deg = o.rotate_deg.value_or(DefaultRotationDeg(o.object));
   request.start = ParseStartSpec(o.start);
   if (o.max_expansions) request.max_expansions = *o.max_expansions;
+  request.max_search_bytes =
+      o.max_search_mb ? static_cast<std::uint64_t>(*o.max_search_mb) << 20 : kDefaultMaxSearchBytes;
   const StopCondition stop = o.time_limit_s ? StopCondition::After(*o.time_limit_s) : StopCondition();
   if (o.compare) {
     if (o.html || o.csv) throw UsageError("--compare writes no animation or trajectory (--html, --csv)");
