@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs every test (ctest prints the summary).
+# Installs what is missing, builds, runs every test (ctest prints the summary), then the
+# ASan+UBSan stage (scripts/sanitize.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
 bash scripts/install.sh
 ctest --test-dir build --output-on-failure -j2 --timeout 600
+# Tests again under ASan+UBSan, in a build tree of their own (the script lists which).
+bash scripts/sanitize.sh asan

@@ -10,7 +10,8 @@ add_library(microdex_test_support STATIC ${MICRODEX_TEST_SUPPORT})
 target_include_directories(microdex_test_support PUBLIC ${PROJECT_SOURCE_DIR} ${GLPK_INCLUDE_DIR})
 target_link_libraries(microdex_test_support PUBLIC microdex::planner ${GLPK_LIBRARY})
 
-# One test executable per component; tests/<component>/ mirrors <component>/.
+# One test executable per component; tests/<component>/ mirrors <component>/. Each
+# executable labels its tests with its name (scripts/sanitize.sh picks its tests by it).
 file(GLOB_RECURSE MICRODEX_PLANNER_TESTS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/planner/*_test.cc)
 add_executable(planner_tests ${MICRODEX_PLANNER_TESTS})
@@ -18,14 +19,14 @@ target_link_libraries(planner_tests PRIVATE microdex_test_support GTest::gtest_m
 target_compile_definitions(planner_tests PRIVATE
   MICRODEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MICRODEX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS planner_tests)
 
 file(GLOB_RECURSE MICRODEX_VISION_TESTS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/vision/*_test.cc)
 add_executable(vision_tests ${MICRODEX_VISION_TESTS})
 target_link_libraries(vision_tests PRIVATE microdex::vision GTest::gtest_main GTest::gmock)
 target_compile_options(vision_tests PRIVATE -Wall -Wextra)
-gtest_discover_tests(vision_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(vision_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS vision_tests)
 
 file(GLOB_RECURSE MICRODEX_CLIENT_TESTS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/client/*_test.cc)
@@ -41,7 +42,7 @@ if(MICRODEX_CLIENT_TESTS AND TARGET microdex)
   add_dependencies(client_tests microdex)
   # contour_command_test renders and writes images.
   target_link_libraries(client_tests PRIVATE microdex::vision opencv_imgcodecs)
-  gtest_discover_tests(client_tests DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(client_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS client_tests)
 endif()
 
 # The device core (device/core): stage, simulation, follower, checks, execution.
@@ -49,7 +50,7 @@ file(GLOB MICRODEX_DEVICE_CORE_TESTS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/device/core/*_test.cc)
 add_executable(device_tests ${MICRODEX_DEVICE_CORE_TESTS})
 target_link_libraries(device_tests PRIVATE microdex::device_core GTest::gtest_main)
-gtest_discover_tests(device_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(device_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS device_tests)
 
 add_subdirectory(bench)
 if(TARGET microdex)

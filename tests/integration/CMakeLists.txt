@@ -13,7 +13,8 @@ add_executable(integration_tests service_test.cc remote_client_test.cc experimen
   map_image_test.cc jobs_test.cc)
 target_link_libraries(integration_tests PRIVATE microdex_server_process GTest::gtest_main)
 add_dependencies(integration_tests microdex-server)
-gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS integration_tests TIMEOUT 300)
 
 # The real `microdex` binary offline and with --server against a real server: the
 # same stdout and files.
@@ -21,7 +22,8 @@ add_executable(cli_integration_tests cli_test.cc cli_exit_codes_test.cc cli_proc
 target_link_libraries(cli_integration_tests PRIVATE microdex_server_process GTest::gtest_main)
 target_compile_definitions(cli_integration_tests PRIVATE MICRODEX_CLI_BIN="$<TARGET_FILE:microdex>")
 add_dependencies(cli_integration_tests microdex microdex-server)
-gtest_discover_tests(cli_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(cli_integration_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS cli_integration_tests TIMEOUT 300)
 
 # Shared deployments: replicas and batch shards sharing a real redis-server on loopback.
 find_package(PkgConfig REQUIRED)
@@ -30,7 +32,8 @@ add_executable(shared_cache_tests shared_cache_test.cc redis_outage_test.cc redi
 target_link_libraries(shared_cache_tests PRIVATE microdex_server_process PkgConfig::HIREDIS
                       GTest::gtest_main)
 add_dependencies(shared_cache_tests microdex-server)
-gtest_discover_tests(shared_cache_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(shared_cache_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS shared_cache_tests TIMEOUT 300)
 
 # The load benchmark (run by hand, see tests/bench/README.md): its own server and
 # 16 concurrent callers planning from cached maps.
@@ -58,7 +61,8 @@ target_compile_definitions(device_integration_tests PRIVATE
   MICRODEX_CLI_BIN="$<TARGET_FILE:microdex>"
   MICRODEX_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
 add_dependencies(device_integration_tests microdex-device microdex-server microdex)
-gtest_discover_tests(device_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 240)
+gtest_discover_tests(device_integration_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS device_integration_tests TIMEOUT 240)
 
 # A day of executions on one daemon (Home and ResetScene between them) against fresh
 # daemons: its own executable for its longer timeout (some 25 executions).
@@ -69,4 +73,5 @@ target_compile_definitions(device_day_tests PRIVATE
   MICRODEX_DEVICE_BIN="$<TARGET_FILE:microdex-device>"
   MICRODEX_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
 add_dependencies(device_day_tests microdex-device microdex-server)
-gtest_discover_tests(device_day_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+gtest_discover_tests(device_day_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS device_day_tests TIMEOUT 900)
