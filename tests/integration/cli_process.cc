@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "tests/integration/server_process.h"
+#include "tests/integration/wait_until.h"
 
 extern char** environ;
 
@@ -36,7 +37,7 @@ CliRun RunCli(const fs::path& cwd, const std::vector<std::string>& args) {
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw std::runtime_error("cannot start " MICRODEX_CLI_BIN);
   int status = 0;
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(300);
+  const auto end = std::chrono::steady_clock::now() + Scaled(std::chrono::seconds(300));
   while (waitpid(pid, &status, WNOHANG) != pid) {
     if (std::chrono::steady_clock::now() > end) {
       ::kill(pid, SIGKILL);

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "tests/integration/server_process.h"
+#include "tests/integration/wait_until.h"
 
 namespace microdex::testing {
 
@@ -34,7 +35,7 @@ DeviceProcess::DeviceProcess(const fs::path& dir, int domain_id, std::vector<std
                                    "--ready-file", ready.string()};
   args.insert(args.end(), extra_args.begin(), extra_args.end());
   pid_ = SpawnLogged(MICRODEX_DEVICE_BIN, args, log_path_);
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const auto end = std::chrono::steady_clock::now() + Scaled(std::chrono::seconds(60));
   while (!fs::exists(ready)) {
     if (WaitFor(pid_, std::chrono::milliseconds(0)) != -1) {
       pid_ = -1;

@@ -56,10 +56,10 @@ class Probe {
     goals_.Write({goal_id, "probe", 0.0, std::move(trajectory), object_id, hand_digest});
   }
 
-  // The first status of `goal_id` in `state` (or a terminal one), within `timeout`.
+  // The first status of `goal_id` in `state` (or a terminal one), within `timeout` (Scaled).
   std::optional<dds::GoalStatus> WaitStatus(const std::string& goal_id, dds::GoalState state,
                                             std::chrono::milliseconds timeout) {
-    const auto end = std::chrono::steady_clock::now() + timeout;
+    const auto end = std::chrono::steady_clock::now() + testing::Scaled(timeout);
     while (std::chrono::steady_clock::now() < end) {
       for (const dds::GoalStatus& s : status_.WaitAndTake(50ms)) {
         if (s.goal_id == goal_id && (s.state == state || dds::IsTerminal(s.state))) return s;
@@ -73,7 +73,7 @@ class Probe {
   // Measured finger centres from a stage state published after this call.
   std::vector<Vec2> FreshPositions() {
     stage_.Take();
-    const auto end = std::chrono::steady_clock::now() + 5s;
+    const auto end = std::chrono::steady_clock::now() + testing::Scaled(5s);
     while (std::chrono::steady_clock::now() < end) {
       std::vector<dds::StageState> states = stage_.WaitAndTake(50ms);
       if (states.empty()) continue;
@@ -333,7 +333,7 @@ TEST_F(DeviceTest, KilledServerStopsTheStage) {
     }
   });
   std::optional<std::string> goal_id;
-  const auto end = std::chrono::steady_clock::now() + 120s;
+  const auto end = std::chrono::steady_clock::now() + testing::Scaled(120s);
   while (!goal_id && std::chrono::steady_clock::now() < end) {
     for (const dds::GoalStatus& s : probe.TakeStatuses()) {
       if (s.state == dds::GoalState::kExecuting) goal_id = s.goal_id;

@@ -16,6 +16,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "tests/integration/wait_until.h"
+
 extern char** environ;
 
 namespace microdex::testing {
@@ -55,8 +57,9 @@ pid_t SpawnLogged(const std::string& binary, const std::vector<std::string>& arg
   return pid;
 }
 
+// `timeout` is Scaled like every wait of the test helpers.
 int WaitFor(pid_t pid, std::chrono::milliseconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
+  const auto end = std::chrono::steady_clock::now() + Scaled(timeout);
   while (true) {
     int status = 0;
     if (waitpid(pid, &status, WNOHANG) == pid) return status;
@@ -99,7 +102,7 @@ ServerProcess::ServerProcess(const fs::path& cache_dir, std::vector<std::string>
                                    "--ready-file", ready.string()};
   args.insert(args.end(), extra_args.begin(), extra_args.end());
   pid_ = Spawn(args, log_path_);
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const auto end = std::chrono::steady_clock::now() + Scaled(std::chrono::seconds(60));
   while (!fs::exists(ready)) {
     int status = 0;
     if (waitpid(pid_, &status, WNOHANG) == pid_) {
@@ -119,7 +122,7 @@ ServerProcess::ServerProcess(const fs::path& cache_dir, std::vector<std::string>
   metrics_port_ = std::stoi(metrics_field.substr(metrics_field.find('=') + 1));
   client::ConnectOptions options = health_options;
   options.address = address();
-  if (!client::RemoteClient(options).WaitUntilServing(std::chrono::seconds(30))) {
+  if (!client::RemoteClient(options).WaitUntilServing(Scaled(std::chrono::seconds(30)))) {
     Stop(SIGKILL);
     throw std::runtime_error("microdex-server health never answered SERVING:\n" + Log());
   }
