@@ -302,8 +302,14 @@ int main(int argc, char** argv) {
               "condition", "search", "found", "nopath", "timeout", "exp_med", "exp_p99", "exp_max",
               "cpu_med", "cpu_p99", "cpu_max", "MB_med", "MB_p99", "MB_max");
   int disagreements = 0;
+  // An optional third argument runs one case, OBJECT/CONDITION (e.g. polygon/non-sticky),
+  // so that the four cases can run as separate processes.
+  const std::string only = argc > 3 ? argv[3] : "";
   for (const std::string object : {"arbitrary", "polygon"}) {
-    for (double pull_off : {-1.0, 0.0}) disagreements += RunRandomStarts(object, pull_off, seeds);
+    for (double pull_off : {-1.0, 0.0}) {
+      const std::string name = object + (pull_off < 0 ? "/sticky" : "/non-sticky");
+      if (only.empty() || only == name) disagreements += RunRandomStarts(object, pull_off, seeds);
+    }
   }
   std::printf("load average at the end %s\n", LoadAverage().c_str());
   return disagreements == 0 ? 0 : 1;
