@@ -528,15 +528,16 @@ grpc::ServerWriteReactor<v1::JobEvent>* PlannerService::WatchJob(
 grpc::ServerUnaryReactor* PlannerService::CancelJob(grpc::CallbackServerContext* context,
                                                     const v1::JobRequest* request,
                                                     v1::JobInfo* reply) {
-  // A cancel of another replica's job goes through the shared Redis store (bounded by
-  // its timeout, but blocking): on a worker, never on gRPC's thread.
+  // At once on gRPC's thread: a cancel must not wait for a worker, since the job it
+  // stops may hold the last one. A cancel of another replica's job writes to the shared
+  // Redis store, bounded by --redis-timeout-ms.
   return runner_.Answer(
       context, reply, "CancelJob",
       [this, id = request->job_id()](v1::JobInfo& answer) {
         answer = deps_.jobs->Cancel(id, "cancelled by CancelJob");
         return Status::OK;
       },
-      RunOn::kWorker);
+      RunOn::kHandler);
 }
 
 grpc::ServerUnaryReactor* PlannerService::GetServerLoad(grpc::CallbackServerContext* context,
