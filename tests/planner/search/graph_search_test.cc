@@ -314,40 +314,6 @@ struct HandCase {
 const HandCase kHandCases[] = {
     {kStickyPolygon, "rectangular"}, {kStickyPolygon, "triangular"}, {kPolygon, "triangular"}};
 
-// Verifies A* against the brute force from random two-finger starts with hands whose
-// travel regions force gaiting (sticky and not, three fingers, 180 degrees): the
-// starts the paper's study draws, where the search needs its coverage bound most.
-TEST(GraphSearchTest, RandomStartsWithTravelRegionsEqualBruteForce) {
-  int with_gaiting = 0, without_path = 0;
-  for (const HandCase& hand_case : kHandCases) {
-    const SmallCase c = MakeCase(hand_case.config);
-    const SampledContour& sampled = c.model->sampled();
-    HandSpec spec;
-    spec.preset = hand_case.hand;
-    const HandModel hand(spec, 3, sampled.contour(), sampled.radius_um(), {});
-    const RotationGrid grid = GridFor(*c.model, 180.0);
-    const auto reaches = [&](int f, int j, int t) {
-      return hand.Reaches(f, sampled.sample(j).centre_um, t * grid.dtheta_rad);
-    };
-    for (std::uint64_t seed = 0; seed < 12; ++seed) {
-      const std::optional<GraphState> start = DrawRandomStart(*c.maps, hand, seed);
-      if (!start) continue;
-      test::BruteForceGraph brute(*c.model, 3, grid, reaches);
-      const test::BruteForceOptimum optimum = brute.Solve({*start});
-      with_gaiting += optimum.found && optimum.counts.gaiting() > 0;
-      without_path += !optimum.found;
-      SearchProblem problem = Problem(*c.model, 180.0, false);
-      problem.hooks.reaches = reaches;
-      problem.starts = {*start};
-      ExpectSameOptimum(SearchManipulationGraph(*c.maps, problem, StopCondition()), optimum,
-                        Describe(hand_case.config, 180.0) + " " + hand_case.hand + " seed " +
-                            std::to_string(seed));
-    }
-  }
-  EXPECT_GE(with_gaiting, 5);
-  EXPECT_GE(without_path + with_gaiting, 5);
-}
-
 // A gaiting answer that depends on the finger, the sample and the rotation and on the
 // other fingers (an engaged sample next to the moved one blocks it), with `may_gait`
 // the alone part: a strict necessary condition, as the planner's is. Alone, a fixed
@@ -393,11 +359,10 @@ struct SyntheticGaiting {
   }
 };
 
-// Verifies A* against the brute force from random starts with travel regions and
-// gaiting paths that fail alone (proven at once through may_gait: dead ends, left-out
-// adds) and next to other fingers (found by the lazy checks).
-TEST(GraphSearchTest, RandomStartsWithGaitingFailuresEqualBruteForce) {
-  int with_gaiting = 0, without_path = 0;
+// Holds A* against the brute force from the random two-finger starts of seeds 0-11
+// with each hand case (three fingers, 180 degrees), with SyntheticGaiting or with every
+// gaiting step allowed; counts the optima that need gaiting and the starts without a path.
+void CompareRandomStarts(bool synthetic_gaiting, int& with_gaiting, int& without_path) {
   for (const HandCase& hand_case : kHandCases) {
     const SmallCase c = MakeCase(hand_case.config);
     const SampledContour& sampled = c.model->sampled();
@@ -408,26 +373,48 @@ TEST(GraphSearchTest, RandomStartsWithGaitingFailuresEqualBruteForce) {
     const auto reaches = [&](int f, int j, int t) {
       return hand.Reaches(f, sampled.sample(j).centre_um, t * grid.dtheta_rad);
     };
-    const SyntheticGaiting gaiting{sampled.size()};
+    const SyntheticGaiting synthetic{sampled.size()};
+    const SyntheticGaiting* gaiting = synthetic_gaiting ? &synthetic : nullptr;
     for (std::uint64_t seed = 0; seed < 12; ++seed) {
       const std::optional<GraphState> start = DrawRandomStart(*c.maps, hand, seed);
       if (!start) continue;
-      test::BruteForceGraph brute(*c.model, 3, grid, reaches, gaiting.Oracle());
+      test::BruteForceGraph brute(*c.model, 3, grid, reaches,
+                                  gaiting ? gaiting->Oracle() : test::BruteForceGraph::Gaiting{});
       const test::BruteForceOptimum optimum = brute.Solve({*start});
       with_gaiting += optimum.found && optimum.counts.gaiting() > 0;
       without_path += !optimum.found;
       SearchProblem problem = Problem(*c.model, 180.0, false);
       problem.hooks.reaches = reaches;
-      gaiting.Install(problem.hooks);
+      if (gaiting) gaiting->Install(problem.hooks);
       problem.starts = {*start};
       ExpectSameOptimum(SearchManipulationGraph(*c.maps, problem, StopCondition()), optimum,
                         Describe(hand_case.config, 180.0) + " " + hand_case.hand + " seed " +
                             std::to_string(seed));
     }
   }
+}
+
+// Verifies A* against the brute force from random two-finger starts with hands whose
+// travel regions force gaiting (sticky and not, three fingers, 180 degrees): the
+// starts the paper's study draws, where the search needs its coverage bound most.
+TEST(GraphSearchTest, RandomStartsWithTravelRegionsEqualBruteForce) {
+  int with_gaiting = 0, without_path = 0;
+  CompareRandomStarts(false, with_gaiting, without_path);
+  EXPECT_GE(with_gaiting, 5);
+  EXPECT_GE(without_path + with_gaiting, 5);
+}
+
+// Verifies A* against the brute force from random starts with travel regions and
+// gaiting paths that fail alone (proven at once through may_gait: dead ends, left-out
+// adds) and next to other fingers (found by the lazy checks).
+TEST(GraphSearchTest, RandomStartsWithGaitingFailuresEqualBruteForce) {
+  int with_gaiting = 0, without_path = 0;
+  CompareRandomStarts(true, with_gaiting, without_path);
   EXPECT_GE(with_gaiting, 3);
   EXPECT_GE(without_path, 3);
 }
+
+
 
 // Counts of HeuristicChecks.
 struct HeuristicTally {
