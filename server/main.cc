@@ -123,9 +123,10 @@ int RunPrecompute(const ServerConfig& config) {
   if (!store->available()) {
     throw std::runtime_error("the map store is unavailable (see above); nothing to precompute into");
   }
-  MapCache cache({.memory_budget_bytes = config.cache_memory_bytes,
-                  .max_compute_seconds = config.limits.max_map_seconds},
-                 store);
+  MapCache::Options cache_options;
+  cache_options.memory_budget_bytes = config.cache_memory_bytes;
+  cache_options.max_compute_seconds = config.limits.max_map_seconds;
+  MapCache cache(cache_options, store);
   ProblemBuilder problems(config.limits, disk);
   const int failed =
       Precompute(jobs, shard.index, shard.count, cache, problems, config.map_threads, std::cout);
@@ -234,8 +235,9 @@ int Serve(const ServerConfig& config) {
   const std::shared_ptr<const MapStore> store = MapStoreOf(config, disk);
   const WorkerCounts counts = WorkersOf(config);
   auto pool = std::make_unique<WorkerPool>(counts.workers, config.queue_capacity, counts.map_workers);
-  MapCache::Options cache_options{.memory_budget_bytes = config.cache_memory_bytes,
-                                  .max_compute_seconds = config.limits.max_map_seconds};
+  MapCache::Options cache_options;
+  cache_options.memory_budget_bytes = config.cache_memory_bytes;
+  cache_options.max_compute_seconds = config.limits.max_map_seconds;
   // Computations run as background tasks, on at most `map_workers` workers at once.
   cache_options.run_computation = [pool = pool.get()](std::function<void()> task) {
     pool->SubmitBackground(std::move(task));
