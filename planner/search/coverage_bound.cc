@@ -87,7 +87,7 @@ CoverageBound::CoverageBound(std::span<const std::uint8_t> admissible, int finge
     }
   }
   add_order_.resize(per_finger_ ? static_cast<std::size_t>(fingers) * 2 * range : 2);
-  bytes_ = steps_.capacity() * sizeof(std::int32_t) + 
+  bytes_ = steps_.capacity() * sizeof(std::int32_t) +
            (furthest_[0].capacity() + furthest_[1].capacity()) * sizeof(std::int32_t) +
            add_order_.capacity() * sizeof(std::vector<int>);
 }

@@ -1,8 +1,5 @@
 #include "planner/search/gaiting_reach.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include "planner/search/gaiting_path.h"
 
 namespace microdex {
@@ -16,18 +13,13 @@ GaitingReach::GaitingReach(const SampledContour& sampled, const HandModel& hand,
       t_max_(t_max),
       clearance_um_(clearance_um),
       cache_(cache),
-      rows_(static_cast<std::size_t>(hand.fingers()) * (static_cast<std::size_t>(t_max) - t_min + 1)) {
-  bytes_ = rows_.capacity() * sizeof(std::vector<std::uint8_t>);
-}
+      rows_(static_cast<std::size_t>(hand.fingers()) * (static_cast<std::size_t>(t_max) - t_min + 1)) {}
 
 bool GaitingReach::MayGait(int finger, int sample, int t) {
   if (hand_.unlimited()) return true;
   std::vector<std::uint8_t>& row =
       rows_[static_cast<std::size_t>(finger) * (t_max_ - t_min_ + 1) + (t - t_min_)];
-  if (row.empty()) {
-    row = Flood(finger, t);
-    bytes_ += row.capacity();
-  }
+  if (row.empty()) row = Flood(finger, t);
   return row[sample] != 0;
 }
 
