@@ -1,6 +1,7 @@
 #include "planner/search/coverage_bound.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -70,26 +71,30 @@ CoverageBound::CoverageBound(std::span<const std::uint8_t> admissible, int finge
     }
   }
   if (per_finger_) may_gait_ = may_gait;
+  const int rows = per_finger_ ? fingers : 1;
   for (int di = 0; di < 2; ++di) {
     const int dir = Dir(di);
     std::vector<std::int32_t>& furthest = furthest_[di];
-    furthest.assign(range, 0);
-    for (int t = t_min; t <= t_max; ++t) {
-      int best = t;
-      for (int f = 0; f < (per_finger_ ? fingers : 1); ++f) {
+    furthest.assign(static_cast<std::size_t>(rows) * range, 0);
+    for (int f = 0; f < rows; ++f) {
+      for (int t = t_min; t <= t_max; ++t) {
+        int best = t;
         for (int j = 0; j < samples_; ++j) {
           if (!admissible_[j]) continue;
           const int end = t + dir * Steps(f, di, j, t);
           best = dir > 0 ? std::max(best, end) : std::min(best, end);
         }
+        furthest[f * range + (t - t_min)] = best;
       }
-      furthest[t - t_min] = best;
     }
   }
+  const std::size_t finger_masks = std::size_t{1} << fingers;
+  stop_costs_.assign(finger_masks * (fingers + 1) * finger_masks * finger_masks,
+                     std::numeric_limits<double>::quiet_NaN());
   add_order_.resize(per_finger_ ? static_cast<std::size_t>(fingers) * 2 * range : 2);
   bytes_ = steps_.capacity() * sizeof(std::int32_t) +
            (furthest_[0].capacity() + furthest_[1].capacity()) * sizeof(std::int32_t) +
-           add_order_.capacity() * sizeof(std::vector<int>);
+           add_order_.capacity() * sizeof(std::vector<int>) + stop_costs_.capacity() * sizeof(double);
 }
 
 bool CoverageBound::Addable(int finger, int sample, int t) const {
@@ -161,83 +166,143 @@ std::size_t CoverageBound::MemoHash::operator()(const MemoKey& key) const {
   return static_cast<std::size_t>(h);
 }
 
-double CoverageBound::StopCost(int k, int removes, int adds, bool has_last_removed) const {
-  // Depth-first over the orders (at most five of each kind).
-  const auto best = [&](auto&& self, int done_removes, int done_adds, bool after_remove) -> double {
-    if (done_removes == removes && done_adds == adds) return 0.0;
-    const int engaged = k - done_removes + done_adds;
+double CoverageBound::StopCost(unsigned engaged, int last_removed, unsigned removes,
+                               unsigned adds) {
+  const std::size_t masks = std::size_t{1} << fingers_;
+  double& memo =
+      stop_costs_[((engaged * (fingers_ + 1) + (last_removed + 1)) * masks + removes) * masks + adds];
+  if (!std::isnan(memo)) return memo;
+  // Depth-first over the orders (at most five steps of each kind).
+  const auto best = [&](auto&& self, unsigned now, unsigned removed, unsigned added,
+                        int last) -> double {
+    if (removed == removes && added == adds) return 0.0;
     double cost = kInfinity;
-    if (done_removes < removes && engaged >= 3) {
-      cost = costs_.remove_um + self(self, done_removes + 1, done_adds, true);
-    }
-    if (done_adds < adds && engaged < fingers_) {
-      const double add = after_remove ? std::min(costs_.readd_um, costs_.add_um) : costs_.add_um;
-      cost = std::min(cost, add + self(self, done_removes, done_adds + 1, false));
+    for (int f = 0; f < fingers_; ++f) {
+      const unsigned bit = 1u << f;
+      if ((removes & ~removed & bit) != 0 && std::popcount(now) >= 3) {
+        cost = std::min(cost, costs_.remove_um + self(self, now & ~bit, removed | bit, added, f));
+      }
+      // A finger to be removed is added back only after its remove.
+      if ((adds & ~added & bit) != 0 && (now & bit) == 0 &&
+          ((removes & bit) == 0 || (removed & bit) != 0)) {
+        const double add = f == last ? costs_.readd_um : costs_.add_um;
+        cost = std::min(cost, add + self(self, now | bit, removed, added | bit, -1));
+      }
     }
     return cost;
   };
-  return best(best, 0, 0, has_last_removed);
+  memo = best(best, engaged, 0, 0, last_removed);
+  return memo;
 }
 
-// At position p (ascending ends, capped at the target) a stop removes the r fingers
-// that end first (at least those ending at p, which block the next roll) and adds m
-// fingers that end at furthest(p) (no engaged finger ends beyond it); then every
-// finger rolls to the next end, where the next stop is. Doing a step later than
-// needed never costs more and leaves ends at least as far (furthest is
-// non-decreasing), except a re-add right after a remove, which the stop covers.
-CoverageBound::Gaiting CoverageBound::FromStop(int di, int p, const Ends& ends, int k,
-                                               bool has_last_removed) {
+void CoverageBound::Fold(Ends& ends, int& last_removed) const {
+  Ends folded;
+  folded.fill(kFree);
+  int k = 0;
+  for (int f = 0; f < fingers_; ++f) {
+    if (ends[f] != kFree) folded[k++] = ends[f];
+  }
+  std::sort(folded.begin(), folded.begin() + k);
+  last_removed = last_removed >= 0 ? k : -1;
+  ends = folded;
+}
+
+// At position p a stop removes the fingers of some set (at least those ending at p,
+// which block the next roll) and adds some free or just-removed fingers, each with the
+// end of its best run through p (a later end is never worse); then every finger rolls
+// to the next end, where the next stop is. Doing a step later than needed never costs
+// more and leaves ends at least as far (furthest is non-decreasing), except a re-add
+// right after a remove, which the stop covers.
+CoverageBound::Gaiting CoverageBound::FromStop(int di, int p, Ends ends, int last_removed,
+                                               bool must_step) {
   const int dir = Dir(di);
   const int target = dir * goal_;
-  if (ends[0] >= target) return {};
+  if (!per_finger_) Fold(ends, last_removed);
+  unsigned engaged = 0;
+  unsigned forced = 0;
+  int first = target;  // the first end of an engaged finger
+  for (int f = 0; f < fingers_; ++f) {
+    if (ends[f] == kFree) continue;
+    engaged |= 1u << f;
+    if (ends[f] == p) forced |= 1u << f;
+    first = std::min(first, ends[f]);
+  }
+  if (first >= target && !must_step) return {};
   MemoKey key{};
-  key[0] = (di << 4) | (has_last_removed ? 8 : 0) | k;
+  key[0] = (di << 4) | (must_step ? 8 : 0) | (last_removed + 1);
   key[1] = p;
-  for (int i = 0; i < k; ++i) key[2 + i] = ends[i];
+  for (int f = 0; f < fingers_; ++f) key[2 + f] = ends[f];
   if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
-  int forced = 0;
-  while (forced < k && ends[forced] == p) ++forced;
-  const int grow = std::min(target, dir * furthest_[di][dir * p - t_min_]);
-  const int most_adds = grow > p ? fingers_ : 0;
+  // The end each finger gets when added here; only those beyond p are worth adding.
+  const int range = t_max_ - t_min_ + 1;
+  Ends grown{};
+  unsigned growing = 0;
+  for (int f = 0; f < fingers_; ++f) {
+    const int row = per_finger_ ? f : 0;
+    grown[f] = std::min(target, dir * furthest_[di][row * range + (dir * p - t_min_)]);
+    if (grown[f] > p) growing |= 1u << f;
+  }
   Gaiting best{kInfinity, 0};
-  for (int removes = forced; removes <= k; ++removes) {
-    for (int adds = 0; adds <= most_adds; ++adds) {
-      const int after = k - removes + adds;
-      if (after < 2 || after > fingers_) continue;
-      Gaiting option;
-      if (removes == 0 && adds == 0) {
-        option = FromStop(di, ends[0], ends, k, false);  // roll on to the first end
-      } else {
-        option = {StopCost(k, removes, adds, has_last_removed), removes + adds};
-        if (option.cost_um == kInfinity || option.cost_um > best.cost_um) continue;
-        Ends next{};
-        int n = 0;
-        for (int i = removes; i < k; ++i) next[n++] = ends[i];
-        for (int i = 0; i < adds; ++i) next[n++] = grow;
-        if (next[0] < target) {
-          const Gaiting rest = FromStop(di, next[0], next, after, false);
-          option.cost_um += rest.cost_um;
-          option.steps += rest.steps;
+  if (forced == 0 && !must_step) best = FromStop(di, first, ends, -1, false);  // roll on
+  const unsigned all = (1u << fingers_) - 1;
+  const unsigned optional = engaged & ~forced;
+  for (unsigned extra = optional;; extra = (extra - 1) & optional) {  // every subset
+    const unsigned removes = forced | extra;
+    const unsigned candidates = ((all & ~engaged) | removes) & growing;
+    for (unsigned adds = candidates;; adds = (adds - 1) & candidates) {
+      const int after = std::popcount(engaged & ~removes) + std::popcount(adds);
+      if ((removes | adds) != 0 && after >= 2) {
+        Gaiting option{StopCost(engaged, last_removed, removes, adds),
+                       std::popcount(removes) + std::popcount(adds)};
+        if (option.cost_um != kInfinity && option.cost_um <= best.cost_um) {
+          Ends next = ends;
+          int next_first = target;
+          for (int f = 0; f < fingers_; ++f) {
+            if ((removes >> f & 1u) != 0) next[f] = kFree;
+            if ((adds >> f & 1u) != 0) next[f] = grown[f];
+            if (next[f] != kFree) next_first = std::min(next_first, next[f]);
+          }
+          if (next_first < target) {
+            const Gaiting rest = FromStop(di, next_first, next, -1, false);
+            option.cost_um += rest.cost_um;
+            option.steps += rest.steps;
+          }
+          if (option.Before(best)) best = option;
         }
       }
-      if (option.Before(best)) best = option;
+      if (adds == 0) break;
     }
+    if (extra == 0) break;
   }
   memo_.emplace(key, best);
-  bytes_ += sizeof(MemoKey) + sizeof(double) + 2 * sizeof(void*);
+  bytes_ += sizeof(MemoKey) + sizeof(Gaiting) + 2 * sizeof(void*);
   return best;
 }
 
 CoverageBound::Gaiting CoverageBound::GaitingCost(int t, std::span<const int> ends,
-                                                  bool has_last_removed) {
+                                                  int last_removed, std::optional<int> set_reach) {
   const int dir = goal_ > t ? 1 : -1;
   const int di = dir > 0 ? 0 : 1;
   const int target = dir * goal_;
-  Ends positions{};
-  const int k = static_cast<int>(ends.size());
-  for (int i = 0; i < k; ++i) positions[i] = std::min(target, dir * ends[i]);
-  std::sort(positions.begin(), positions.begin() + k);
-  return FromStop(di, dir * t, positions, k, has_last_removed);
+  Ends positions;
+  positions.fill(kFree);
+  int first = target;
+  for (int f = 0; f < fingers_; ++f) {
+    if (ends[f] == kFree) continue;
+    positions[f] = std::min(target, dir * ends[f]);
+    first = std::min(first, positions[f]);
+  }
+  const int here = dir * t;
+  if (!set_reach) return FromStop(di, here, positions, last_removed, false);
+  // No finger rolls past its own end, so neither does the set. A first gaiting step
+  // after a roll (forward or back) finds last_removed reset, and comes no cheaper than
+  // at the stop; one right here keeps the re-add of the last removed finger cheap.
+  const int stop = std::min(first, here + *set_reach);
+  if (stop == here) return FromStop(di, here, positions, last_removed, true);
+  const Gaiting later = FromStop(di, stop, positions, -1, true);
+  if (last_removed < 0) return later;
+  const Gaiting now = FromStop(di, here, positions, last_removed, true);
+  return now.Before(later) ? now : later;
 }
 
 std::span<const int> CoverageBound::AddOrder(int finger, int di, int t) {

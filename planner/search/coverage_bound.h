@@ -3,6 +3,8 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <limits>
+#include <optional>
 #include <span>
 #include <unordered_map>
 #include <vector>
@@ -18,14 +20,16 @@ namespace microdex::internal {
 /// onto is admissible, its centre stays in its travel region and t stays inside the
 /// grid: `Steps`, which ends the finger's run at its *end*. Every engaged finger rolls
 /// with every roll, so a path must remove a finger before it rolls past the finger's
-/// end, a roll needs two engaged fingers, a remove three, and a finger added at
-/// rotation t reaches at most `furthest(t)`, the end of the best run through t of any
-/// finger (non-decreasing toward the goal: a run through t also passes t + 1).
-/// `GaitingCost` solves that relaxed problem (ends instead of contact sets) exactly,
-/// least cost first, then fewest gaiting steps; its answer is a lower bound of the
-/// (gaiting cost, gaiting steps) of every real path, compared in that order, and it
-/// grows by no more than a real step along it (the search's heuristic stays
-/// consistent).
+/// end, a roll needs two engaged fingers, a remove three, and finger f added at
+/// rotation t reaches at most `furthest_f(t)`, the end of f's best run through t
+/// (non-decreasing toward the goal: a run through t also passes t + 1). `GaitingCost`
+/// solves that relaxed problem (ends instead of contact sets, fingers still named, so
+/// that a re-add is cheap only for the finger just removed and each finger keeps its
+/// own travel region) exactly, least cost first, then fewest gaiting steps; its answer
+/// is a lower bound of the (gaiting cost, gaiting steps) of every real path, compared
+/// in that order, and it grows by no more than a real step along it (the search's
+/// heuristic stays consistent). Without travel regions the fingers are alike but for
+/// the last removed one, and the bound folds their names.
 ///
 /// Directions are indexed as in the search: 0 raises t (samples move to lower
 /// indices), 1 lowers it.
@@ -79,11 +83,21 @@ class CoverageBound {
   /// rotation `t` (a valid contact), can make on its own.
   int Steps(int finger, int di, int sample, int t) const;
 
+  /// `GaitingCost`'s entry for a free finger.
+  static constexpr int kFree = std::numeric_limits<int>::min();
+
   /// The least gaiting cost of the relaxed problem from a node at rotation `t`
-  /// (!= goal) whose engaged fingers end their runs at the rotations `ends` (at least
-  /// two, at most `fingers`), with a last-removed finger waiting or not; infinity when
-  /// the goal is unreachable.
-  Gaiting GaitingCost(int t, std::span<const int> ends, bool has_last_removed);
+  /// (!= goal) where finger f ends its run at rotation `ends[f]` (`kFree` when free; at
+  /// least two engaged, one entry per finger) and `last_removed` (free, or -1) was
+  /// removed by the step that led there; infinity when the goal is unreachable. With
+  /// `set_reach`, the node's engaged set as a whole rolls exactly that many steps
+  /// toward the goal (fewer than to the goal), so a gaiting step must come by then:
+  /// the relaxed path takes its first step there (the first gaiting step of any path,
+  /// moved to that stop, leaves a relaxed path no dearer) or, to re-add the last
+  /// removed finger at its lower cost, right away; both hold for every node that a roll
+  /// or a gaiting step leads to, so the heuristic stays consistent.
+  Gaiting GaitingCost(int t, std::span<const int> ends, int last_removed,
+                      std::optional<int> set_reach = {});
 
   /// The samples at which finger `finger` may engage at rotation `t` (admissible, in
   /// its travel region), those that roll furthest toward `di` first. Built on first
@@ -95,7 +109,8 @@ class CoverageBound {
 
  private:
   static constexpr int kMaxEnds = 5;
-  // Ends as positions toward the goal (dir * t), ascending, capped at the goal's.
+  // Per finger, its end as a position toward the goal (dir * t) capped at the goal's,
+  // or kFree.
   using Ends = std::array<int, kMaxEnds>;
 
   int Index(int finger, int di, int t) const;
@@ -103,12 +118,17 @@ class CoverageBound {
   // Valid, and may be added (or removed) there.
   bool Addable(int finger, int sample, int t) const;
 
-  // The cheapest order of `removes` removes and `adds` adds at one rotation from k
-  // engaged fingers (a remove needs three, an add a free finger; an add right after a
-  // remove, or after a waiting last-removed finger, is a re-add).
-  double StopCost(int k, int removes, int adds, bool has_last_removed) const;
-  // The relaxed cost from position p with `ends[0..k)`.
-  Gaiting FromStop(int di, int p, const Ends& ends, int k, bool has_last_removed);
+  // The cheapest order, at one rotation, of removing the fingers of mask `removes` and
+  // adding those of `adds` from the fingers of mask `engaged` with `last_removed`
+  // waiting (or -1): a remove needs three engaged fingers, an add a free finger, and
+  // an add of the finger removed by the step just before is a re-add. Memoized.
+  double StopCost(unsigned engaged, int last_removed, unsigned removes, unsigned adds);
+  // The relaxed cost from position p with `ends`; with `must_step`, at least one
+  // gaiting step at p (the engaged set rolls no further).
+  Gaiting FromStop(int di, int p, Ends ends, int last_removed, bool must_step);
+  // Without travel regions fingers differ only in being the last removed: engaged ends
+  // first (ascending), then the last removed, then the other free fingers.
+  void Fold(Ends& ends, int& last_removed) const;
 
   std::vector<std::uint8_t> admissible_;
   int samples_;
@@ -122,7 +142,8 @@ class CoverageBound {
   // Per (finger, di, t) row of S entries: Steps; -1 where the contact is not valid.
   // Without travel regions one row per di holds the admissible runs (capped at S).
   std::vector<std::int32_t> steps_;
-  // Per di and t - t_min: the furthest rotation any finger engaged at t reaches.
+  // Per di, finger (one row without travel regions) and t - t_min: the furthest
+  // rotation the finger engaged at t reaches.
   std::array<std::vector<std::int32_t>, 2> furthest_;
   std::vector<std::vector<int>> add_order_;  // per Index, built lazily
   MayGaitFn may_gait_;
@@ -130,7 +151,9 @@ class CoverageBound {
   // a run at a time.
   static constexpr std::uint8_t kStuckUnknown = 2;
   std::vector<std::uint8_t> stuck_;
-  // FromStop's answers, keyed by (direction, flag, k), p and the ends.
+  // StopCost's answers by (engaged, last_removed + 1, removes, adds); NaN: unknown.
+  std::vector<double> stop_costs_;
+  // FromStop's answers, keyed by (direction, must_step, last_removed), p and the ends.
   using MemoKey = std::array<std::int32_t, kMaxEnds + 2>;
   struct MemoHash {
     std::size_t operator()(const MemoKey& key) const;

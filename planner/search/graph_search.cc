@@ -447,39 +447,44 @@ class Search {
     return *coverage_;
   }
 
-  // The rotations at which the engaged fingers of `s` end their runs toward T, plus
-  // `added_end` when a finger is about to be added with that end.
-  int RunEnds(const GraphState& s, std::array<int, kMaxPlanFingers>& ends, std::optional<int> added_end = {}) {
+  // The coverage bound's least gaiting from `s` with `last_removed` waiting (or -1),
+  // when its set rolls exactly `set_reach` steps toward T (if known) and, when `added`
+  // is a finger, with that finger about to be added with its run ending at rotation
+  // `added_end`.
+  Gaiting CoverageCost(const GraphState& s, int last_removed, std::optional<int> set_reach,
+                       int added = -1, int added_end = 0) {
     const int dir = TowardGoal(s.t);
     const int di = DirIndex(dir);
-    int k = 0;
+    std::array<int, kMaxPlanFingers> ends;
+    ends.fill(internal::CoverageBound::kFree);
     for (int f = 0; f < fingers_; ++f) {
-      if (s.sample[f] >= 0) ends[k++] = s.t + dir * Coverage().Steps(f, di, s.sample[f], s.t);
+      if (s.sample[f] < 0) continue;
+      if (Coverage().Stuck(f, s.sample[f], s.t)) return {kInfinity, 0};
+      ends[f] = s.t + dir * Coverage().Steps(f, di, s.sample[f], s.t);
     }
-    if (added_end) ends[k++] = *added_end;
-    return k;
+    if (added >= 0) ends[added] = added_end;
+    return Coverage().GaitingCost(s.t, std::span<const int>(ends.data(), fingers_), last_removed,
+                                  set_reach);
   }
 
-  // The coverage bound's least gaiting from `s` (with `added_end` as in RunEnds).
-  Gaiting CoverageCost(const GraphState& s, bool has_last_removed,
-                       std::optional<int> added_end = {}) {
-    for (int f = 0; f < fingers_; ++f) {
-      if (s.sample[f] >= 0 && Coverage().Stuck(f, s.sample[f], s.t)) return {kInfinity, 0};
-    }
-    std::array<int, kMaxPlanFingers> ends{};
-    const int k = RunEnds(s, ends, added_end);
-    return Coverage().GaitingCost(s.t, std::span<const int>(ends.data(), k), has_last_removed);
+  // How far the engaged set of the valid node `s` rolls toward T when it cannot reach
+  // T; none when it can.
+  std::optional<int> BlockedReach(const GraphState& s) {
+    const int need = Delta(s.t);
+    if (need == 0) return {};
+    const int reach = Reach(s, TowardGoal(s.t), need);
+    if (reach >= need) return {};
+    return reach;
   }
 
   // The gaiting part of the heuristic of the valid node `s`; infinite cost for a dead
   // end. None when the engaged set rolls straight to T; else at least one step of the
   // cheapest kind, and at least the coverage bound (both compared as (cost, steps)).
   Gaiting GaitTerm(const GraphState& s) {
-    const int need = Delta(s.t);
-    if (need == 0 || Reach(s, TowardGoal(s.t), need) >= need) return {};
-    const bool has_last_removed = s.last_removed >= 0;
-    return Later(Gaiting{Cheapest(s.Engaged(fingers_), has_last_removed), 1},
-                 CoverageCost(s, has_last_removed));
+    const std::optional<int> reach = BlockedReach(s);
+    if (!reach) return {};
+    return Later(Gaiting{Cheapest(s.Engaged(fingers_), s.last_removed >= 0), 1},
+                 CoverageCost(s, s.last_removed, reach));
   }
 
   static Gaiting Later(const Gaiting& a, const Gaiting& b) { return a.Before(b) ? b : a; }
@@ -658,7 +663,9 @@ class Search {
     int budget = kYieldBatch;
     for (int pos = it.next_candidate; pos < static_cast<int>(order.size()); ++pos) {
       const int x = order[pos];
-      const Gaiting rest = CoverageCost(s, false, s.t + dir * Coverage().Steps(f, di, x, s.t));
+      // The child's set may roll further than the parent's: its reach is not known yet.
+      const Gaiting rest =
+          CoverageCost(s, -1, std::nullopt, f, s.t + dir * Coverage().Steps(f, di, x, s.t));
       if (rest.cost_um == kInfinity) return;  // so is every later candidate's
       const double bound = base + rest.cost_um;
       const int bound_gait = gait_so_far + rest.steps;
@@ -938,7 +945,9 @@ class Search {
       // the node is (and its last_removed is reset).
       e.flags = kExactKey;
       if (node.blocked) {
-        const Gaiting extra = Later(Gaiting{Cheapest(k, false), 1}, CoverageCost(s, false));
+        // The child's set stops where the node's does.
+        const Gaiting extra =
+            Later(Gaiting{Cheapest(k, false), 1}, CoverageCost(s, -1, BlockedReach(s)));
         if (extra.cost_um == kInfinity) continue;
         e.f += extra.cost_um;
         e.gait += extra.steps;

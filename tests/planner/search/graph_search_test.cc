@@ -496,6 +496,9 @@ TEST(GraphSearchTest, HeuristicIsAdmissibleConsistentAndInfiniteOnlyAtDeadEnds) 
         return hand.Reaches(f, sampled.sample(j).centre_um, t * dtheta);
       }, tally);
     }
+    // The default hand: the bound folds the finger names.
+    SCOPED_TRACE(Describe(hand_case.config, 180.0) + " default hand");
+    CheckHeuristic(c, 3, 180.0, {}, tally);
   }
   HeuristicTally gaiting_tally;
   for (const HandCase& hand_case : kHandCases) {
