@@ -14,6 +14,7 @@ option(MICRODEX_BUILD_TESTS "Build the tests and benchmarks" ON)
 
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(fmt REQUIRED)  # number formatting with a chosen precision, everywhere
 find_package(PNG REQUIRED)
 find_package(pugixml REQUIRED)
 # The service (proto/, server/, client/lib/): gRPC, protobuf, prometheus-cpp, OpenSSL.

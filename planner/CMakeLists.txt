@@ -6,7 +6,7 @@ add_library(microdex_planner STATIC ${MICRODEX_PLANNER_SOURCES})
 add_library(microdex::planner ALIAS microdex_planner)
 target_include_directories(microdex_planner PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 target_link_libraries(microdex_planner
-  PUBLIC nlohmann_json::nlohmann_json Threads::Threads
+  PUBLIC nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
   PRIVATE PNG::PNG pugixml::pugixml)  # pugixml: the SVG reader (io/svg_outline.cc) only
 target_compile_options(microdex_planner PRIVATE -Wall -Wextra)
 

@@ -1,33 +1,14 @@
 #include "planner/params.h"
 
-#include <charconv>
 #include <cmath>
-#include <initializer_list>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
+#include "planner/base/number_text.h"
+
 namespace microdex {
 namespace {
-
-std::string Format(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
-
-std::string Format(std::initializer_list<double> values) {
-  std::string text = "[";
-  for (double value : values) {
-    if (text.size() > 1) text += ", ";
-    text += Format(value);
-  }
-  return text + "]";
-}
-
-std::string Format(Vec2 v) { return Format({v.x, v.y}); }
-
-std::string Format(const Vec3& v) { return Format({v.x, v.y, v.z}); }
 
 [[noreturn]] void Fail(const std::string& field, const std::string& rule,
                        const std::string& value) {
@@ -35,27 +16,27 @@ std::string Format(const Vec3& v) { return Format({v.x, v.y, v.z}); }
 }
 
 void RequireFinite(const std::string& field, double value) {
-  if (!std::isfinite(value)) Fail(field, "finite", Format(value));
+  if (!std::isfinite(value)) Fail(field, "finite", NumberText(value));
 }
 
 void RequireFinite(const std::string& field, Vec2 v) {
-  if (!std::isfinite(v.x) || !std::isfinite(v.y)) Fail(field, "finite", Format(v));
+  if (!std::isfinite(v.x) || !std::isfinite(v.y)) Fail(field, "finite", NumberListText({v.x, v.y}));
 }
 
 void RequireFinite(const std::string& field, const Vec3& v) {
   if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) {
-    Fail(field, "finite", Format(v));
+    Fail(field, "finite", NumberListText({v.x, v.y, v.z}));
   }
 }
 
 void RequirePositive(const std::string& field, double value) {
   RequireFinite(field, value);
-  if (!(value > 0)) Fail(field, "positive", Format(value));
+  if (!(value > 0)) Fail(field, "positive", NumberText(value));
 }
 
 void RequireNonNegative(const std::string& field, double value) {
   RequireFinite(field, value);
-  if (value < 0) Fail(field, "non-negative", Format(value));
+  if (value < 0) Fail(field, "non-negative", NumberText(value));
 }
 
 void ValidateHand(const HandSpec& hand, int fingers) {
@@ -78,8 +59,8 @@ void ValidateHand(const HandSpec& hand, int fingers) {
     RequireFinite(field + "region_max_um", base.region_max_um);
     if (base.region_min_um.x > base.region_max_um.x ||
         base.region_min_um.y > base.region_max_um.y) {
-      Fail(field + "region_min_um", "at most region_max_um " + Format(base.region_max_um),
-           Format(base.region_min_um));
+      Fail(field + "region_min_um", "at most region_max_um " + NumberListText({base.region_max_um.x, base.region_max_um.y}),
+           NumberListText({base.region_min_um.x, base.region_min_um.y}));
     }
   }
 }
@@ -97,13 +78,13 @@ void ValidateParams(const ModelParams& params) {
   // docs/model.md section 6: a rotation step is step_um / radius_um radians.
   const double steps_per_turn = 2 * std::numbers::pi * params.radius_um / params.step_um;
   if (!(steps_per_turn <= kMaxRotationStepsPerTurn)) {
-    Fail("radius_um / step_um", "at most " + Format(std::floor(kMaxRotationStepsPerTurn / (2 * std::numbers::pi))) +
+    Fail("radius_um / step_um", "at most " + NumberText(std::floor(kMaxRotationStepsPerTurn / (2 * std::numbers::pi))) +
              " (one turn in at most " + std::to_string(kMaxRotationStepsPerTurn) + " rotation steps)",
-         Format(params.radius_um) + " / " + Format(params.step_um));
+         NumberText(params.radius_um) + " / " + NumberText(params.step_um));
   }
   RequireNonNegative("gap_um", params.gap_um);
   if (!(params.corner_deg > 0 && params.corner_deg < 180)) {
-    Fail("corner_deg", "in (0, 180)", Format(params.corner_deg));
+    Fail("corner_deg", "in (0, 180)", NumberText(params.corner_deg));
   }
   RequireNonNegative("corner_clearance_um", params.corner_clearance_um);
   RequireNonNegative("min_margin", params.min_margin);

@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages microdex builds with, when any is missing.
 set -euo pipefail
 packages=(cmake g++ make pkg-config libgtest-dev libgmock-dev libbenchmark-dev libglpk-dev
-          nlohmann-json3-dev libpng-dev zlib1g-dev libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler prometheus-cpp-dev libssl-dev openssl python3-grpcio python3-protobuf
+          nlohmann-json3-dev libfmt-dev libpng-dev zlib1g-dev libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler prometheus-cpp-dev libssl-dev openssl python3-grpcio python3-protobuf
           cyclonedds-dev cyclonedds-tools libopencv-dev redis-server libhiredis-dev
           libpugixml-dev libcpp-httplib-dev chromium chromium-driver python3-selenium)
 # deploy/'s tests read the manifests (YAML).

@@ -3,12 +3,12 @@
 #include <initializer_list>
 #include <string_view>
 
-#include "planner/experiment/number_text.h"
+#include "planner/base/number_text.h"
 
 namespace microdex {
 namespace {
 
-std::string Number(double value) { return internal::NumberText(value); }
+std::string Number(double value) { return NumberText(value); }
 
 std::string Number(std::uint64_t value) { return std::to_string(value); }
 std::string Number(int value) { return std::to_string(value); }

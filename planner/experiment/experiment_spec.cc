@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "planner/experiment/number_text.h"
+#include "planner/base/number_text.h"
 
 namespace microdex {
 namespace {
@@ -98,7 +98,7 @@ ModelParams ConditionParams(const ExperimentObject& object, Condition condition)
     params.pull_off_uN = 0;
   } else if (!(params.pull_off_uN > 0)) {
     throw std::invalid_argument("condition 'sticky' needs pull_off_uN > 0, got " +
-                                internal::NumberText(params.pull_off_uN) + " for object '" + object.shape.name +
+                                NumberText(params.pull_off_uN) + " for object '" + object.shape.name +
                                 "' (set pull_off_uN in the configuration)");
   }
   return params;
@@ -110,10 +110,10 @@ void ValidateExperimentSpec(const ExperimentSpec& spec) {
   }
   for (auto it = spec.rotations_deg.begin(); it != spec.rotations_deg.end(); ++it) {
     if (!std::isfinite(*it)) {
-      throw std::invalid_argument("rotation amplitude must be finite, got " + internal::NumberText(*it));
+      throw std::invalid_argument("rotation amplitude must be finite, got " + NumberText(*it));
     }
     if (std::find(spec.rotations_deg.begin(), it, *it) != it) {
-      throw std::invalid_argument("rotation amplitude " + internal::NumberText(*it) + " is given twice");
+      throw std::invalid_argument("rotation amplitude " + NumberText(*it) + " is given twice");
     }
   }
   if (spec.trials < 1 || spec.trials > kMaxTrials) {

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "planner/experiment/number_text.h"
+#include "planner/base/number_text.h"
 
 namespace microdex {
 namespace {
@@ -20,7 +20,7 @@ int IndexIn(const std::vector<T>& list, const T& value, const std::string& what)
 std::tuple<int, int, int, int> KeyOf(const StudyLayout& layout, const TrialRecord& r) {
   const int object = IndexIn(layout.objects, r.object, "object '" + r.object + "'");
   const int rotation =
-      IndexIn(layout.rotations_deg, r.rotation_deg, "rotation amplitude " + internal::NumberText(r.rotation_deg));
+      IndexIn(layout.rotations_deg, r.rotation_deg, "rotation amplitude " + NumberText(r.rotation_deg));
   const int condition = IndexIn(layout.conditions, r.condition, "condition '" + ToString(r.condition) + "'");
   if (r.trial < 0 || r.trial >= layout.trials) {
     throw std::invalid_argument("trial " + std::to_string(r.trial) + " is out of range [0, " +
@@ -31,7 +31,7 @@ std::tuple<int, int, int, int> KeyOf(const StudyLayout& layout, const TrialRecor
 
 std::string RecordName(const TrialRecord& r) {
   return "object '" + r.object + "', " + ToString(r.condition) + ", rotation " +
-         internal::NumberText(r.rotation_deg) + ", trial " + std::to_string(r.trial);
+         NumberText(r.rotation_deg) + ", trial " + std::to_string(r.trial);
 }
 
 ConditionSummary SummarizeGroup(const std::string& object, Condition condition, double rotation,

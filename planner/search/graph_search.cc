@@ -1,7 +1,6 @@
 #include "planner/search/graph_search.h"
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -11,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "planner/base/number_text.h"
 #include "planner/search/bucket_pairs.h"
 #include "planner/search/coverage_bound.h"
 #include "planner/search/state_table.h"
@@ -58,29 +58,19 @@ int GraphState::Engaged(int fingers) const {
   return k;
 }
 
-namespace {
-
-std::string Format(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
-
-}  // namespace
-
 RotationGrid MakeRotationGrid(double step_um, double radius_um, double rotate_deg) {
   if (!std::isfinite(rotate_deg)) {
-    throw std::invalid_argument("rotate_deg must be a finite number, got " + Format(rotate_deg));
+    throw std::invalid_argument("rotate_deg must be a finite number, got " + NumberText(rotate_deg));
   }
   if (!(step_um > 0) || !(radius_um > 0)) {
-    throw std::invalid_argument("step_um and radius_um must be positive, got " + Format(step_um) +
-                                " and " + Format(radius_um));
+    throw std::invalid_argument("step_um and radius_um must be positive, got " + NumberText(step_um) +
+                                " and " + NumberText(radius_um));
   }
   RotationGrid grid;
   grid.dtheta_rad = step_um / radius_um;
   const double steps = rotate_deg * std::numbers::pi / 180.0 / grid.dtheta_rad;
   if (std::abs(steps) > kMaxGoalIndex) {
-    throw std::invalid_argument("rotate_deg " + Format(rotate_deg) + " needs " +
+    throw std::invalid_argument("rotate_deg " + NumberText(rotate_deg) + " needs " +
                                 std::to_string(std::llround(steps)) +
                                 " rotation steps, more than " + std::to_string(kMaxGoalIndex));
   }

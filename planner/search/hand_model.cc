@@ -1,24 +1,17 @@
 #include "planner/search/hand_model.h"
 
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
+#include "planner/base/number_text.h"
+
 namespace microdex {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-std::string Format(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
-
-std::string Format(Vec2 v) { return "[" + Format(v.x) + ", " + Format(v.y) + "]"; }
 
 Vec2 Direction(double angle_deg) {
   const double a = angle_deg * std::numbers::pi / 180.0;
@@ -82,12 +75,12 @@ void CheckBases(const std::vector<FingerBase>& bases, int fingers) {
     const std::string field = "hand.bases[" + std::to_string(i) + "].";
     if (!(b.region_min_um.x <= b.region_max_um.x && b.region_min_um.y <= b.region_max_um.y)) {
       throw std::invalid_argument(field + "region_min_um must be at most region_max_um " +
-                                  Format(b.region_max_um) + ", got " + Format(b.region_min_um));
+                                  NumberListText({b.region_max_um.x, b.region_max_um.y}) + ", got " + NumberListText({b.region_min_um.x, b.region_min_um.y}));
     }
     const Vec2 h = b.home_um;
     if (!(std::isfinite(h.x) && std::isfinite(h.y) && h.x >= b.region_min_um.x &&
           h.x <= b.region_max_um.x && h.y >= b.region_min_um.y && h.y <= b.region_max_um.y)) {
-      throw std::invalid_argument(field + "home_um must lie in its region, got " + Format(h));
+      throw std::invalid_argument(field + "home_um must lie in its region, got " + NumberListText({h.x, h.y}));
     }
   }
 }
@@ -98,7 +91,7 @@ HandModel::HandModel(const HandSpec& spec, int fingers, const Contour& contour, 
                      Vec2 object_position_um)
     : object_position_um_(object_position_um), radius_um_(radius_um) {
   if (!(radius_um > 0)) {
-    throw std::invalid_argument("radius_um must be positive, got " + Format(radius_um));
+    throw std::invalid_argument("radius_um must be positive, got " + NumberText(radius_um));
   }
   if (fingers < 1) {
     throw std::invalid_argument("fingers must be positive, got " + std::to_string(fingers));
