@@ -1,6 +1,5 @@
 #pragma once
 
-#include <cstdio>
 #include <functional>
 #include <optional>
 #include <span>
@@ -61,14 +60,5 @@ class FlagParser {
 int ParseIntFlag(const std::string& flag, const std::string& text);
 /// `text` as a finite number. @throws UsageError "--<flag> expects a number, got '<text>'".
 double ParseDoubleFlag(const std::string& flag, const std::string& text);
-
-/// `std::snprintf(format, args...)` as a string (up to 255 characters), for printing
-/// numbers with a chosen precision.
-template <typename... Args>
-std::string Format(const char* format, Args... args) {
-  char text[256];
-  std::snprintf(text, sizeof(text), format, args...);
-  return text;
-}
 
 }  // namespace microdex::cli

@@ -12,6 +12,8 @@
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <fmt/format.h>
+
 #include "client/cli_options.h"
 #include "client/commands.h"
 #include "planner/io/file_problem.h"
@@ -97,7 +99,7 @@ int RunContourCommand(std::span<const std::string> args) {
   extraction.dark_object = options.dark_object;
   if (options.epsilon_um) {
     if (!(*options.epsilon_um > 0)) {
-      throw UsageError("--epsilon-um must be positive, got " + Format("%g", *options.epsilon_um));
+      throw UsageError("--epsilon-um must be positive, got " + fmt::format("{:g}", *options.epsilon_um));
     }
     extraction.tolerance_px = *options.epsilon_um / *options.um_per_px;
   }
@@ -105,7 +107,7 @@ int RunContourCommand(std::span<const std::string> args) {
   const ObjectShape shape = vision::ExtractObject(image, *options.um_per_px, name, extraction);
   const Contour contour = Contour::Make(shape);  // what `plan` will check
   const std::string fit =
-      Format("fitted within %.3g um", FittedErrorUm(image, *options.um_per_px, extraction, contour));
+      fmt::format("fitted within {:.3g} um", FittedErrorUm(image, *options.um_per_px, extraction, contour));
   const std::string json = ObjectToJson(shape);
   if (!options.out) {
     std::cout << json;
@@ -117,8 +119,8 @@ int RunContourCommand(std::span<const std::string> args) {
   file << json;
   if (!file) throw std::runtime_error("cannot write '" + *options.out + "'");
   std::cout << "wrote " << *options.out << ": " << (shape.kind == ContourKind::kPolygon ? "polygon" : "curve")
-            << ", " << shape.points_um.size() << " points, area " << Format("%.1f", contour.area_um2())
-            << " um^2, perimeter " << Format("%.1f", contour.perimeter_um()) << " um, " << fit << "\n";
+            << ", " << shape.points_um.size() << " points, area " << fmt::format("{:.1f}", contour.area_um2())
+            << " um^2, perimeter " << fmt::format("{:.1f}", contour.perimeter_um()) << " um, " << fit << "\n";
   return kExitOk;
 }
 

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fmt/format.h>
+
 #include "client/cli_options.h"
 #include "client/commands.h"
 #include "client/lib/remote_client.h"
@@ -113,16 +115,16 @@ void PrintInfo(const v1::DeviceInfoReply& info, std::ostream& out) {
   out << "device    " << info.device_id() << " (stage " << info.stage_driver() << ", microdex "
       << info.software_version() << ")\n"
       << "object    " << info.object_name() << ", id " << info.object_id() << "\n"
-      << "hand      " << info.bases_size() << " fingers of radius " << Format("%.3f", info.finger_radius_um())
+      << "hand      " << info.bases_size() << " fingers of radius " << fmt::format("{:.3f}", info.finger_radius_um())
       << " um, digest " << info.hand_digest() << "\n";
   for (int f = 0; f < info.bases_size(); ++f) {
     const v1::FingerBase& b = info.bases(f);
-    out << "  finger " << f << "  home (" << Format("%.3f", b.home_um().x_um()) << ", "
-        << Format("%.3f", b.home_um().y_um()) << ") um, travel [" << Format("%.3f", b.region_min_um().x_um())
-        << ", " << Format("%.3f", b.region_max_um().x_um()) << "] x [" << Format("%.3f", b.region_min_um().y_um())
-        << ", " << Format("%.3f", b.region_max_um().y_um()) << "] um\n";
+    out << "  finger " << f << "  home (" << fmt::format("{:.3f}", b.home_um().x_um()) << ", "
+        << fmt::format("{:.3f}", b.home_um().y_um()) << ") um, travel [" << fmt::format("{:.3f}", b.region_min_um().x_um())
+        << ", " << fmt::format("{:.3f}", b.region_max_um().x_um()) << "] x [" << fmt::format("{:.3f}", b.region_min_um().y_um())
+        << ", " << fmt::format("{:.3f}", b.region_max_um().y_um()) << "] um\n";
   }
-  out << "camera    calibrated, RMS reprojection " << Format("%.3f", info.calibration_rms_px()) << " px\n";
+  out << "camera    calibrated, RMS reprojection " << fmt::format("{:.3f}", info.calibration_rms_px()) << " px\n";
 }
 
 }  // namespace

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fmt/format.h>
+
 #include "client/cli_options.h"
 #include "client/commands.h"
 #include "client/lib/remote_client.h"
@@ -118,16 +120,16 @@ nlohmann::json ResultJson(const v1::ExecuteResult& r, const std::string& mode) {
 }
 
 void PrintResult(const v1::ExecuteResult& r, const std::string& mode, std::ostream& out) {
-  out << "rotation  requested " << Format("%.2f", r.requested_deg()) << " deg, planned reached "
-      << Format("%.2f", r.planned_reached_deg()) << " deg\n"
+  out << "rotation  requested " << fmt::format("{:.2f}", r.requested_deg()) << " deg, planned reached "
+      << fmt::format("{:.2f}", r.planned_reached_deg()) << " deg\n"
       << "executed  " << mode << " loop, " << r.goals() << " goal(s), "
-      << Format("%.2f", r.seconds()) << " s: "
+      << fmt::format("{:.2f}", r.seconds()) << " s: "
       << (r.completed() ? std::string("completed") : "not completed: " + r.reason()) << "\n"
-      << "tracked   final rotation " << Format("%.2f", r.tracked_final_deg()) << " deg"
+      << "tracked   final rotation " << fmt::format("{:.2f}", r.tracked_final_deg()) << " deg"
       << (r.tracking_lost() ? " (the tracker lost the object in some frames: try a lower --speed-um-s)" : "")
       << "\n"
-      << "error     " << Format("%.2f", r.error_vs_planned_percent())
-      << " % vs the planned reached rotation, " << Format("%.2f", r.error_vs_requested_percent())
+      << "error     " << fmt::format("{:.2f}", r.error_vs_planned_percent())
+      << " % vs the planned reached rotation, " << fmt::format("{:.2f}", r.error_vs_requested_percent())
       << " % vs the requested one\n";
 }
 

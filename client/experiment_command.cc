@@ -15,6 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fmt/format.h>
+
 #include "client/cli_options.h"
 #include "client/commands.h"
 #include "client/object_setup.h"
@@ -208,8 +210,8 @@ void WriteReport(const ExperimentReport& report, const std::filesystem::path& di
 }
 
 // `value` in `format`, or "-" when there is no data.
-std::string OrDash(bool present, const char* format, double value) {
-  return present ? Format(format, value) : std::string("-");
+std::string OrDash(bool present, fmt::format_string<double> format, double value) {
+  return present ? fmt::vformat(fmt::string_view(format), fmt::make_format_args(value)) : std::string("-");
 }
 
 void PrintObjects(const ExperimentReport& report, std::ostream& out) {
@@ -227,14 +229,14 @@ void PrintObjects(const ExperimentReport& report, std::ostream& out) {
   for (const nlohmann::json& object : study.at("objects")) {
     out << "object    " << object.at("name").get<std::string>() << " ("
         << object.at("source").get<std::string>() << "): " << object.at("samples")
-        << " samples at step " << Format("%.4g", object.at("step_um").get<double>()) << " um, "
+        << " samples at step " << fmt::format("{:.4g}", object.at("step_um").get<double>()) << " um, "
         << object.at("initial_grasps") << " initial grasps";
     for (const auto& [condition, maps] : object.at("maps").items()) {
       if (!maps.value("full", false)) continue;
       out << "; " << condition << " |M_2| " << maps.at("M").at("2");
       if (maps.contains("d3_among_m2")) {
         out << ", D_3 among M_2 "
-            << Format("%.1f %%", 100 * maps.at("d3_among_m2").at("fraction").get<double>());
+            << fmt::format("{:.1f} %", 100 * maps.at("d3_among_m2").at("fraction").get<double>());
       }
     }
     out << "\n";
@@ -242,36 +244,36 @@ void PrintObjects(const ExperimentReport& report, std::ostream& out) {
 }
 
 void PrintResults(const ExperimentReport& report, std::ostream& out) {
-  out << Format("\n%-12s%-11s%6s%10s%18s%11s%8s%9s%9s%8s%8s\n", "object", "condition", "rot",
+  out << fmt::format("\n{:<12}{:<11}{:>6}{:>10}{:>18}{:>11}{:>8}{:>9}{:>9}{:>8}{:>8}\n", "object", "condition", "rot",
                 "converged", "rate [95% CI]", "cost mean", "sd", "median", "gaiting", "no path",
                 "budget");
   for (const ConditionSummary& r : report.summary.results) {
     const SampleStats& c = r.cost_um;
     const std::string converged = std::to_string(r.converged) + "/" + std::to_string(r.trials);
-    out << Format("%-12s%-11s%6g%10s", r.object.c_str(), ToString(r.condition).c_str(),
+    out << fmt::format("{:<12}{:<11}{:6g}{:>10}", r.object.c_str(), ToString(r.condition).c_str(),
                   r.rotation_deg, converged.c_str())
-        << Format("%6.1f%% [%4.1f,%5.1f]", 100 * r.convergence_rate, 100 * r.convergence_ci95.lo,
+        << fmt::format("{:6.1f}% [{:4.1f},{:5.1f}]", 100 * r.convergence_rate, 100 * r.convergence_ci95.lo,
                   100 * r.convergence_ci95.hi)
-        << Format("%11s%8s%9s%9s", OrDash(c.count > 0, "%.1f", c.mean).c_str(),
-                  OrDash(c.count > 1, "%.1f", c.sd).c_str(),
-                  OrDash(c.count > 0, "%.1f", c.median).c_str(),
-                  OrDash(c.count > 0, "%.2f", r.gaiting_steps_mean).c_str())
-        << Format("%8llu%8llu\n", static_cast<unsigned long long>(r.no_path),
+        << fmt::format("{:>11}{:>8}{:>9}{:>9}", OrDash(c.count > 0, "{:.1f}", c.mean).c_str(),
+                  OrDash(c.count > 1, "{:.1f}", c.sd).c_str(),
+                  OrDash(c.count > 0, "{:.1f}", c.median).c_str(),
+                  OrDash(c.count > 0, "{:.2f}", r.gaiting_steps_mean).c_str())
+        << fmt::format("{:8}{:8}\n", static_cast<unsigned long long>(r.no_path),
                   static_cast<unsigned long long>(r.budget_hit));
   }
   if (report.summary.paired.empty()) return;
   out << "\npaired over the trials that converged in both conditions: non-sticky - sticky cost\n"
-      << Format("%-12s%6s%7s%12s%9s%13s%17s\n", "object", "rot", "pairs", "diff mean", "sd",
+      << fmt::format("{:<12}{:>6}{:>7}{:>12}{:>9}{:>13}{:>17}\n", "object", "rot", "pairs", "diff mean", "sd",
                 "saving mean", "saving of means");
   for (const PairedSummary& p : report.summary.paired) {
     const bool any = p.pairs > 0;
-    out << Format("%-12s%6s%7llu", p.object.c_str(),
-                  p.rotation_deg ? Format("%g", *p.rotation_deg).c_str() : "all",
+    out << fmt::format("{:<12}{:>6}{:7}", p.object.c_str(),
+                  p.rotation_deg ? fmt::format("{:g}", *p.rotation_deg).c_str() : "all",
                   static_cast<unsigned long long>(p.pairs))
-        << Format("%12s%9s%13s%17s\n", OrDash(any, "%.1f", p.cost_difference_um.mean).c_str(),
-                  OrDash(p.pairs > 1, "%.1f", p.cost_difference_um.sd).c_str(),
-                  OrDash(any, "%.1f %%", 100 * p.relative_saving.mean).c_str(),
-                  OrDash(any, "%.1f %%", 100 * p.saving_of_means).c_str());
+        << fmt::format("{:>12}{:>9}{:>13}{:>17}\n", OrDash(any, "{:.1f}", p.cost_difference_um.mean).c_str(),
+                  OrDash(p.pairs > 1, "{:.1f}", p.cost_difference_um.sd).c_str(),
+                  OrDash(any, "{:.1f} %", 100 * p.relative_saving.mean).c_str(),
+                  OrDash(any, "{:.1f} %", 100 * p.saving_of_means).c_str());
   }
 }
 
@@ -279,10 +281,10 @@ void PrintSummary(const ExperimentReport& report, const std::vector<std::string>
                   std::ostream& out) {
   PrintObjects(report, out);
   PrintResults(report, out);
-  out << "\nwall time " << Format("%.2f s", report.timing.wall_seconds);
+  out << "\nwall time " << fmt::format("{:.2f} s", report.timing.wall_seconds);
   if (report.parts > 1) out << " (summed over " << report.parts << " parts)";
-  out << ": maps " << Format("%.2f s", report.timing.maps_seconds) << ", plans "
-      << Format("%.2f s", report.timing.plan_seconds) << " summed over threads\n";
+  out << ": maps " << fmt::format("{:.2f} s", report.timing.maps_seconds) << ", plans "
+      << fmt::format("{:.2f} s", report.timing.plan_seconds) << " summed over threads\n";
   if (!written.empty()) {
     out << "\nfiles written:\n";
     for (const std::string& path : written) out << "  " << path << "\n";

@@ -14,6 +14,8 @@
 #include <thread>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "client/cli_options.h"
 #include "client/commands.h"
 #include "client/object_setup.h"
@@ -78,12 +80,12 @@ std::string Usage(const FlagParser& parser) {
 }
 
 std::string Percent(double fraction) {
-  if (fraction > 0 && fraction < 0.001) return Format("%.2g %%", 100 * fraction);
-  return Format("%.1f %%", 100 * fraction);
+  if (fraction > 0 && fraction < 0.001) return fmt::format("{:.2g} %", 100 * fraction);
+  return fmt::format("{:.1f} %", 100 * fraction);
 }
 
 std::string Bytes(std::uint64_t bytes) {
-  return Format("%.1f GiB", static_cast<double>(bytes) / (1u << 30));
+  return fmt::format("{:.1f} GiB", static_cast<double>(bytes) / (1u << 30));
 }
 
 // Fills its last argument with the full maps up to k = 3 of a model, reporting progress.
@@ -157,7 +159,7 @@ void WriteImages(const std::string& dir, MapsRun& run) {
   };
   const ModelParams& params = run.report.params;
   const std::string condition =
-      run.non_sticky ? Format("sticky, pull-off %g uN", params.pull_off_uN) : std::string("non-sticky");
+      run.non_sticky ? fmt::format("sticky, pull-off {:g} uN", params.pull_off_uN) : std::string("non-sticky");
   both(M2Figure(run.maps, "M_2 of " + name + " (" + condition + ")"), "m2", stem + "_m2");
   if (run.non_sticky) {
     both(M2OverlayFigure(run.maps, *run.non_sticky, "M_2 of " + name + ": sticky vs non-sticky"),
@@ -166,12 +168,12 @@ void WriteImages(const std::string& dir, MapsRun& run) {
   const int removed = run.report.d3_removed_sample;
   if (removed >= 0) {
     const std::string title = "D_3 of " + name + ", removed s = " +
-                              Format("%.1f", run.report.d3_removed_s_um) + " um";
+                              fmt::format("{:.1f}", run.report.d3_removed_s_um) + " um";
     both(D3SliceFigure(run.maps, run.non_sticky ? &*run.non_sticky : nullptr, removed, title),
          "d3_slice", stem + "_d3_slice_" + std::to_string(removed));
   }
   write(ObjectFigure(*run.sampled, name + ": " + std::to_string(run.report.samples) +
-                                       " samples, step " + Format("%.3g", run.report.step_um) + " um"),
+                                       " samples, step " + fmt::format("{:.3g}", run.report.step_um) + " um"),
         "object_svg", stem + "_object.svg");
 }
 
@@ -180,8 +182,8 @@ void PrintSummary(const MapsRun& run, std::ostream& out) {
   const ModelParams& p = r.params;
   const Contour& contour = run.sampled->contour();
   out << "object    " << r.object_name << " (" << r.object << "), perimeter "
-      << Format("%.1f", contour.perimeter_um()) << " um\n"
-      << "samples   " << r.samples << " at step " << Format("%.4g", r.step_um) << " um: "
+      << fmt::format("{:.1f}", contour.perimeter_um()) << " um\n"
+      << "samples   " << r.samples << " at step " << fmt::format("{:.4g}", r.step_um) << " um: "
       << r.admissible_samples << " admissible, " << r.vertex_samples << " vertex samples\n"
       << "fingers   radius " << p.radius_um << " um, mu " << p.mu << ", pull-off " << p.pull_off_uN
       << " uN\n\n";
@@ -211,7 +213,7 @@ void PrintSummary(const MapsRun& run, std::ostream& out) {
         [&](const MapsStats& s) { return std::to_string(s.sizes.D[k]); });
   }
   row("|I_2|", [&](const MapsStats& s) { return count(s.sizes.I[2], 2); });
-  row("seconds", [](const MapsStats& s) { return Format("%.2f", s.seconds); });
+  row("seconds", [](const MapsStats& s) { return fmt::format("{:.2f}", s.seconds); });
   const auto share = [](const D3Share& s) {
     return Percent(s.fraction()) + " (" + std::to_string(s.removable) + "/" +
            std::to_string(s.compatible) + ")";
@@ -225,7 +227,7 @@ void PrintSummary(const MapsRun& run, std::ostream& out) {
          "the finger on i can be removed (({a, b, i}, i) in D_3)";
   if (r.d3_removed_sample >= 0) {
     out << ", for the removed sample i = " << r.d3_removed_sample << " (s = "
-        << Format("%.1f", r.d3_removed_s_um) << " um) and";
+        << fmt::format("{:.1f}", r.d3_removed_s_um) << " um) and";
   }
   out << " over all i.\n";
   if (!r.images.empty()) {
@@ -269,7 +271,7 @@ int RunMapsCommand(std::span<const std::string> args) {
   const std::uint64_t bytes = FullMapsBytes(*model, kMaxFullK) +
                               (non_sticky_model ? FullMapsBytes(*non_sticky_model, kMaxFullK) : 0);
   if (bytes > kMaxMapsBytes) {
-    throw std::invalid_argument("step_um " + Format("%g", params.step_um) + " gives " +
+    throw std::invalid_argument("step_um " + fmt::format("{:g}", params.step_um) + " gives " +
                                 std::to_string(sampled.size()) + " samples, whose full maps need " +
                                 Bytes(bytes) + ", more than the limit of " + Bytes(kMaxMapsBytes) +
                                 "; choose a larger step");

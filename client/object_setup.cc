@@ -3,6 +3,8 @@
 #include <cctype>
 #include <iostream>
 
+#include <fmt/format.h>
+
 #include "planner/io/config_file.h"
 #include "planner/object_warnings.h"
 
@@ -21,7 +23,7 @@ void AddDrawingFlags(FlagParser& parser, DrawingFlags& flags) {
                    "units; none stated: 1]");
   parser.AddDouble("chord-um", &flags.chord_um, "X",
                    "largest distance between a drawing's curve and its chords, in um [" +
-                       Format("%g", kDefaultChordalToleranceUm) + "]");
+                       fmt::format("{:g}", kDefaultChordalToleranceUm) + "]");
 }
 
 ObjectSetup LoadObjectSetup(const std::string& spec, const std::optional<std::string>& config,

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "client/cli_options.h"
 #include "client/commands.h"
 #include "client/lib/remote_client.h"
@@ -86,7 +88,7 @@ std::string Contacts(const PlanStep& step) {
   std::string out;
   for (const PlanContact& c : step.contacts) {
     out += (out.empty() ? "" : ", ") + std::string("finger ") + std::to_string(c.finger) +
-           " @ " + std::to_string(c.sample) + " (s " + Format("%.1f", c.s_um) + ")";
+           " @ " + std::to_string(c.sample) + " (s " + fmt::format("{:.1f}", c.s_um) + ")";
   }
   return out;
 }
@@ -98,41 +100,41 @@ void PrintSteps(const Plan& plan, std::ostream& out) {
     if (step.action == StepAction::kRoll) {
       std::size_t last = k;
       while (last + 1 < plan.steps.size() && plan.steps[last + 1].action == StepAction::kRoll) ++last;
-      out << "  roll x" << (last - k + 1) << " to " << Format("%.2f", plan.steps[last].rotation_deg)
+      out << "  roll x" << (last - k + 1) << " to " << fmt::format("{:.2f}", plan.steps[last].rotation_deg)
           << " deg\n";
       k = last;
       continue;
     }
     out << "  " << ToString(step.action);
     if (step.finger >= 0) out << " finger " << step.finger;
-    out << " at " << Format("%.2f", step.rotation_deg) << " deg: " << Contacts(step) << "\n";
+    out << " at " << fmt::format("{:.2f}", step.rotation_deg) << " deg: " << Contacts(step) << "\n";
   }
 }
 
 void PrintSummary(const ObjectSetup& setup, const Plan& plan, std::ostream& out) {
   const ModelParams& p = setup.params;
   out << "object    " << setup.name << " (" << setup.spec << "), " << plan.samples
-      << " samples at step " << Format("%.4g", plan.step_um) << " um\n"
+      << " samples at step " << fmt::format("{:.4g}", plan.step_um) << " um\n"
       << "fingers   " << p.fingers << ", radius " << p.radius_um << " um, mu " << p.mu
       << ", pull-off " << p.pull_off_uN << " uN, hand " << p.hand.preset << "\n"
-      << "rotation  requested " << Format("%.2f", plan.rotation_deg_requested) << " deg, goal "
-      << plan.goal_index << " steps of " << Format("%.3f", plan.rotation_step_deg) << " deg = "
-      << Format("%.2f", plan.rotation_deg_reached) << " deg\n"
+      << "rotation  requested " << fmt::format("{:.2f}", plan.rotation_deg_requested) << " deg, goal "
+      << plan.goal_index << " steps of " << fmt::format("{:.3f}", plan.rotation_step_deg) << " deg = "
+      << fmt::format("{:.2f}", plan.rotation_deg_reached) << " deg\n"
       << "status    " << ToString(plan.status);
   if (!plan.stop_reason.empty()) out << " (" << plan.stop_reason << " budget)";
   if (!plan.reason.empty()) out << ": " << plan.reason;
   out << "\n";
   if (plan.status == PlanStatus::kFound) {
-    out << "cost      " << Format("%.3f", plan.cost_um) << " um: " << plan.roll_steps << " rolls, "
+    out << "cost      " << fmt::format("{:.3f}", plan.cost_um) << " um: " << plan.roll_steps << " rolls, "
         << plan.add_steps << " adds, " << plan.readd_steps << " re-adds, " << plan.remove_steps
         << " removes (" << plan.gaiting_steps << " gaiting steps)\n"
-        << "margin    " << Format("%.4g", plan.min_margin) << " (smallest along the plan)\n"
-        << "drift     " << Format("%.3g", plan.max_contact_drift_um)
+        << "margin    " << fmt::format("{:.4g}", plan.min_margin) << " (smallest along the plan)\n"
+        << "drift     " << fmt::format("{:.3g}", plan.max_contact_drift_um)
         << " um (largest contact drift of equal rolling steps)\n"
         << "steps:\n";
     PrintSteps(plan, out);
   }
-  out << "search    " << plan.expansions << " expansions, " << Format("%.3g", plan.seconds) << " s\n";
+  out << "search    " << plan.expansions << " expansions, " << fmt::format("{:.3g}", plan.seconds) << " s\n";
 }
 
 // Writes the storyboard, animation and trajectory that the options ask for; returns
@@ -157,7 +159,7 @@ std::vector<std::string> WriteFiles(const PlanOptions& o, const std::string& nam
     written.push_back(*path);
   }
   AnimationOptions animation;
-  animation.title = name + ": " + Format("%.1f", plan.rotation_deg_reached) + " deg";
+  animation.title = name + ": " + fmt::format("{:.1f}", plan.rotation_deg_reached) + " deg";
   if (o.speed_um_per_s) animation.trajectory.max_speed_um_per_s = *o.speed_um_per_s;
   if (html) {
     internal::WriteFileText(*html, AnimationHtml(plan, sampled, hand, animation));
@@ -203,7 +205,7 @@ int RunPlanCommand(std::span<const std::string> args) {
     throw UsageError("--max-expansions must be positive, got " + std::to_string(*o.max_expansions));
   }
   if (o.time_limit_s && !(*o.time_limit_s > 0)) {
-    throw UsageError("--time-limit must be positive, got " + Format("%g", *o.time_limit_s));
+    throw UsageError("--time-limit must be positive, got " + fmt::format("{:g}", *o.time_limit_s));
   }
 
   const ObjectSetup setup = LoadObjectSetup(o.object, o.config, o.step_um, o.drawing.Options());

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <utility>
 
+#include <fmt/format.h>
 
 namespace microdex::cli {
 namespace {
@@ -28,8 +29,8 @@ void AddQuietFlag(FlagParser& parser, bool* quiet) {
 std::string FormatDuration(double seconds) {
   const long total = std::lround(std::max(0.0, seconds));
   if (total < 60) return std::to_string(total) + "s";
-  if (total < 3600) return Format("%ldm%02lds", total / 60, total % 60);
-  return Format("%ldh%02ldm", total / 3600, total % 3600 / 60);
+  if (total < 3600) return fmt::format("{}m{:02}s", total / 60, total % 60);
+  return fmt::format("{}h{:02}m", total / 3600, total % 3600 / 60);
 }
 
 std::string ProgressLine(const std::string& label, double fraction, double elapsed_seconds,
@@ -40,7 +41,7 @@ std::string ProgressLine(const std::string& label, double fraction, double elaps
   fraction = std::min(fraction, 1.0);
   const int filled = static_cast<int>(fraction * kBarWidth);
   std::string line = label + " [" + std::string(filled, '#') + std::string(kBarWidth - filled, '.') +
-                     "] " + Format("%3d%%", static_cast<int>(100 * fraction)) + " " +
+                     "] " + fmt::format("{:3}%", static_cast<int>(100 * fraction)) + " " +
                      FormatDuration(elapsed_seconds);
   if (fraction > 0) {
     line += ", ETA " + FormatDuration(elapsed_seconds * (1 - fraction) / fraction);

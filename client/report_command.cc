@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fmt/format.h>
+
 #include "client/cli_options.h"
 #include "client/commands.h"
 #include "client/object_setup.h"
@@ -174,20 +176,20 @@ Row RunScenario(const PaperScenario& scenario, ExecutionMode mode,
 }
 
 std::string ErrorSources(const device::SimulationErrors& e) {
-  return "finger radius x" + Format("%.3f", e.finger_radius_scale) + ", calibration scale " +
-         Format("%+.2f", 100 * e.calibration_scale_error) + " % and rotation " +
-         Format("%.2f", e.calibration_rotation_deg) + " deg, repeatability " +
-         Format("%.2f", 100 * e.repeatability_fraction_of_radius) + " % of r, seed " +
+  return "finger radius x" + fmt::format("{:.3f}", e.finger_radius_scale) + ", calibration scale " +
+         fmt::format("{:+.2f}", 100 * e.calibration_scale_error) + " % and rotation " +
+         fmt::format("{:.2f}", e.calibration_rotation_deg) + " deg, repeatability " +
+         fmt::format("{:.2f}", 100 * e.repeatability_fraction_of_radius) + " % of r, seed " +
          std::to_string(e.seed);
 }
 
 std::string PoseSourceText(const std::string& pose) {
   if (pose == "vision") {
     return "vision: synthetic 1024 x 1024 frames tracked by ECC, " +
-           Format("%.0f", 1.0 / kVisionFramePeriodS) + " frames/s of stage time";
+           fmt::format("{:.0f}", 1.0 / kVisionFramePeriodS) + " frames/s of stage time";
   }
-  return "truth + Gaussian tracking noise (" + Format("%.2f", kTrackingSdUm) + " um, " +
-         Format("%.3f", kTrackingSdDeg) + " deg sd)";
+  return "truth + Gaussian tracking noise (" + fmt::format("{:.2f}", kTrackingSdUm) + " um, " +
+         fmt::format("{:.3f}", kTrackingSdDeg) + " deg sd)";
 }
 
 void PrintTable(const std::vector<Row>& rows, const device::SimulationErrors& errors,
@@ -195,11 +197,11 @@ void PrintTable(const std::vector<Row>& rows, const device::SimulationErrors& er
   out << "execution on the simulated stage\n"
       << "error sources  " << ErrorSources(errors) << "\n"
       << "pose source    " << PoseSourceText(pose) << "\n\n"
-      << Format("%-10s %-12s %9s %9s %9s %9s %10s %10s %7s\n", "scenario", "mode", "requested",
+      << fmt::format("{:<10} {:<12} {:>9} {:>9} {:>9} {:>9} {:>10} {:>10} {:>7}\n", "scenario", "mode", "requested",
                 "planned", "tracked", "true", "err/plan", "err/req", "paper");
   for (const Row& row : rows) {
     const ExecutionResult& r = row.result;
-    out << Format("%-10s %-12s %9.2f %9.2f %9.2f %9.2f %8.3f %% %8.3f %% %5.2f %%\n",
+    out << fmt::format("{:<10} {:<12} {:9.2f} {:9.2f} {:9.2f} {:9.2f} {:8.3f} % {:8.3f} % {:5.2f} %\n",
                   row.scenario.c_str(), device::ToString(row.mode).c_str(), r.requested_deg,
                   r.planned_reached_deg, r.tracked_final_deg, r.true_final_deg,
                   r.ErrorVsPlannedPercent(), r.ErrorVsRequestedPercent(), row.paper_error_percent);

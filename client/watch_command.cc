@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fmt/format.h>
+
 #include "client/cli_options.h"
 #include "client/commands.h"
 #include "client/device_calls.h"
@@ -34,9 +36,9 @@ nlohmann::json EventJson(const v1::WatchEvent& event) {
 std::string EventLine(const v1::WatchEvent& event) {
   if (event.has_pose()) {
     const v1::TrackedPose& p = event.pose();
-    return "pose  frame " + std::to_string(p.frame()) + ": x " + Format("%.3f", p.x_um()) + " um, y " +
-           Format("%.3f", p.y_um()) + " um, theta " + Format("%.3f", p.theta_deg()) + " deg, " +
-           (p.tracking_ok() ? "tracking" : "LOST") + ", score " + Format("%.3f", p.score());
+    return "pose  frame " + std::to_string(p.frame()) + ": x " + fmt::format("{:.3f}", p.x_um()) + " um, y " +
+           fmt::format("{:.3f}", p.y_um()) + " um, theta " + fmt::format("{:.3f}", p.theta_deg()) + " deg, " +
+           (p.tracking_ok() ? "tracking" : "LOST") + ", score " + fmt::format("{:.3f}", p.score());
   }
   const v1::GoalUpdate& g = event.goal();
   return "goal  " + g.goal_id() + ": " + GoalStateName(g.state()) +
@@ -56,7 +58,7 @@ int RunWatchCommand(std::span<const std::string> args) {
   parser.AddInt("count", &count, "N", "stop after N events [never]");
   parser.AddDouble("idle-timeout", &idle_timeout_s, "S",
                    "fail when no event comes for S seconds (no device running?) [" +
-                       Format("%g", kDefaultIdleTimeoutS) + "]");
+                       fmt::format("{:g}", kDefaultIdleTimeoutS) + "]");
   parser.AddBool("json", &json, "one JSON object a line");
   parser.AddString("token-file", &remote.token_file, "FILE", "bearer token for --server [$MICRODEX_TOKEN]");
   parser.AddString("ca-file", &remote.ca_file, "FILE", "CA certificate of a TLS --server");
@@ -73,7 +75,7 @@ int RunWatchCommand(std::span<const std::string> args) {
   if (!remote.server) throw UsageError("--server ADDR is required");
   if (count && *count < 1) throw UsageError("--count must be positive, got " + std::to_string(*count));
   const double idle_s = idle_timeout_s.value_or(kDefaultIdleTimeoutS);
-  if (!(idle_s > 0)) throw UsageError("--idle-timeout must be positive, got " + Format("%g", idle_s));
+  if (!(idle_s > 0)) throw UsageError("--idle-timeout must be positive, got " + fmt::format("{:g}", idle_s));
   const std::unique_ptr<client::RemoteClient> client = ConnectToServer(remote);
   int seen = 0;
   bool active = true;
@@ -87,7 +89,7 @@ int RunWatchCommand(std::span<const std::string> args) {
   });
   if (!active) {
     throw ExitError(kExitDeviceError, "no event from the device of microdex-server at " + *remote.server +
-                                          " for " + Format("%g", idle_s) +
+                                          " for " + fmt::format("{:g}", idle_s) +
                                           " s: is microdex-device running on its --device-domain?");
   }
   return kExitOk;

@@ -1,13 +1,14 @@
 #include "server/device_bridge_execution.h"
 
 #include <atomic>
-#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
+
+#include <fmt/format.h>
 
 #include "device/core/trajectory.h"
 #include "identity/content_id.h"
+#include "planner/base/number_text.h"
 #include "planner/trajectory/closed_loop.h"
 #include "planner/trajectory/finger_trajectory.h"
 #include "planner/trajectory/plan_geometry.h"
@@ -34,12 +35,6 @@ constexpr double kSettleS = 0.1;
 constexpr double kFinishGraceS = 10.0;
 
 std::atomic<std::uint64_t> goal_counter{0};
-
-// `value` as the shortest text that reads back the same ("1e-09", not "0.000000").
-std::string Number(double value) {
-  char text[32];
-  return std::string(text, std::to_chars(text, text + sizeof text, value).ptr);
-}
 
 // The object's rotation, unwrapped over successive tracked poses (each frame turns
 // the object by far less than half a turn).
@@ -227,13 +222,11 @@ std::optional<std::string> StartMismatch(const Pose2& tracked, const Pose2& star
   const double distance = Norm(tracked.position_um - start.position_um);
   const double turn_deg = std::abs(std::remainder(tracked.theta_rad - start.theta_rad, 2 * std::numbers::pi)) * kDegPerRad;
   if (distance <= kStartToleranceUm && turn_deg <= kStartToleranceDeg) return std::nullopt;
-  char text[256];
-  std::snprintf(text, sizeof(text),
-                "the object lies at (%.3f, %.3f) um, %.2f deg, the plan starts it at (%.3f, %.3f) um, %.2f deg "
-                "(at most %.1f um and %.1f deg apart): reset the scene",
-                tracked.position_um.x, tracked.position_um.y, tracked.theta_rad * kDegPerRad, start.position_um.x,
-                start.position_um.y, start.theta_rad * kDegPerRad, kStartToleranceUm, kStartToleranceDeg);
-  return text;
+  return fmt::format(
+      "the object lies at ({:.3f}, {:.3f}) um, {:.2f} deg, the plan starts it at ({:.3f}, {:.3f}) um, {:.2f} deg "
+      "(at most {:.1f} um and {:.1f} deg apart): reset the scene",
+      tracked.position_um.x, tracked.position_um.y, tracked.theta_rad * kDegPerRad, start.position_um.x,
+      start.position_um.y, start.theta_rad * kDegPerRad, kStartToleranceUm, kStartToleranceDeg);
 }
 
 // The device's info, waiting for it a moment after the device shows up.
@@ -300,14 +293,14 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
   options.max_speed_um_per_s = request.has_finger_speed_um_per_s() ? request.finger_speed_um_per_s()
                                                                    : kDefaultSpeedUmPerS;
   if (!(options.max_speed_um_per_s >= kMinSpeedUmPerS && options.max_speed_um_per_s <= kMaxSpeedUmPerS)) {
-    throw std::invalid_argument("finger_speed_um_per_s must be in " + Number(kMinSpeedUmPerS) + ".." +
-                                Number(kMaxSpeedUmPerS) + ", got " + Number(options.max_speed_um_per_s));
+    throw std::invalid_argument("finger_speed_um_per_s must be in " + NumberText(kMinSpeedUmPerS) + ".." +
+                                NumberText(kMaxSpeedUmPerS) + ", got " + NumberText(options.max_speed_um_per_s));
   }
   const double link_timeout_ms = request.has_link_timeout_ms() ? request.link_timeout_ms() : 0.0;
   if (request.has_link_timeout_ms() &&
       !(link_timeout_ms >= kMinLinkTimeoutMs && link_timeout_ms <= kMaxLinkTimeoutMs)) {
-    throw std::invalid_argument("link_timeout_ms must be in " + Number(kMinLinkTimeoutMs) + ".." +
-                                Number(kMaxLinkTimeoutMs) + ", got " + Number(link_timeout_ms));
+    throw std::invalid_argument("link_timeout_ms must be in " + NumberText(kMinLinkTimeoutMs) + ".." +
+                                NumberText(kMaxLinkTimeoutMs) + ", got " + NumberText(link_timeout_ms));
   }
   if (request.mode() != v1::EXECUTION_MODE_OPEN_LOOP && request.mode() != v1::EXECUTION_MODE_CLOSED_LOOP) {
     throw std::invalid_argument("mode must be open loop (0) or closed loop (1), got " +
@@ -322,8 +315,8 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
     return result;
   }
   if (found.goal_index == 0) {
-    throw std::invalid_argument("the requested rotation of " + Number(found.rotation_deg_requested) +
-                                " deg rounds to 0 rotation steps of " + Number(found.rotation_step_deg) +
+    throw std::invalid_argument("the requested rotation of " + NumberText(found.rotation_deg_requested) +
+                                " deg rounds to 0 rotation steps of " + NumberText(found.rotation_step_deg) +
                                 " deg: nothing to execute");
   }
   const std::optional<dds::DeviceInfo> device = FreshInfo(bridge);
@@ -333,9 +326,9 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
   const std::vector<TrajectoryFrame> frames =
       BuildTrajectory(plan, problem.sampled(), problem.hand(), options);
   if (!frames.empty() && frames.back().time_s > kMaxExecutionS) {
-    throw std::invalid_argument("the trajectory would take " + Number(frames.back().time_s) +
-                                " s at finger_speed_um_per_s " + Number(options.max_speed_um_per_s) +
-                                ", longer than " + Number(kMaxExecutionS) + " s: raise the speed");
+    throw std::invalid_argument("the trajectory would take " + NumberText(frames.back().time_s) +
+                                " s at finger_speed_um_per_s " + NumberText(options.max_speed_um_per_s) +
+                                ", longer than " + NumberText(kMaxExecutionS) + " s: raise the speed");
   }
   if (!bridge.WaitForDevice(kDeviceWait)) {
     throw DeviceUnavailable("no microdex-device answers in DDS domain " + std::to_string(bridge.domain_id()));

@@ -1,8 +1,9 @@
 #include "server/problem.h"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
+
+#include <fmt/format.h>
 
 #include "planner/io/builtin_objects.h"
 #include "planner/io/config_file.h"
@@ -17,12 +18,6 @@ namespace {
 
 // Problems kept for repeated requests.
 constexpr size_t kMaxProblems = 256;
-
-std::string Format(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof(text), format, value);
-  return text;
-}
 
 // Contour::Make with no limits of its own: the server checks its limits itself, so
 // that a request over one gets RESOURCE_EXHAUSTED rather than INVALID_ARGUMENT.
@@ -75,9 +70,9 @@ std::shared_ptr<const Contour> ProblemBuilder::MakeContour(const ObjectShape& sh
   }
   auto contour = std::make_shared<const Contour>(Contour::Make(shape, Unlimited()));
   if (contour->perimeter_um() > limits_.max_perimeter_um) {
-    throw LimitError("the object's perimeter is " + Format("%g", contour->perimeter_um()) +
+    throw LimitError("the object's perimeter is " + fmt::format("{:g}", contour->perimeter_um()) +
                      " um, more than the server's limit of " +
-                     Format("%g", limits_.max_perimeter_um) + " um");
+                     fmt::format("{:g}", limits_.max_perimeter_um) + " um");
   }
   return contour;
 }
@@ -165,8 +160,8 @@ std::shared_ptr<const Problem> ProblemBuilder::Build(const v1::ObjectRef& object
   const Contour& contour = *resolved.contour;
   const double samples = std::max(3.0, std::round(contour.perimeter_um() / params.step_um));
   if (samples > limits_.max_samples) {
-    throw LimitError("step_um " + Format("%g", params.step_um) + " gives " +
-                     Format("%.0f", samples) + " samples, more than the server's limit of " +
+    throw LimitError("step_um " + fmt::format("{:g}", params.step_um) + " gives " +
+                     fmt::format("{:.0f}", samples) + " samples, more than the server's limit of " +
                      std::to_string(limits_.max_samples));
   }
   ContourLimits sample_limits = Unlimited();
@@ -179,11 +174,11 @@ std::shared_ptr<const Problem> ProblemBuilder::Build(const v1::ObjectRef& object
                                                  MapKey(contour, params, kMaxFullK), kMaxFullK);
   const std::uint64_t bytes = FullMapsBytes(*problem->model(), kMaxFullK);
   if (bytes > limits_.max_map_bytes) {
-    throw LimitError("step_um " + Format("%g", params.step_um) + " gives " +
+    throw LimitError("step_um " + fmt::format("{:g}", params.step_um) + " gives " +
                      std::to_string(sampled->size()) + " samples, whose full maps need " +
-                     Format("%.0f", static_cast<double>(bytes) / (1 << 20)) +
+                     fmt::format("{:.0f}", static_cast<double>(bytes) / (1 << 20)) +
                      " MiB, more than the server's limit of " +
-                     Format("%.0f", static_cast<double>(limits_.max_map_bytes) / (1 << 20)) +
+                     fmt::format("{:.0f}", static_cast<double>(limits_.max_map_bytes) / (1 << 20)) +
                      " MiB");
   }
   std::lock_guard lock(mutex_);

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <thread>
 
+#include <fmt/format.h>
+
 #include "client/cli_options.h"
 #include "client/commands.h"
 #include "client/dashboard/assets.h"
@@ -303,7 +305,7 @@ void HttpApi::PlanPage(const httplib::Request& request, httplib::Response& respo
       board.mu = params.mu;
       out["storyboard_svg"] = FigureSvg(StoryboardFigure(plan, sampled, hand, board));
       AnimationOptions animation;
-      animation.title = call.setup.name + ": " + cli::Format("%.1f", plan.rotation_deg_reached) + " deg";
+      animation.title = call.setup.name + ": " + fmt::format("{:.1f}", plan.rotation_deg_reached) + " deg";
       out["animation_html"] = AnimationHtml(plan, sampled, hand, animation);
       std::ostringstream csv;
       WriteTrajectoryCsv(BuildTrajectory(plan, sampled, hand, animation.trajectory), csv);

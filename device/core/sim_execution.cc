@@ -6,7 +6,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "device/core/format_text.h"
+#include <fmt/format.h>
+
 #include "planner/trajectory/closed_loop.h"
 #include "planner/trajectory/plan_geometry.h"
 
@@ -87,7 +88,7 @@ ExecutionResult ExecuteInSimulation(const Plan& plan, const SampledContour& samp
   }
   if (!(options.control_period_s > 0) || !(options.tracking_period_s > 0)) {
     throw std::invalid_argument(
-        internal::FormatText("the control and tracking periods must be positive, got %g s and %g s",
+        fmt::format("the control and tracking periods must be positive, got {:g} s and {:g} s",
                              options.control_period_s, options.tracking_period_s));
   }
   Plan filled = plan;
@@ -118,7 +119,7 @@ ExecutionResult ExecuteInSimulation(const Plan& plan, const SampledContour& samp
     }
     if (auto failure = RunStep(ToStageTrajectory(frames), world, options, measure, clock_s,
                                next_track_s, measured)) {
-      result.reason = internal::FormatText("step %d: ", k) + *failure;
+      result.reason = fmt::format("step {}: ", k) + *failure;
       break;
     }
     result.steps.push_back({k, filled.steps[k].action, filled.steps[k].rotation_deg,

@@ -6,7 +6,8 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "device/core/format_text.h"
+#include <fmt/format.h>
+
 #include "planner/trajectory/rolling_path.h"
 
 namespace microdex::device {
@@ -59,8 +60,8 @@ SimulatedObject::SimulatedObject(const Contour& object, double true_finger_radiu
                                  Pose2 initial_pose)
     : radius_um_(true_finger_radius_um), pose_(initial_pose) {
   if (!(true_finger_radius_um > 0) || !std::isfinite(true_finger_radius_um)) {
-    throw std::invalid_argument(internal::FormatText(
-        "the true finger radius must be positive, got %g um", true_finger_radius_um));
+    throw std::invalid_argument(fmt::format(
+        "the true finger radius must be positive, got {:g} um", true_finger_radius_um));
   }
   offset_ = OffsetCurve(object, radius_um_);
   cumulative_.push_back(0);
@@ -96,7 +97,7 @@ double SimulatedObject::ClosestLambda(Vec2 object_point_um) const {
 void SimulatedObject::Update(std::span<const Vec2> finger_world_um,
                              const std::vector<bool>& engaged) {
   if (finger_world_um.size() != engaged.size()) {
-    throw std::invalid_argument(internal::FormatText("%zu finger positions but %zu engaged flags",
+    throw std::invalid_argument(fmt::format("{} finger positions but {} engaged flags",
                                                      finger_world_um.size(), engaged.size()));
   }
   contacts_.resize(engaged.size());

@@ -5,12 +5,10 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "device/core/format_text.h"
+#include <fmt/format.h>
 
 namespace microdex::device {
 namespace {
-
-using internal::FormatText;
 
 void Validate(const SimulatedStageConfig& config) {
   const StageLimits& limits = config.limits;
@@ -19,24 +17,24 @@ void Validate(const SimulatedStageConfig& config) {
     const FingerTravel& box = limits.travel[f];
     if (!(box.min_um.x <= box.max_um.x) || !(box.min_um.y <= box.max_um.y)) {
       throw std::invalid_argument(
-          FormatText("finger %zu: travel min (%g, %g) um exceeds max (%g, %g) um", f, box.min_um.x,
+          fmt::format("finger {}: travel min ({:g}, {:g}) um exceeds max ({:g}, {:g}) um", f, box.min_um.x,
                      box.min_um.y, box.max_um.x, box.max_um.y));
     }
   }
   if (!(limits.max_speed_um_per_s > 0) || !std::isfinite(limits.max_speed_um_per_s)) {
     throw std::invalid_argument(
-        FormatText("max_speed_um_per_s must be positive, got %g", limits.max_speed_um_per_s));
+        fmt::format("max_speed_um_per_s must be positive, got {:g}", limits.max_speed_um_per_s));
   }
   if (!(config.repeatability_um >= 0)) {
     throw std::invalid_argument(
-        FormatText("repeatability_um must not be negative, got %g", config.repeatability_um));
+        fmt::format("repeatability_um must not be negative, got {:g}", config.repeatability_um));
   }
   if (!(config.backlash_um >= 0)) {
     throw std::invalid_argument(
-        FormatText("backlash_um must not be negative, got %g", config.backlash_um));
+        fmt::format("backlash_um must not be negative, got {:g}", config.backlash_um));
   }
   if (!config.initial_um.empty() && config.initial_um.size() != limits.travel.size()) {
-    throw std::invalid_argument(FormatText("%zu initial positions for %zu fingers",
+    throw std::invalid_argument(fmt::format("{} initial positions for {} fingers",
                                            config.initial_um.size(), limits.travel.size()));
   }
 }
@@ -62,7 +60,7 @@ SimulatedStage::SimulatedStage(SimulatedStageConfig config)
 
 void SimulatedStage::Command(std::span<const FingerTarget> setpoints) {
   if (setpoints.size() != positions_.size()) {
-    throw std::invalid_argument(FormatText("%zu setpoints for a stage of %zu fingers",
+    throw std::invalid_argument(fmt::format("{} setpoints for a stage of {} fingers",
                                            setpoints.size(), positions_.size()));
   }
   std::normal_distribution<double> noise(0.0, config_.repeatability_um);

@@ -2,11 +2,10 @@
 
 #include <cmath>
 
-#include "device/core/format_text.h"
+#include <fmt/format.h>
 
 namespace microdex::device {
 
-using internal::FormatText;
 namespace {
 
 constexpr double kSpeedTolerance = 1e-6;  // relative
@@ -14,8 +13,8 @@ constexpr double kSpeedTolerance = 1e-6;  // relative
 std::optional<std::string> CheckAxis(std::size_t k, std::size_t f, char axis, double value,
                                      double lo, double hi) {
   if (value >= lo && value <= hi) return std::nullopt;
-  return FormatText(
-      "waypoint %zu: finger %zu at %c = %.3f um is outside its travel [%.3f, %.3f] um", k, f, axis,
+  return fmt::format(
+      "waypoint {}: finger {} at {} = {:.3f} um is outside its travel [{:.3f}, {:.3f}] um", k, f, axis,
       value, lo, hi);
 }
 
@@ -23,19 +22,19 @@ std::optional<std::string> CheckWaypoint(const Trajectory& trajectory, std::size
                                          const StageLimits& limits) {
   const Waypoint& w = trajectory[k];
   if (w.fingers.size() != limits.travel.size()) {
-    return FormatText("waypoint %zu: %zu fingers, the stage has %zu", k, w.fingers.size(),
+    return fmt::format("waypoint {}: {} fingers, the stage has {}", k, w.fingers.size(),
                       limits.travel.size());
   }
-  if (!std::isfinite(w.t_s)) return FormatText("waypoint %zu: time %g s is not finite", k, w.t_s);
-  if (k == 0 && w.t_s < 0) return FormatText("waypoint 0: time %g s is negative", w.t_s);
+  if (!std::isfinite(w.t_s)) return fmt::format("waypoint {}: time {:g} s is not finite", k, w.t_s);
+  if (k == 0 && w.t_s < 0) return fmt::format("waypoint 0: time {:g} s is negative", w.t_s);
   if (k > 0 && !(w.t_s > trajectory[k - 1].t_s)) {
-    return FormatText("waypoint %zu: time %.6f s does not follow %.6f s of waypoint %zu", k, w.t_s,
+    return fmt::format("waypoint {}: time {:.6f} s does not follow {:.6f} s of waypoint {}", k, w.t_s,
                       trajectory[k - 1].t_s, k - 1);
   }
   for (std::size_t f = 0; f < w.fingers.size(); ++f) {
     const Vec2 p = w.fingers[f].position_um;
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
-      return FormatText("waypoint %zu: finger %zu at (%g, %g) um is not finite", k, f, p.x, p.y);
+      return fmt::format("waypoint {}: finger {} at ({:g}, {:g}) um is not finite", k, f, p.x, p.y);
     }
     const FingerTravel& box = limits.travel[f];
     if (auto bad = CheckAxis(k, f, 'x', p.x, box.min_um.x, box.max_um.x)) return bad;
@@ -44,7 +43,7 @@ std::optional<std::string> CheckWaypoint(const Trajectory& trajectory, std::size
     const double distance = Norm(p - trajectory[k - 1].fingers[f].position_um);
     const double speed = distance / (w.t_s - trajectory[k - 1].t_s);
     if (speed > limits.max_speed_um_per_s * (1 + kSpeedTolerance)) {
-      return FormatText("waypoint %zu: finger %zu moves at %.3f um/s, above the limit of %.3f um/s",
+      return fmt::format("waypoint {}: finger {} moves at {:.3f} um/s, above the limit of {:.3f} um/s",
                         k, f, speed, limits.max_speed_um_per_s);
     }
   }

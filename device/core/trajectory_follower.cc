@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "device/core/format_text.h"
+#include <fmt/format.h>
+
 #include "device/core/trajectory_check.h"
 
 namespace microdex::device {
 
-using internal::FormatText;
 
 TrajectoryFollower::TrajectoryFollower(FollowerOptions options) : options_(options) {}
 
@@ -70,7 +70,7 @@ void TrajectoryFollower::Tick(double dt_s, StageDriver& stage) {
     }
     settling_for_s_ += dt_s;
     if (settling_for_s_ > options_.stall_timeout_s) {
-      Abort(stage, FormatText("did not settle: following error %.3f um above %.3f um %.3f s after "
+      Abort(stage, fmt::format("did not settle: following error {:.3f} um above {:.3f} um {:.3f} s after "
                               "the last waypoint",
                               error, options_.settle_error_um, settling_for_s_));
       return;
@@ -78,8 +78,8 @@ void TrajectoryFollower::Tick(double dt_s, StageDriver& stage) {
   }
   stalled_for_s_ = error > options_.stall_error_um ? stalled_for_s_ + dt_s : 0;
   if (stalled_for_s_ > options_.stall_timeout_s) {
-    Abort(stage, FormatText("stalled: following error %.3f um above %.3f um for more than %.3f s "
-                            "at t = %.3f s",
+    Abort(stage, fmt::format("stalled: following error {:.3f} um above {:.3f} um for more than {:.3f} s "
+                            "at t = {:.3f} s",
                             error, options_.stall_error_um, options_.stall_timeout_s, time_s_));
   }
 }

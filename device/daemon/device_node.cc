@@ -1,9 +1,10 @@
 #include "device/daemon/device_node.h"
 
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <numbers>
+
+#include <fmt/format.h>
 
 #include "device/core/trajectory_check.h"
 #include "device/daemon/scene_request.h"
@@ -18,12 +19,6 @@ using Clock = std::chrono::steady_clock;
 
 Clock::duration Period(double hz) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / hz));
-}
-
-std::string Format(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof(text), format, value);
-  return text;
 }
 
 void Log(const std::string& line) { std::cout << "microdex-device: " << line << std::endl; }
@@ -50,7 +45,7 @@ DeviceNode::DeviceNode(const DaemonConfig& config, SimulatedLab lab)
       info_(participant_.MakeWriter(dds::kDeviceInfoTopic)),
       camera_(std::make_unique<SceneCamera>(lab_, world(), config.errors.seed)),
       calibrated_at_ns_(dds::NowNs()) {
-  Log("camera calibrated: RMS reprojection " + Format("%.3f", camera_->reprojection_px()) +
+  Log("camera calibrated: RMS reprojection " + fmt::format("{:.3f}", camera_->reprojection_px()) +
       " px over " + std::to_string(camera_->inliers()) + " of " + std::to_string(camera_->points()) +
       " finger positions");
   waitset_.Attach(goals_);
@@ -167,7 +162,7 @@ std::optional<std::string> DeviceNode::BusyRefusal(const std::string& goal_id,
   if (goal_id.empty()) return "the goal has no id";
   if (!std::isfinite(link_timeout_ms) || link_timeout_ms < 0) {
     return "link_timeout_ms must be 0 (the daemon's default) or positive, got " +
-           Format("%g", link_timeout_ms);
+           fmt::format("{:g}", link_timeout_ms);
   }
   if (estop_reason_) return "emergency stop latched (" + *estop_reason_ + "); release it first";
   if (active_) return "goal '" + active_->goal_id + "' is executing";
@@ -185,8 +180,8 @@ std::optional<std::string> DeviceNode::Refusal(const dds::TrajectoryGoal& goal) 
   for (size_t f = 0; f < now.size(); ++f) {
     const double distance = Norm(first[f].position_um - now[f]);
     if (distance > config_.start_tolerance_um) {
-      return "waypoint 0: finger " + std::to_string(f) + " starts " + Format("%.3f", distance) +
-             " um from its current position (at most " + Format("%.3f", config_.start_tolerance_um) +
+      return "waypoint 0: finger " + std::to_string(f) + " starts " + fmt::format("{:.3f}", distance) +
+             " um from its current position (at most " + fmt::format("{:.3f}", config_.start_tolerance_um) +
              " um)";
     }
   }
@@ -249,7 +244,7 @@ void DeviceNode::StartGoal(const std::string& goal_id, const std::string& execut
                        trajectory.back().t_s, static_cast<int>(trajectory.size())};
   fault_reason_.clear();
   Log("goal '" + goal_id + "' from '" + executor + "': " + std::to_string(trajectory.size()) +
-      " waypoints, " + Format("%.3f", active_->duration_s) + " s");
+      " waypoints, " + fmt::format("{:.3f}", active_->duration_s) + " s");
   follower_.Start(std::move(trajectory));
   PublishStatus(goal_id, dds::GoalState::kExecuting, "", 0);
 }
@@ -294,8 +289,8 @@ std::optional<std::string> DeviceNode::ResetScene(const dds::DeviceCommand& comm
   for (size_t f = 0; f < now.size(); ++f) {
     const double distance = Norm(now[f] - homes[f]);
     if (distance > config_.start_tolerance_um) {
-      return "finger " + std::to_string(f) + " is " + Format("%.3f", distance) +
-             " um from its home (at most " + Format("%.3f", config_.start_tolerance_um) +
+      return "finger " + std::to_string(f) + " is " + fmt::format("{:.3f}", distance) +
+             " um from its home (at most " + fmt::format("{:.3f}", config_.start_tolerance_um) +
              " um): send Home first";
     }
   }
@@ -318,14 +313,14 @@ std::optional<std::string> DeviceNode::ResetScene(const dds::DeviceCommand& comm
     calibrated_at_ns_ = dds::NowNs();
     PublishInfo();
     Log("new lab: " + lab_.contour.name() + ", " + std::to_string(lab_.hand.fingers()) +
-        " fingers, camera RMS reprojection " + Format("%.3f", camera_->reprojection_px()) + " px");
+        " fingers, camera RMS reprojection " + fmt::format("{:.3f}", camera_->reprojection_px()) + " px");
   } else {
     PlaceObject(lab_, request.placement);
     camera_->Restart(lab_);
   }
-  Log("object placed at (" + Format("%.3f", request.placement.position_um.x) + ", " +
-      Format("%.3f", request.placement.position_um.y) + ") um, " +
-      Format("%.3f", request.placement.theta_rad * 180 / std::numbers::pi) + " deg");
+  Log("object placed at (" + fmt::format("{:.3f}", request.placement.position_um.x) + ", " +
+      fmt::format("{:.3f}", request.placement.position_um.y) + ") um, " +
+      fmt::format("{:.3f}", request.placement.theta_rad * 180 / std::numbers::pi) + " deg");
   TakeSnapshot();
   CaptureLatestScene();
   return std::nullopt;
@@ -364,8 +359,8 @@ void DeviceNode::CheckLink() {
   if (silent_ms <= active_->link_timeout_ms) return;
   follower_.Cancel(world());
   fault_reason_ = "lost the executor link: no heartbeat from '" + active_->executor + "' for " +
-                  Format("%.0f", silent_ms) + " ms (link timeout " +
-                  Format("%.0f", active_->link_timeout_ms) + " ms)";
+                  fmt::format("{:.0f}", silent_ms) + " ms (link timeout " +
+                  fmt::format("{:.0f}", active_->link_timeout_ms) + " ms)";
   Finish(dds::GoalState::kAborted, fault_reason_);
 }
 

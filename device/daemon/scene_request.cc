@@ -3,15 +3,14 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "device/core/format_text.h"
+#include <fmt/format.h>
+
 #include "planner/io/builtin_objects.h"
 #include "planner/io/config_file.h"
 #include "planner/io/object_file.h"
 
 namespace microdex::device {
 namespace {
-
-using internal::FormatText;
 
 // The placement the command asks for, checked against `params`.
 Pose2 Placement(const dds::DeviceCommand& command, const ModelParams& params) {
@@ -23,15 +22,15 @@ Pose2 Placement(const dds::DeviceCommand& command, const ModelParams& params) {
   const Pose2& pose = *command.pose;
   if (!std::isfinite(pose.position_um.x) || !std::isfinite(pose.position_um.y) ||
       !std::isfinite(pose.theta_rad)) {
-    throw std::invalid_argument(FormatText("the pose (%g, %g) um, %g rad is not finite", pose.position_um.x,
+    throw std::invalid_argument(fmt::format("the pose ({:g}, {:g}) um, {:g} rad is not finite", pose.position_um.x,
                                            pose.position_um.y, pose.theta_rad));
   }
   const double distance = Norm(pose.position_um - params.object_position_um);
   const double limit = 2 * params.radius_um;
   if (distance > limit) {
-    throw std::invalid_argument(FormatText(
-        "the pose (%.3f, %.3f) um is %.3f um from the object position (%.3f, %.3f) um of the "
-        "configuration; at most %.3f um (two finger radii) lies in the camera's view",
+    throw std::invalid_argument(fmt::format(
+        "the pose ({:.3f}, {:.3f}) um is {:.3f} um from the object position ({:.3f}, {:.3f}) um of the "
+        "configuration; at most {:.3f} um (two finger radii) lies in the camera's view",
         pose.position_um.x, pose.position_um.y, distance, params.object_position_um.x,
         params.object_position_um.y, limit));
   }

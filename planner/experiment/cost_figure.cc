@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "planner/io/figure_colours.h"
 #include "planner/io/plot_axes.h"
@@ -26,12 +27,6 @@ Rgb ColourOf(Condition c) { return c == Condition::kSticky ? kStickyColour : kNo
 Rgb Darker(Rgb c) {
   return {static_cast<std::uint8_t>(c.r * 0.6), static_cast<std::uint8_t>(c.g * 0.6),
           static_cast<std::uint8_t>(c.b * 0.6)};
-}
-
-std::string Format(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof(text), format, value);
-  return text;
 }
 
 // One box of the figure: a condition at an amplitude.
@@ -102,10 +97,10 @@ void DrawBox(Canvas& canvas, const PlotArea& area, double centre_x, const Box& b
     canvas.FillCircle({centre_x, y(c.mean)}, 4.5, kInk);
   }
   const ConditionSummary& s = box.summary;
-  canvas.Text({centre_x, area.min_px.y - 30}, Format("%.0f%%", 100 * s.convergence_rate),
+  canvas.Text({centre_x, area.min_px.y - 30}, fmt::format("{:.0f}%", 100 * s.convergence_rate),
               {kTextScale, TextAlign::kCenter, false, edge});
   canvas.Text({centre_x, area.min_px.y - 12},
-              Format("[%.0f-", 100 * s.convergence_ci95.lo) + Format("%.0f]", 100 * s.convergence_ci95.hi),
+              fmt::format("[{:.0f}-", 100 * s.convergence_ci95.lo) + fmt::format("{:.0f}]", 100 * s.convergence_ci95.hi),
               {1, TextAlign::kCenter, false, edge});
 }
 
@@ -127,7 +122,7 @@ void DrawFrame(Canvas& canvas, const PlotArea& area, const Layout& layout, const
   const TextStyle centred{kTextScale, TextAlign::kCenter, false, kInk};
   for (std::size_t g = 0; g < layout.rotations_deg.size(); ++g) {
     const double x = area.min_px.x + (g + 0.5) * kGroupPx;
-    canvas.Text({x, area.max_px.y + 20}, Format("%g deg", layout.rotations_deg[g]), centred);
+    canvas.Text({x, area.max_px.y + 20}, fmt::format("{:g} deg", layout.rotations_deg[g]), centred);
   }
   const double mid_x = 0.5 * (area.min_px.x + area.max_px.x);
   canvas.Text({mid_x, area.max_px.y + 50}, "rotation amplitude", centred);

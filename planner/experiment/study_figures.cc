@@ -1,20 +1,11 @@
 #include "planner/experiment/study_figures.h"
 
-#include <cstdio>
+
+#include <fmt/format.h>
 
 #include "planner/io/map_figures.h"
 
 namespace microdex {
-namespace {
-
-std::string OneDecimal(double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.1f", value);
-  return text;
-}
-
-}  // namespace
-
 std::vector<StudyFigure> StudyMapFigures(const ExperimentRun& run, const ExperimentSpec& spec) {
   std::vector<StudyFigure> figures;
   for (std::size_t i = 0; i < spec.objects.size(); ++i) {
@@ -29,8 +20,8 @@ std::vector<StudyFigure> StudyMapFigures(const ExperimentRun& run, const Experim
     if (study.d3_slice_sample >= 0 && sticky->d3_share) {
       const int removed = study.d3_slice_sample;
       const std::string title =
-          name + ": D_3 at s = " + OneDecimal(study.sampled->sample(removed).s_um) + " um (" +
-          OneDecimal(100 * sticky->d3_share->per_sample[removed].fraction()) + " % of M_2)";
+          name + ": D_3 at s = " + fmt::format("{:.1f}", study.sampled->sample(removed).s_um) + " um (" +
+          fmt::format("{:.1f}", 100 * sticky->d3_share->per_sample[removed].fraction()) + " % of M_2)";
       figures.push_back({name, "_d3_slice_" + std::to_string(removed),
                          D3SliceFigure(*sticky->full, &*non_sticky->full, removed, title)});
     }

@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "planner/geometry/segment_grid.h"
 
@@ -14,11 +15,7 @@ namespace {
 // docs/model.md section 1: coordinates are rounded to 0.001 um on input.
 double RoundToNanometre(double v) { return std::round(v * 1000.0) / 1000.0; }
 
-std::string Describe(Vec2 p) {
-  std::ostringstream out;
-  out << "(" << p.x << ", " << p.y << ")";
-  return out.str();
-}
+std::string Describe(Vec2 p) { return fmt::format("({:g}, {:g})", p.x, p.y); }
 
 std::vector<Vec2> RoundAndDeduplicate(const ObjectShape& shape) {
   std::vector<Vec2> points;
@@ -101,10 +98,8 @@ Contour Contour::Make(const ObjectShape& shape, const ContourLimits& limits) {
     c.cumulative_um_.push_back(c.perimeter_um_);
   }
   if (!(c.perimeter_um_ <= limits.max_perimeter_um)) {
-    std::ostringstream out;
-    out << "object '" << shape.name << "' has a perimeter of " << c.perimeter_um_
-        << " um, more than the limit of " << limits.max_perimeter_um << " um";
-    throw std::invalid_argument(out.str());
+    throw std::invalid_argument(fmt::format("object '{}' has a perimeter of {:g} um, more than the limit of {:g} um",
+                                            shape.name, c.perimeter_um_, limits.max_perimeter_um));
   }
   for (const Vec2& p : c.points_) {
     c.characteristic_length_um_ = std::max(c.characteristic_length_um_, Norm(p));

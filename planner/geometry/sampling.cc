@@ -1,8 +1,9 @@
 #include "planner/geometry/sampling.h"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 namespace microdex {
 namespace {
@@ -38,22 +39,17 @@ SampledContour::SampledContour(Contour contour, const ModelParams& params,
                                const ContourLimits& limits)
     : contour_(std::move(contour)), radius_um_(params.radius_um) {
   if (!(params.step_um > 0) || !std::isfinite(params.step_um)) {
-    std::ostringstream out;
-    out << "step_um must be positive, got " << params.step_um;
-    throw std::invalid_argument(out.str());
+    throw std::invalid_argument(fmt::format("step_um must be positive, got {:g}", params.step_um));
   }
   if (!(params.radius_um > 0) || !std::isfinite(params.radius_um)) {
-    std::ostringstream out;
-    out << "radius_um must be positive, got " << params.radius_um;
-    throw std::invalid_argument(out.str());
+    throw std::invalid_argument(fmt::format("radius_um must be positive, got {:g}", params.radius_um));
   }
   const double perimeter = contour_.perimeter_um();
   const double wanted = std::round(perimeter / params.step_um);
   if (wanted > limits.max_samples) {
-    std::ostringstream out;
-    out << "step_um " << params.step_um << " gives " << wanted << " samples on a perimeter of "
-        << perimeter << " um, more than the limit of " << limits.max_samples;
-    throw std::invalid_argument(out.str());
+    throw std::invalid_argument(fmt::format(
+        "step_um {:g} gives {:g} samples on a perimeter of {:g} um, more than the limit of {}",
+        params.step_um, wanted, perimeter, limits.max_samples));
   }
   const int count = std::max(3, static_cast<int>(wanted));
   step_um_ = perimeter / count;  // docs/model.md section 2: d = L / S

@@ -1,11 +1,12 @@
 #include "planner/io/animation_html.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "planner/io/canvas.h"
 #include "planner/io/storyboard.h"
@@ -15,11 +16,7 @@
 namespace microdex {
 namespace {
 
-std::string Num(double v) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.4f", v);
-  return text;
-}
+std::string Num(double v) { return fmt::format("{:.4f}", v); }
 
 // The script that plays the frames: interpolates between frames by time.
 constexpr const char* kPlayer = R"JS(

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <stdexcept>
 #include <utility>
+
+#include <fmt/format.h>
 
 namespace microdex {
 namespace {
@@ -66,9 +67,7 @@ std::uint64_t CategoryGrid::Count(std::uint8_t code) const {
 }
 
 std::string SvgColour(Rgb colour) {
-  char text[8];
-  std::snprintf(text, sizeof(text), "#%02x%02x%02x", colour.r, colour.g, colour.b);
-  return text;
+  return fmt::format("#{:02x}{:02x}{:02x}", colour.r, colour.g, colour.b);
 }
 
 void PngCanvas::FillRect(Vec2 min, Vec2 max, Rgb colour) {

@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 namespace microdex::internal {
 namespace {
@@ -49,9 +50,8 @@ DrawingOutline SelectOutline(std::vector<OutlineCandidate> candidates, std::stri
   constexpr size_t kListed = 8;
   for (size_t i = 0; i < std::min(candidates.size(), kListed); ++i) {
     const Vec2 size = BoxSize(candidates[i].outline.points_um);
-    char size_text[80];
-    std::snprintf(size_text, sizeof(size_text), " (%.4g x %.4g um)", size.x, size.y);
-    list += (i == 0 ? "" : "; ") + candidates[i].description + size_text;
+    list += (i == 0 ? "" : "; ") + candidates[i].description +
+            fmt::format(" ({:.4g} x {:.4g} um)", size.x, size.y);
   }
   if (candidates.size() > kListed) list += "; ...";
   throw std::invalid_argument(std::string(drawing) + " has " + std::to_string(candidates.size()) +

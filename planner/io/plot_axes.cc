@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <sstream>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 namespace microdex {
 namespace {
@@ -20,12 +20,6 @@ constexpr double kPaddingPx = 8;
 constexpr double kSwatchPx = 14;
 constexpr double kLinePx = 22;
 
-std::string Describe(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
 }  // namespace
 
 Vec2 PlotArea::ToCanvas(Vec2 p) const {
@@ -35,9 +29,9 @@ Vec2 PlotArea::ToCanvas(Vec2 p) const {
 }
 
 std::vector<double> NiceTicks(double lo, double hi, int max_ticks) {
-  if (!std::isfinite(lo)) throw std::invalid_argument("tick range start must be finite, got " + Describe(lo));
-  if (!std::isfinite(hi)) throw std::invalid_argument("tick range end must be finite, got " + Describe(hi));
-  if (lo > hi) throw std::invalid_argument("tick range is empty: " + Describe(lo) + " > " + Describe(hi));
+  if (!std::isfinite(lo)) throw std::invalid_argument("tick range start must be finite, got " + fmt::format("{:g}", lo));
+  if (!std::isfinite(hi)) throw std::invalid_argument("tick range end must be finite, got " + fmt::format("{:g}", hi));
+  if (lo > hi) throw std::invalid_argument("tick range is empty: " + fmt::format("{:g}", lo) + " > " + fmt::format("{:g}", hi));
   if (lo == hi) return {lo};
   const int most = std::max(2, max_ticks);
   const double slack = 1e-9 * (hi - lo);
@@ -63,9 +57,7 @@ std::vector<double> NiceTicks(double lo, double hi, int max_ticks) {
 std::string FormatTick(double value, double spacing) {
   const int decimals =
       spacing > 0 ? std::max(0, static_cast<int>(-std::floor(std::log10(spacing) + 1e-9))) : 0;
-  char text[64];
-  std::snprintf(text, sizeof(text), "%.*f", decimals, value);
-  std::string out = text;
+  std::string out = fmt::format("{:.{}f}", value, decimals);
   if (out.find_first_not_of("-0.") == std::string::npos && out[0] == '-') out.erase(0, 1);
   return out;
 }

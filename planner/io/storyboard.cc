@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "planner/io/plot_axes.h"
 #include "planner/trajectory/plan_geometry.h"
@@ -147,9 +148,8 @@ void DrawPanel(Canvas& canvas, const Scene& scene, int panel) {
   const TextStyle style{scene.caption_scale, TextAlign::kCenter, false, kInk};
   canvas.Text(origin + Vec2{side / 2, side + kCaptionPx * 0.3},
               PanelCaption(scene.plan, scene.keys, panel), style);
-  char rotation[48];
-  std::snprintf(rotation, sizeof(rotation), "rotation %.1f deg", step.rotation_deg);
-  canvas.Text(origin + Vec2{side / 2, side + kCaptionPx * 0.72}, rotation, style);
+  canvas.Text(origin + Vec2{side / 2, side + kCaptionPx * 0.72},
+              fmt::format("rotation {:.1f} deg", step.rotation_deg), style);
 }
 
 }  // namespace

@@ -2,19 +2,17 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 namespace microdex {
 namespace {
 
 // Rounded to 0.001 user units, so that equal geometry gives equal text.
 std::string Num(double v) {
-  std::ostringstream out;
-  out.precision(10);
   const double rounded = std::round(v * 1000.0) / 1000.0;
-  out << (rounded == 0.0 ? 0.0 : rounded);
-  return out.str();
+  return fmt::format("{:.10g}", rounded == 0.0 ? 0.0 : rounded);
 }
 
 std::string StyleAttributes(const SvgStyle& style) {

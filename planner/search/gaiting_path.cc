@@ -7,9 +7,10 @@
 #include <functional>
 #include <limits>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include <fmt/format.h>
 
 namespace microdex {
 namespace internal {
@@ -181,9 +182,7 @@ GaitingSpace::GaitingSpace(const SampledContour& sampled, const HandModel& hand,
                                 "), got " + std::to_string(finger));
   }
   if (!(clearance_um >= 0) || !std::isfinite(clearance_um)) {
-    std::ostringstream message;
-    message << "clearance_um must be non-negative, got " << clearance_um;
-    throw std::invalid_argument(message.str());
+    throw std::invalid_argument(fmt::format("clearance_um must be non-negative, got {:g}", clearance_um));
   }
   const double r = sampled.radius_um();
   const Contour& contour = sampled.contour();

@@ -4,10 +4,11 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "planner/search/gaiting_path.h"
 #include "planner/search/graph_search.h"
@@ -113,9 +114,8 @@ Plan internal::PlanRotationWith(GraphSearchFn search, const LazyMaps& maps, cons
                                 " fingers but the model has " + std::to_string(fingers));
   }
   if (!(request.gaiting_clearance_um >= 0) || !std::isfinite(request.gaiting_clearance_um)) {
-    std::ostringstream message;
-    message << "gaiting_clearance_um must be non-negative, got " << request.gaiting_clearance_um;
-    throw std::invalid_argument(message.str());
+    throw std::invalid_argument(fmt::format("gaiting_clearance_um must be non-negative, got {:g}",
+                                            request.gaiting_clearance_um));
   }
   const RotationGrid grid =
       MakeRotationGrid(sampled.step_um(), sampled.radius_um(), request.rotate_deg);

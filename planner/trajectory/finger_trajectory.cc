@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include <fmt/format.h>
 
 #include "planner/search/gaiting_path.h"
 #include "planner/trajectory/plan_geometry.h"
@@ -120,9 +120,8 @@ std::vector<TrajectoryFrame> BuildTrajectory(const Plan& plan, const SampledCont
                                              const HandModel& hand,
                                              const TrajectoryOptions& options) {
   if (!(options.max_speed_um_per_s > 0) || !std::isfinite(options.max_speed_um_per_s)) {
-    std::ostringstream message;
-    message << "max_speed_um_per_s must be positive, got " << options.max_speed_um_per_s;
-    throw std::invalid_argument(message.str());
+    throw std::invalid_argument(
+        fmt::format("max_speed_um_per_s must be positive, got {:g}", options.max_speed_um_per_s));
   }
   if (plan.steps.empty()) return {};
   Plan filled = plan;
@@ -156,14 +155,12 @@ std::vector<TrajectoryFrame> BuildTrajectory(const Plan& plan, const SampledCont
 
 void WriteTrajectoryCsv(std::span<const TrajectoryFrame> frames, std::ostream& out) {
   out << "time_s,step,finger,x_um,y_um,theta_deg,engaged\n";
-  char line[160];
   for (const TrajectoryFrame& frame : frames) {
     const double theta_deg = frame.theta_rad * 180.0 / std::numbers::pi;
     for (std::size_t f = 0; f < frame.fingers_world_um.size(); ++f) {
       const Vec2 p = frame.fingers_world_um[f];
-      std::snprintf(line, sizeof(line), "%.6f,%d,%zu,%.6f,%.6f,%.6f,%d\n", frame.time_s, frame.step,
-                    f, p.x, p.y, theta_deg, frame.engaged[f] ? 1 : 0);
-      out << line;
+      out << fmt::format("{:.6f},{},{},{:.6f},{:.6f},{:.6f},{}\n", frame.time_s, frame.step, f, p.x,
+                         p.y, theta_deg, frame.engaged[f] ? 1 : 0);
     }
   }
 }
