@@ -26,6 +26,7 @@ find_package(OpenSSL REQUIRED)
 find_package(CycloneDDS REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc video calib3d imgcodecs)
 
+add_subdirectory(common)
 add_subdirectory(planner)
 add_subdirectory(identity)
 add_subdirectory(vision)

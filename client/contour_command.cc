@@ -2,7 +2,6 @@
 // `microdex plan --object FILE`.
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
@@ -16,7 +15,7 @@
 
 #include "client/cli_options.h"
 #include "client/commands.h"
-#include "planner/io/file_problem.h"
+#include "planner/base/file_io.h"
 #include "planner/io/object_file.h"
 #include "vision/contour_extraction.h"
 
@@ -84,12 +83,11 @@ int RunContourCommand(std::span<const std::string> args) {
   }
   if (!options.um_per_px) throw UsageError("contour needs --um-per-px (the image scale)");
   const std::string& path = positional[0];
-  if (!std::filesystem::is_regular_file(path)) {
-    throw std::invalid_argument(UnreadableFileMessage("image", path));
-  }
-  // OpenCV's own warning lines ("[ WARN:0@...] imread_(...)") would repeat our message.
+  const std::string bytes = ReadFile(path, "image");
+  // OpenCV's own warning lines ("[ WARN:0@...] imdecode_(...)") would repeat our message.
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
-  const cv::Mat image = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
+  const cv::Mat image = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
+                                     cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
   if (image.empty()) {
     throw std::invalid_argument("cannot read an image from '" + path +
                                 "': not an image format OpenCV reads (PNG, JPEG, TIFF, BMP, ...)");
@@ -115,9 +113,7 @@ int RunContourCommand(std::span<const std::string> args) {
               << shape.points_um.size() << " points, " << fit << "\n";
     return kExitOk;
   }
-  std::ofstream file(*options.out, std::ios::binary);
-  file << json;
-  if (!file) throw std::runtime_error("cannot write '" + *options.out + "'");
+  WriteFile(*options.out, json);
   std::cout << "wrote " << *options.out << ": " << (shape.kind == ContourKind::kPolygon ? "polygon" : "curve")
             << ", " << shape.points_um.size() << " points, area " << fmt::format("{:.1f}", contour.area_um2())
             << " um^2, perimeter " << fmt::format("{:.1f}", contour.perimeter_um()) << " um, " << fit << "\n";

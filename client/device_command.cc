@@ -14,8 +14,8 @@
 #include "client/cli_options.h"
 #include "client/commands.h"
 #include "client/lib/remote_client.h"
+#include "planner/base/file_io.h"
 #include "planner/io/flag_value.h"
-#include "planner/io/json_values.h"
 
 namespace microdex::cli {
 namespace {
@@ -83,9 +83,7 @@ v1::ResetSceneRequest MakeResetRequest(const DeviceOptions& o) {
   }
   if (o.object) *request.mutable_object() = client::ObjectRefFor(*o.object);
   if (o.config) {
-    const std::optional<std::string> text = internal::ReadFileText(*o.config);
-    if (!text) throw UsageError("cannot read --config file '" + *o.config + "'");
-    request.set_config_json(*text);
+    request.set_config_json(ReadFile(*o.config, "--config file"));
   }
   if (o.link_timeout_ms) request.set_link_timeout_ms(*o.link_timeout_ms);
   return request;

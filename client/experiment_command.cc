@@ -27,8 +27,8 @@
 #include "planner/experiment/experiment_report.h"
 #include "planner/experiment/run_experiment.h"
 #include "planner/experiment/study_figures.h"
+#include "planner/base/file_io.h"
 #include "planner/io/check_config.h"
-#include "planner/io/file_problem.h"
 #include "planner/io/json_values.h"
 #include "planner/io/map_figures.h"
 
@@ -185,8 +185,8 @@ void WriteMapFigures(const std::vector<v1::StudyFigure>& figures, const std::fil
                      std::vector<std::string>& written) {
   for (const v1::StudyFigure& figure : figures) {
     const std::string stem = (dir / (FileStem(figure.object()) + figure.suffix())).string();
-    internal::WriteFileText(stem + ".png", figure.png());
-    internal::WriteFileText(stem + ".svg", figure.svg());
+    WriteFile(stem + ".png", figure.png());
+    WriteFile(stem + ".svg", figure.svg());
     written.insert(written.end(), {stem + ".png", stem + ".svg"});
   }
 }
@@ -195,7 +195,7 @@ void WriteMapFigures(const std::vector<v1::StudyFigure>& figures, const std::fil
 void WriteReport(const ExperimentReport& report, const std::filesystem::path& dir, bool images,
                  std::vector<std::string>& written) {
   const auto text = [&](const std::string& name, const std::string& content) {
-    internal::WriteFileText((dir / name).string(), content);
+    WriteFile((dir / name).string(), content);
     written.push_back((dir / name).string());
   };
   text("experiment.json", ExperimentReportToJson(report).dump(2) + "\n");
@@ -310,9 +310,7 @@ int RunMerge(std::span<const std::string> all_args) {
   }
   std::vector<ExperimentReport> shards;
   for (const std::string& file : files) {
-    const std::optional<std::string> text = internal::ReadFileText(file);
-    if (!text) throw std::invalid_argument(UnreadableFileMessage("shard file", file));
-    shards.push_back(ParseExperimentReport(internal::ParseJson(*text, "'" + file + "'"), "'" + file + "'"));
+    shards.push_back(ParseExperimentReport(internal::ReadJsonFile(file, "shard file"), "'" + file + "'"));
   }
   const ExperimentReport merged = MergeExperimentReports(shards);
   std::filesystem::create_directories(options.out);
@@ -335,7 +333,7 @@ void WriteStudyFiles(const ExperimentFlags& options, const ExperimentSpec& spec,
   if (report.shard) {
     const std::string name = "experiment.shard-" + std::to_string(spec.shard.index) + "-of-" +
                              std::to_string(spec.shard.count) + ".json";
-    internal::WriteFileText((dir / name).string(), ExperimentReportToJson(report).dump(2) + "\n");
+    WriteFile((dir / name).string(), ExperimentReportToJson(report).dump(2) + "\n");
     written.push_back((dir / name).string());
   } else {
     WriteReport(report, dir, !options.no_images, written);

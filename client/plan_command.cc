@@ -21,7 +21,7 @@
 #include "planner/contact/grasp_model.h"
 #include "planner/io/animation_html.h"
 #include "planner/io/builtin_objects.h"
-#include "planner/io/json_values.h"
+#include "planner/base/file_io.h"
 #include "planner/io/plan_json.h"
 #include "planner/io/storyboard.h"
 #include "planner/maps/lazy_maps.h"
@@ -162,13 +162,13 @@ std::vector<std::string> WriteFiles(const PlanOptions& o, const std::string& nam
   animation.title = name + ": " + fmt::format("{:.1f}", plan.rotation_deg_reached) + " deg";
   if (o.speed_um_per_s) animation.trajectory.max_speed_um_per_s = *o.speed_um_per_s;
   if (html) {
-    internal::WriteFileText(*html, AnimationHtml(plan, sampled, hand, animation));
+    WriteFile(*html, AnimationHtml(plan, sampled, hand, animation));
     written.push_back(*html);
   }
   if (o.csv) {
     std::ostringstream csv;
     WriteTrajectoryCsv(BuildTrajectory(plan, sampled, hand, animation.trajectory), csv);
-    internal::WriteFileText(*o.csv, csv.str());
+    WriteFile(*o.csv, csv.str());
     written.push_back(*o.csv);
   }
   return written;

@@ -21,7 +21,7 @@
 #include "device/core/stage_settle.h"
 #include "planner/contact/grasp_model.h"
 #include "planner/io/builtin_objects.h"
-#include "planner/io/json_values.h"
+#include "planner/base/file_io.h"
 #include "planner/maps/lazy_maps.h"
 #include "planner/search/planner.h"
 #include "planner/trajectory/plan_geometry.h"
@@ -306,10 +306,10 @@ int RunReportCommand(std::span<const std::string> args) {
   }
   if (o.out) {
     std::filesystem::create_directories(*o.out);
-    internal::WriteFileText((std::filesystem::path(*o.out) / "report.json").string(), json.dump(2) + "\n");
+    WriteFile((std::filesystem::path(*o.out) / "report.json").string(), json.dump(2) + "\n");
     std::ostringstream text;
     PrintTable(rows, errors, o.pose, text);
-    internal::WriteFileText((std::filesystem::path(*o.out) / "report.txt").string(), text.str());
+    WriteFile((std::filesystem::path(*o.out) / "report.txt").string(), text.str());
   }
   const bool all_completed =
       std::all_of(rows.begin(), rows.end(), [](const Row& row) { return row.result.completed; });

@@ -15,5 +15,5 @@ target_compile_options(microdex_server_core PRIVATE -Wall -Wextra)
 
 # health_check.cc (`--health-check ADDR`) asks the health service as a client would.
 add_executable(microdex-server main.cc health_check.cc)
-target_link_libraries(microdex-server PRIVATE microdex::server_core microdex::client gRPC::grpc++_reflection)
+target_link_libraries(microdex-server PRIVATE microdex::server_core microdex::common microdex::client gRPC::grpc++_reflection)
 target_compile_options(microdex-server PRIVATE -Wall -Wextra)

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "planner/base/number_text.h"
 #include "planner/io/object_file.h"
 #include "proto/convert.h"
 #include "server/device_bridge_execution.h"
@@ -24,7 +25,7 @@ std::atomic<std::uint64_t> command_counter{0};
 
 double LinkTimeout(bool has, double value) {
   if (has && (!(value >= 0) || !std::isfinite(value))) {
-    throw std::invalid_argument("link_timeout_ms must be positive, got " + std::to_string(value));
+    throw std::invalid_argument("link_timeout_ms must be positive, got " + NumberText(value));
   }
   return has ? value : 0.0;
 }
@@ -45,8 +46,8 @@ dds::DeviceCommand ResetSceneCommand(const v1::ResetSceneRequest& request) {
   if (request.has_pose()) {
     const v1::Placement& pose = request.pose();
     if (!std::isfinite(pose.x_um()) || !std::isfinite(pose.y_um()) || !std::isfinite(pose.theta_deg())) {
-      throw std::invalid_argument("the pose must be finite, got (" + std::to_string(pose.x_um()) + ", " +
-                                  std::to_string(pose.y_um()) + ") um, " + std::to_string(pose.theta_deg()) +
+      throw std::invalid_argument("the pose must be finite, got (" + NumberText(pose.x_um()) + ", " +
+                                  NumberText(pose.y_um()) + ") um, " + NumberText(pose.theta_deg()) +
                                   " deg");
     }
     command.pose = Pose2{Vec2{pose.x_um(), pose.y_um()}, pose.theta_deg() * std::numbers::pi / 180};

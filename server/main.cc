@@ -8,7 +8,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -29,6 +28,9 @@
 #include "server/health_check.h"
 #include "server/job_registry.h"
 #include "server/map_cache.h"
+#include "common/ready_file.h"
+#include "common/stop_signals.h"
+#include "planner/base/file_io.h"
 #include "planner/experiment/experiment_spec.h"
 #include "planner/io/check_config.h"
 #include "server/planner_service.h"
@@ -46,15 +48,6 @@ namespace {
 // How long in-flight calls may run on after SIGTERM before they are cancelled.
 constexpr auto kDrainGrace = std::chrono::seconds(5);
 
-std::string ReadText(const std::string& path, const std::string& what) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  if (!file || !(text << file.rdbuf())) {
-    throw std::invalid_argument("cannot read " + what + " '" + path + "'");
-  }
-  return text.str();
-}
-
 std::filesystem::path DefaultCacheDir() {
   if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg != '\0') {
     return std::filesystem::path(xdg) / "microdex" / "server";
@@ -66,23 +59,16 @@ std::filesystem::path DefaultCacheDir() {
 std::shared_ptr<grpc::ServerCredentials> Credentials(const ServerConfig& config) {
   if (config.tls_cert_file.empty()) return grpc::InsecureServerCredentials();
   grpc::SslServerCredentialsOptions options;
-  options.pem_key_cert_pairs.push_back({ReadText(config.tls_key_file, "TLS key"),
-                                        ReadText(config.tls_cert_file, "TLS certificate")});
+  options.pem_key_cert_pairs.push_back({ReadFile(config.tls_key_file, "TLS key"),
+                                        ReadFile(config.tls_cert_file, "TLS certificate")});
   return grpc::SslServerCredentials(options);
 }
 
-// Written through a temporary and a rename, so that a reader never sees half of it.
-// " health=PORT" follows only with --health-listen.
-void WriteReadyFile(const std::string& path, int grpc_port, int metrics_port, int health_port) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream file(temporary);
-    file << "grpc=" << grpc_port << " metrics=" << metrics_port;
-    if (health_port != 0) file << " health=" << health_port;
-    file << "\n";
-    if (!file) throw std::runtime_error("cannot write ready file '" + temporary + "'");
-  }
-  std::filesystem::rename(temporary, path);
+// The ready file's line: " health=PORT" follows only with --health-listen.
+std::string ReadyLine(int grpc_port, int metrics_port, int health_port) {
+  std::string line = "grpc=" + std::to_string(grpc_port) + " metrics=" + std::to_string(metrics_port);
+  if (health_port != 0) line += " health=" + std::to_string(health_port);
+  return line;
 }
 
 // The map store of `config`: the shared Redis with --redis, else `disk`.
@@ -93,7 +79,7 @@ std::shared_ptr<const MapStore> MapStoreOf(const ServerConfig& config,
   options.address = config.redis;
   options.timeout = std::chrono::milliseconds(config.redis_timeout_ms);
   if (config.redis_password_file != kNoRedisPassword) {
-    std::istringstream text(ReadText(config.redis_password_file, "Redis password file"));
+    std::istringstream text(ReadFile(config.redis_password_file, "Redis password file"));
     std::getline(text, options.password);
     if (options.password.empty()) {
       throw std::invalid_argument("the first line of Redis password file '" +
@@ -196,7 +182,7 @@ int Serve(const ServerConfig& config) {
   const std::string host = config.listen.substr(0, config.listen.rfind(':'));
   jobs.SetReplica(!config.replica.empty() ? config.replica : host + ":" + std::to_string(port));
   problems.PreloadBuiltins();
-  if (!config.ready_file.empty()) WriteReadyFile(config.ready_file, port, metrics.port(), health_port);
+  if (!config.ready_file.empty()) WriteReadyFile(config.ready_file, ReadyLine(port, metrics.port(), health_port));
   set_serving(true);
   std::cout << "microdex-server: serving on " << host << ":" << port << " (" << workers
             << " workers, " << map_workers << " of them for map computations, cache " << cache_dir.string() << ", "
@@ -211,12 +197,7 @@ int Serve(const ServerConfig& config) {
   for (const std::string& path : jobs.discarded()) std::cout << ", discarded corrupt job file " << path;
   std::cout << std::endl;
 
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGTERM);
-  sigaddset(&signals, SIGINT);
-  int received = 0;
-  sigwait(&signals, &received);
+  const int received = microdex::WaitForStopSignal();
   std::cout << "microdex-server: draining (signal " << received << ")" << std::endl;
   set_serving(false);
   server->Shutdown(std::chrono::system_clock::now() + kDrainGrace);
@@ -234,12 +215,7 @@ int Serve(const ServerConfig& config) {
 
 int main(int argc, char** argv) {
   using namespace microdex::server;
-  // Every thread inherits this mask, so that only sigwait() sees the signals.
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGTERM);
-  sigaddset(&signals, SIGINT);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  microdex::BlockStopSignals();
   signal(SIGPIPE, SIG_IGN);
 
   std::vector<std::string> args(argv + 1, argv + argc);

@@ -6,6 +6,8 @@
 #include <map>
 #include <set>
 
+#include "planner/base/number_text.h"
+
 namespace microdex::server {
 namespace {
 
@@ -156,7 +158,7 @@ void MapCache::Compute(const std::string& key, const EntryInfo& info, const Comp
       outcome.shutting_down = shut_down_;
       outcome.error = shut_down_ ? "the server is shutting down"
                                  : "the map computation exceeded the server's limit of " +
-                                       std::to_string(options_.max_compute_seconds) + " s";
+                                       NumberText(options_.max_compute_seconds) + " s";
     }
     lock.unlock();
     Complete(key, info, flight, std::move(outcome));

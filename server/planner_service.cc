@@ -5,6 +5,7 @@
 #include <exception>
 #include <sstream>
 
+#include "planner/base/number_text.h"
 #include "planner/io/builtin_objects.h"
 #include "planner/io/map_figures.h"
 #include "planner/experiment/run_experiment.h"
@@ -227,7 +228,7 @@ v1::PlanReply PlannerService::Search(const v1::PlanRequest& request, const Probl
   if (request.has_max_seconds()) {
     if (!(request.max_seconds() > 0)) {
       throw std::invalid_argument("max_seconds must be positive, got " +
-                                  std::to_string(request.max_seconds()));
+                                  NumberText(request.max_seconds()));
     }
     seconds = std::min(seconds, request.max_seconds());
   }

@@ -14,9 +14,7 @@
 namespace microdex::server {
 
 std::vector<PrecomputeJob> ReadPrecomputeList(const std::string& path) {
-  const std::optional<std::string> text = internal::ReadFileText(path);
-  if (!text) throw std::invalid_argument("cannot read precompute list '" + path + "'");
-  const nlohmann::json list = internal::ParseJson(*text, "precompute list '" + path + "'");
+  const nlohmann::json list = internal::ReadJsonFile(path, "precompute list");
   if (!list.is_array()) {
     throw std::invalid_argument("precompute list '" + path + "' must be a JSON array");
   }

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "planner/base/number_text.h"
 #include "planner/experiment/experiment_spec.h"
 #include "planner/io/flag_value.h"
 #include "planner/io/json_values.h"
@@ -136,9 +137,7 @@ const Option* FindOption(const std::string& name) {
 }
 
 void ApplyConfigFile(ServerConfig& config, const std::string& path) {
-  const std::optional<std::string> text = internal::ReadFileText(path);
-  if (!text) throw std::invalid_argument("cannot read server config '" + path + "'");
-  const nlohmann::json document = internal::ParseJson(*text, "server config '" + path + "'");
+  const nlohmann::json document = internal::ReadJsonFile(path, "server config");
   if (!document.is_object()) {
     throw std::invalid_argument("server config '" + path + "' must be a JSON object");
   }
@@ -217,7 +216,7 @@ bool IsLoopbackAddress(std::string_view address) {
 void ValidateServerConfig(const ServerConfig& config) {
   auto positive = [](const std::string& name, double value) {
     if (!(value > 0)) {
-      throw std::invalid_argument(name + " must be positive, got " + std::to_string(value));
+      throw std::invalid_argument(name + " must be positive, got " + NumberText(value));
     }
   };
   if (config.workers < 0) {

@@ -1,15 +1,16 @@
 #include "server/token_auth.h"
 
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include <openssl/crypto.h>
 
+#include "planner/base/file_io.h"
+
 namespace microdex::server {
 
 TokenAuth TokenAuth::FromFile(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw std::invalid_argument("cannot read tokens file '" + path + "'");
+  std::istringstream file(ReadFile(path, "tokens file"));
   std::vector<std::string> tokens;
   std::string line;
   while (std::getline(file, line)) {

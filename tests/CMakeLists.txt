@@ -44,6 +44,12 @@ if(MICRODEX_CLIENT_TESTS AND TARGET microdex)
   gtest_discover_tests(client_tests DISCOVERY_TIMEOUT 60)
 endif()
 
+# The process helpers shared by the executables (common/).
+file(GLOB MICRODEX_COMMON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*_test.cc)
+add_executable(common_tests ${MICRODEX_COMMON_TESTS})
+target_link_libraries(common_tests PRIVATE microdex::common GTest::gtest_main GTest::gmock)
+gtest_discover_tests(common_tests DISCOVERY_TIMEOUT 60)
+
 # The device core (device/core): stage, simulation, follower, checks, execution.
 file(GLOB MICRODEX_DEVICE_CORE_TESTS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/device/core/*_test.cc)

@@ -7,6 +7,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
+#include "planner/base/number_text.h"
+
 namespace microdex::vision {
 namespace {
 
@@ -64,7 +66,7 @@ HomographyEstimate CalibrateHomography(std::span<const cv::Point2d> image_px, st
                                        double ransac_threshold_px) {
   CheckInput(image_px, stage_um);
   if (!(ransac_threshold_px > 0.0)) {
-    throw std::invalid_argument("ransac_threshold_px must be positive, got " + std::to_string(ransac_threshold_px));
+    throw std::invalid_argument("ransac_threshold_px must be positive, got " + NumberText(ransac_threshold_px));
   }
   std::vector<cv::Point2d> image(image_px.begin(), image_px.end()), stage;
   for (Vec2 p : stage_um) stage.emplace_back(p.x, p.y);

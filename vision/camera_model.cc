@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "planner/base/number_text.h"
+
 namespace microdex::vision {
 namespace {
 
@@ -19,7 +21,7 @@ cv::Matx33d CentreTranslation() {
 void CheckPositive(double value, const char* name) {
   if (!(value > 0.0) || !std::isfinite(value)) {
     throw std::invalid_argument(std::string(name) + " must be positive and finite, got " +
-                                std::to_string(value));
+                                NumberText(value));
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "planner/base/number_text.h"
 #include "vision/polygon_fit.h"
 
 namespace microdex::vision {
@@ -35,7 +36,7 @@ cv::Mat NormalizedGray(const cv::Mat& image, bool dark_object) {
   cv::minMaxLoc(gray, &lo, &hi);
   if (!(hi - lo > 1e-6 * std::max(1.0, std::abs(hi)))) {
     throw std::invalid_argument("contour extraction found no object: the image is uniform (level " +
-                                std::to_string(lo) + ")");
+                                NumberText(lo) + ")");
   }
   const double scale = 255.0 / (hi - lo);
   gray.convertTo(gray, CV_32F, dark_object ? -scale : scale, dark_object ? hi * scale : -lo * scale);
@@ -66,7 +67,7 @@ std::vector<cv::Point2f> TraceBoundaryPx(const cv::Mat& image, const ExtractionO
   cv::findContours(binary, coarse, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
   if (coarse.empty() || cv::contourArea(coarse[Largest(coarse)]) < kMinObjectAreaPx) {
     throw std::invalid_argument("contour extraction found no object above the threshold level " +
-                                std::to_string(otsu));
+                                NumberText(otsu));
   }
   const cv::Rect box = cv::boundingRect(coarse[Largest(coarse)]);
   if (box.x == 0 || box.y == 0 || box.br().x == image.cols || box.br().y == image.rows) {
@@ -107,7 +108,7 @@ std::vector<cv::Point2f> TraceBoundaryPx(const cv::Mat& image, const ExtractionO
 
 std::vector<cv::Point2f> Simplify(const std::vector<cv::Point2f>& boundary, double tolerance_px) {
   if (!(tolerance_px > 0.0) || !std::isfinite(tolerance_px)) {
-    throw std::invalid_argument("simplification tolerance must be positive, got " + std::to_string(tolerance_px) +
+    throw std::invalid_argument("simplification tolerance must be positive, got " + NumberText(tolerance_px) +
                                 " px");
   }
   std::vector<cv::Point2f> simplified;
@@ -131,7 +132,7 @@ void CheckInput(const cv::Mat& image, double um_per_px) {
   if (image.empty()) throw std::invalid_argument("contour extraction: the image is empty");
   if (!(um_per_px > 0.0) || !std::isfinite(um_per_px)) {
     throw std::invalid_argument("contour extraction: um_per_px must be positive and finite, got " +
-                                std::to_string(um_per_px));
+                                NumberText(um_per_px));
   }
 }
 
@@ -148,7 +149,7 @@ ObjectShape ExtractObject(const cv::Mat& image, double um_per_px, const std::str
   const std::vector<cv::Point2f> boundary = TraceBoundaryPx(image, options);
   if (!(options.polygon_tolerance_px > 0.0)) {
     throw std::invalid_argument("polygon_tolerance_px must be positive, got " +
-                                std::to_string(options.polygon_tolerance_px));
+                                NumberText(options.polygon_tolerance_px));
   }
   const std::vector<cv::Point2f> polygon =
       internal::FitPolygon(boundary, options.polygon_tolerance_px, kMinPolygonSidePx);

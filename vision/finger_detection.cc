@@ -9,6 +9,8 @@
 
 #include "vision/calibration.h"
 
+#include "planner/base/number_text.h"
+
 namespace microdex::vision {
 namespace {
 
@@ -80,7 +82,7 @@ std::vector<cv::Point2d> DetectFingerCentres(const cv::Mat& frame, int count, do
   }
   if (count <= 0) throw std::invalid_argument("finger count must be positive, got " + std::to_string(count));
   if (!(radius_px > 0.0) || !std::isfinite(radius_px)) {
-    throw std::invalid_argument("finger radius must be positive, got " + std::to_string(radius_px) + " px");
+    throw std::invalid_argument("finger radius must be positive, got " + NumberText(radius_px) + " px");
   }
   cv::Mat binary;
   cv::threshold(frame, binary, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
@@ -100,7 +102,7 @@ std::vector<cv::Point2d> DetectFingerCentres(const cv::Mat& frame, int count, do
   }
   if (static_cast<int>(blobs.size()) < count) {
     throw std::invalid_argument("finger detection found " + std::to_string(blobs.size()) + " disks of radius about " +
-                                std::to_string(radius_px) + " px, expected " + std::to_string(count));
+                                NumberText(radius_px) + " px, expected " + std::to_string(count));
   }
   std::sort(blobs.begin(), blobs.end(), [](const Blob& a, const Blob& b) { return a.area_error < b.area_error; });
   std::vector<cv::Point2d> centres;

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
+#include "planner/base/number_text.h"
 #include "vision/stage_transforms.h"
 
 namespace microdex::vision {
@@ -17,7 +18,7 @@ constexpr int kEccGaussianFilterSize = 5;
 
 void CheckOptions(const TrackerOptions& o) {
   auto require = [](bool ok, const std::string& what, double value) {
-    if (!ok) throw std::invalid_argument("tracker option " + what + ", got " + std::to_string(value));
+    if (!ok) throw std::invalid_argument("tracker option " + what + ", got " + NumberText(value));
   };
   require(o.object_radius_um > 0 && std::isfinite(o.object_radius_um), "object_radius_um must be positive", o.object_radius_um);
   require(o.margin_um >= 0 && std::isfinite(o.margin_um), "margin_um must be >= 0", o.margin_um);
@@ -117,7 +118,7 @@ PoseTracker::PoseTracker(const cv::Mat& first_frame, const Pose2& initial_pose_s
   const double det = cv::determinant(image_to_stage_);
   if (!std::isfinite(det) || std::abs(det) < 1e-300) {
     throw std::invalid_argument("image_to_stage must be a finite invertible homography, its determinant is " +
-                                std::to_string(det));
+                                NumberText(det));
   }
   stage_to_image_ = image_to_stage_.inv();
   for (int level = 0; level < options_.pyramid_levels; ++level) {

@@ -10,6 +10,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "planner/base/number_text.h"
 #include "vision/stage_transforms.h"
 
 namespace microdex::vision {
@@ -84,13 +85,13 @@ void CheckCamera(const CameraModel& camera, double finger_radius_um) {
                                 " x " + std::to_string(camera.height_px));
   }
   if (!(camera.noise_sigma >= 0.0) || !std::isfinite(camera.noise_sigma)) {
-    throw std::invalid_argument("noise_sigma must be >= 0, got " + std::to_string(camera.noise_sigma));
+    throw std::invalid_argument("noise_sigma must be >= 0, got " + NumberText(camera.noise_sigma));
   }
   if (!(camera.blur_sigma_px >= 0.0) || !std::isfinite(camera.blur_sigma_px)) {
-    throw std::invalid_argument("blur_sigma_px must be >= 0, got " + std::to_string(camera.blur_sigma_px));
+    throw std::invalid_argument("blur_sigma_px must be >= 0, got " + NumberText(camera.blur_sigma_px));
   }
   if (!(finger_radius_um > 0.0) || !std::isfinite(finger_radius_um)) {
-    throw std::invalid_argument("finger_radius_um must be positive, got " + std::to_string(finger_radius_um));
+    throw std::invalid_argument("finger_radius_um must be positive, got " + NumberText(finger_radius_um));
   }
 }
 

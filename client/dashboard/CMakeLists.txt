@@ -23,6 +23,6 @@ add_executable(microdex-dashboard main.cc event_topic.cc http_api.cc requests.cc
   ${cli}/experiment_command.cc ${cli}/progress_bar.cc ${PROJECT_SOURCE_DIR}/server/token_auth.cc
   ${PROJECT_SOURCE_DIR}/server/server_config.cc)
 target_include_directories(microdex-dashboard PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(microdex-dashboard PRIVATE microdex::planner microdex::client
+target_link_libraries(microdex-dashboard PRIVATE microdex::planner microdex::common microdex::client
   PkgConfig::HTTPLIB OpenSSL::SSL OpenSSL::Crypto Threads::Threads)
 target_compile_options(microdex-dashboard PRIVATE -Wall -Wextra)

@@ -6,7 +6,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -17,6 +16,8 @@
 #include <httplib.h>
 
 #include "client/cli_options.h"
+#include "common/ready_file.h"
+#include "common/stop_signals.h"
 #include "client/dashboard/http_api.h"
 #include "client/dashboard/upstreams.h"
 #include "client/server_flags.h"
@@ -74,16 +75,6 @@ std::pair<std::string, int> SplitAddress(const std::string& address) {
   return {host, port};
 }
 
-void WriteReadyFile(const std::string& path, int port) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream file(temporary);
-    file << "http=" << port << "\n";
-    if (!file) throw std::runtime_error("cannot write ready file '" + temporary + "'");
-  }
-  std::filesystem::rename(temporary, path);
-}
-
 int Run(const std::vector<std::string>& args) {
   Options options;
   const cli::FlagParser parser = MakeParser(options);
@@ -116,16 +107,11 @@ int Run(const std::vector<std::string>& args) {
   const int bound = port == 0 ? http->bind_to_any_port(host) : (http->bind_to_port(host, port) ? port : -1);
   if (bound <= 0) throw std::runtime_error("cannot listen on " + options.http);
   std::thread serving([&http] { http->listen_after_bind(); });
-  if (options.ready_file) WriteReadyFile(*options.ready_file, bound);
+  if (options.ready_file) WriteReadyFile(*options.ready_file, "http=" + std::to_string(bound));
   std::cout << "microdex-dashboard: serving " << (options.tls_cert ? "https" : "http") << "://"
             << host << ":" << bound << "/ for microdex-server at " << *options.server.server << std::endl;
 
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGTERM);
-  sigaddset(&signals, SIGINT);
-  int received = 0;
-  sigwait(&signals, &received);
+  const int received = WaitForStopSignal();
   std::cout << "microdex-dashboard: stopping (signal " << received << ")" << std::endl;
   upstreams.Shutdown();  // closes every topic, so that event streams end
   http->stop();
@@ -139,11 +125,7 @@ int Run(const std::vector<std::string>& args) {
 }  // namespace microdex::dashboard
 
 int main(int argc, char** argv) {
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGTERM);
-  sigaddset(&signals, SIGINT);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  microdex::BlockStopSignals();
   signal(SIGPIPE, SIG_IGN);
   try {
     const int rc = microdex::dashboard::Run(std::vector<std::string>(argv + 1, argv + argc));

@@ -1,12 +1,12 @@
 #include "client/dashboard/requests.h"
 
-#include <fstream>
 #include <optional>
 #include <random>
 #include <stdexcept>
 
 #include "client/cli_options.h"
 #include "client/lib/remote_client.h"
+#include "planner/base/file_io.h"
 #include "planner/io/builtin_objects.h"
 #include "planner/search/start_spec.h"
 
@@ -55,7 +55,7 @@ Form::Form(const nlohmann::json& body, const fs::path& upload_root) {
       }
       const fs::path path = dir_ / slot / SafeFileName(file.at("name").get<std::string>());
       fs::create_directories(path.parent_path());
-      std::ofstream(path, std::ios::binary) << text;
+      WriteFile(path.string(), text);
       paths["@" + slot] = path.string();
     }
   }

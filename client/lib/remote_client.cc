@@ -3,13 +3,13 @@
 #include <cctype>
 #include <condition_variable>
 #include <cstdlib>
-#include <fstream>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 
 #include "grpc/health/v1/health.grpc.pb.h"
+#include "planner/base/file_io.h"
 #include "planner/io/builtin_objects.h"
 #include "planner/io/object_file.h"
 #include "proto/convert.h"
@@ -17,15 +17,6 @@
 
 namespace microdex::client {
 namespace {
-
-std::string ReadText(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  if (!file || !(text << file.rdbuf())) {
-    throw std::invalid_argument("cannot read CA file '" + path + "'");
-  }
-  return text.str();
-}
 
 }  // namespace
 
@@ -45,7 +36,7 @@ void ThrowIfFailed(const grpc::Status& status) {
 std::shared_ptr<grpc::ChannelCredentials> ChannelCredentials(const ConnectOptions& options) {
   if (options.ca_file.empty()) return grpc::InsecureChannelCredentials();
   grpc::SslCredentialsOptions ssl;
-  ssl.pem_root_certs = ReadText(options.ca_file);
+  ssl.pem_root_certs = ReadFile(options.ca_file, "CA file");
   return grpc::SslCredentials(ssl);
 }
 
@@ -300,9 +291,9 @@ ConnectOptions MakeConnectOptions(const std::string& address, const std::string&
   options.address = address;
   options.ca_file = ca_file;
   if (!token_file.empty()) {
-    std::ifstream file(token_file);
-    if (!file || !std::getline(file, options.token)) {
-      throw std::invalid_argument("cannot read token file '" + token_file + "'");
+    std::istringstream text(ReadFile(token_file, "token file"));
+    if (!std::getline(text, options.token)) {
+      throw std::invalid_argument("token file '" + token_file + "' is empty");
     }
     while (!options.token.empty() && std::isspace(static_cast<unsigned char>(options.token.back()))) {
       options.token.pop_back();

@@ -9,5 +9,5 @@ target_compile_definitions(microdex_device_daemon PRIVATE MICRODEX_VERSION="${PR
 target_compile_options(microdex_device_daemon PRIVATE -Wall -Wextra)
 
 add_executable(microdex-device main.cc)
-target_link_libraries(microdex-device PRIVATE microdex::device_daemon)
+target_link_libraries(microdex-device PRIVATE microdex::device_daemon microdex::common)
 target_compile_options(microdex-device PRIVATE -Wall -Wextra)

@@ -4,33 +4,20 @@
 // feedback, stage state and the tracked object pose; exits cleanly on SIGTERM or
 // SIGINT. `--check-config` parses the flags, loads the object and checks the files
 // named (the Cyclone configuration of CYCLONEDDS_URI too), and joins no domain.
-#include <signal.h>
-
-#include <filesystem>
-#include <fstream>
 #include <cstdlib>
 #include <iostream>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "common/ready_file.h"
+#include "common/stop_signals.h"
 #include "device/daemon/daemon_config.h"
 #include "device/daemon/device_node.h"
 #include "device/daemon/simulated_lab.h"
 #include "planner/io/check_config.h"
 
 namespace {
-
-// Written through a temporary and a rename, so that a reader never sees half of it.
-void WriteReadyFile(const std::string& path, int domain_id) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream file(temporary);
-    file << "domain=" << domain_id << "\n";
-    if (!file) throw std::runtime_error("cannot write ready file '" + temporary + "'");
-  }
-  std::filesystem::rename(temporary, path);
-}
 
 // The Cyclone DDS configuration file that CYCLONEDDS_URI names ("file://PATH" or a
 // plain path); empty when it is unset or inline XML.
@@ -46,12 +33,7 @@ std::string CycloneConfigFile() {
 
 int main(int argc, char** argv) {
   using namespace microdex::device;
-  // Every thread inherits this mask, so that only sigwait() sees the signals.
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGTERM);
-  sigaddset(&signals, SIGINT);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  microdex::BlockStopSignals();
 
   std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
@@ -73,12 +55,11 @@ int main(int argc, char** argv) {
     const std::string object = lab.contour.name();
     {
       DeviceNode node(config, std::move(lab));
-      if (!config.ready_file.empty()) WriteReadyFile(config.ready_file, config.domain_id);
+      if (!config.ready_file.empty()) microdex::WriteReadyFile(config.ready_file, "domain=" + std::to_string(config.domain_id));
       std::cout << "microdex-device: serving DDS domain " << config.domain_id << " (stage sim, "
                 << object << ", " << config.rate_hz << " Hz control, " << config.camera_hz
                 << " Hz camera, link timeout " << config.link_timeout_ms << " ms)" << std::endl;
-      int received = 0;
-      sigwait(&signals, &received);
+      const int received = microdex::WaitForStopSignal();
       std::cout << "microdex-device: stopping (signal " << received << ")" << std::endl;
     }
     std::cout << "microdex-device: stopped" << std::endl;

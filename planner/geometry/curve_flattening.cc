@@ -6,21 +6,23 @@
 #include <stdexcept>
 #include <string>
 
+#include "planner/base/number_text.h"
+
 namespace microdex {
 namespace {
 
 void CheckTolerance(double tolerance) {
   if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
     throw std::invalid_argument("chordal tolerance must be a positive number, got " +
-                                std::to_string(tolerance));
+                                NumberText(tolerance));
   }
 }
 
 /// ceil(`chords`) as a count, at least 1, after checking it against kMaxChordsPerCurve.
 int ChordCount(double chords, double tolerance) {
   if (!(chords <= kMaxChordsPerCurve)) {  // also catches NaN from non-finite points
-    throw std::invalid_argument("a curve needs " + std::to_string(chords) +
-                                " chords for a chordal tolerance of " + std::to_string(tolerance) +
+    throw std::invalid_argument("a curve needs " + NumberText(chords) +
+                                " chords for a chordal tolerance of " + NumberText(tolerance) +
                                 " um, more than " + std::to_string(kMaxChordsPerCurve) +
                                 " (a non-finite or far too large coordinate)");
   }

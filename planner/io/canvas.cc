@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 #include <utility>
 
 #include <fmt/format.h>
+
+#include "planner/base/file_io.h"
 
 namespace microdex {
 namespace {
@@ -197,15 +198,10 @@ void WriteFigure(const Figure& figure, const std::string& path) {
     return path.size() >= suffix.size() &&
            path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
-  const auto write = [&path](const std::string& bytes, const char* kind) {
-    std::ofstream file(path, std::ios::binary);
-    file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!file) throw std::runtime_error(std::string("cannot write ") + kind + " file '" + path + "'");
-  };
   if (ends_with(".png")) {
-    write(FigurePng(figure), "PNG");
+    WriteFile(path, FigurePng(figure));
   } else if (ends_with(".svg")) {
-    write(FigureSvg(figure), "SVG");
+    WriteFile(path, FigureSvg(figure));
   } else {
     throw std::invalid_argument("figure file must end in .png or .svg, got '" + path + "'");
   }

@@ -4,8 +4,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "planner/base/file_io.h"
 #include "planner/io/builtin_objects.h"
-#include "planner/io/file_problem.h"
 #include "planner/io/json_values.h"
 
 namespace microdex {
@@ -181,10 +181,9 @@ ModelParams ApplyConfigJson(std::string_view text, ModelParams base) {
 }
 
 ModelParams ApplyConfigFile(const std::string& path, ModelParams base) {
-  const std::optional<std::string> text = internal::ReadFileText(path);
-  if (!text) throw std::invalid_argument(UnreadableFileMessage("configuration file", path));
+  const std::string text = ReadFile(path, "configuration file");
   try {
-    return ApplyConfigJson(*text, std::move(base));
+    return ApplyConfigJson(text, std::move(base));
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument("configuration file '" + path + "': " + e.what());
   }

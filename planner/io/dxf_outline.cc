@@ -13,6 +13,7 @@
 #include <string>
 
 #include "planner/geometry/curve_flattening.h"
+#include "planner/base/number_text.h"
 #include "planner/io/drawing_outline.h"
 
 namespace microdex::internal {
@@ -172,8 +173,8 @@ std::string Describe(const Entity& entity) {
 double OcsXSign(const Entity& entity) {
   const double x = Value(entity, 210, 0), y = Value(entity, 220, 0), z = Value(entity, 230, 1);
   if (x == 0 && y == 0 && z != 0) return z > 0 ? 1.0 : -1.0;
-  throw std::invalid_argument("dxf " + Describe(entity) + " has extrusion (" + std::to_string(x) +
-                              ", " + std::to_string(y) + ", " + std::to_string(z) +
+  throw std::invalid_argument("dxf " + Describe(entity) + " has extrusion (" + NumberText(x) +
+                              ", " + NumberText(y) + ", " + NumberText(z) +
                               "): only drawings in the XY plane are supported");
 }
 
@@ -285,7 +286,7 @@ Piece RoundPiece(const Entity& entity, double tolerance) {
     const double radius = Value(entity, 40, 0);
     if (!(radius > 0)) {
       throw std::invalid_argument("dxf " + Describe(entity) + " has radius (group 40) " +
-                                  std::to_string(radius) + ", expected a positive number");
+                                  NumberText(radius) + ", expected a positive number");
     }
     const double degree = std::numbers::pi / 180;
     const double start = entity.type == "ARC" ? Value(entity, 50, 0) * degree : 0.0;
@@ -320,8 +321,8 @@ std::vector<Piece> JoinPieces(std::vector<Piece> pieces, double tolerance,
     for (const Vec2 p : {pieces[i].points.front(), pieces[i].points.back()}) {
       if (std::abs(p.x / tolerance) > 1e15 || std::abs(p.y / tolerance) > 1e15) {
         throw std::invalid_argument("dxf " + pieces[i].description + " has a coordinate too large "
-                                    "for the chordal tolerance: " + std::to_string(p.x) + ", " +
-                                    std::to_string(p.y));
+                                    "for the chordal tolerance: " + NumberText(p.x) + ", " +
+                                    NumberText(p.y));
       }
     }
     ends[cell_of(pieces[i].points.front())].push_back(2 * i);
@@ -426,8 +427,8 @@ DrawingOutline ReadDxfOutline(std::string_view dxf, const ObjectReadOptions& opt
     std::string detail = e.what();
     for (const Piece& chain : open_chains) {
       const Vec2 a = um_per_unit * chain.points.front(), b = um_per_unit * chain.points.back();
-      detail += "; open: " + chain.description + " from (" + std::to_string(a.x) + ", " +
-                std::to_string(a.y) + ") to (" + std::to_string(b.x) + ", " + std::to_string(b.y) +
+      detail += "; open: " + chain.description + " from (" + NumberText(a.x) + ", " +
+                NumberText(a.y) + ") to (" + NumberText(b.x) + ", " + NumberText(b.y) +
                 ") um";
     }
     for (const auto& [type, count] : ignored) {

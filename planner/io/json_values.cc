@@ -1,41 +1,10 @@
 #include "planner/io/json_values.h"
 
-#include <filesystem>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <stdexcept>
 
+#include "planner/base/file_io.h"
+
 namespace microdex::internal {
-
-std::optional<std::string> ReadFileText(const std::string& path) {
-  if (std::filesystem::is_directory(path)) return std::nullopt;  // opens, but reading throws
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return std::nullopt;
-  // Read in chunks up to the bound: the file may be a device or a pipe without a size.
-  std::string text;
-  char chunk[1 << 16];
-  while (file.read(chunk, sizeof chunk) || file.gcount() > 0) {
-    text.append(chunk, static_cast<std::size_t>(file.gcount()));
-    if (text.size() > kMaxInputFileBytes) {
-      throw std::invalid_argument("'" + path + "' is larger than the " +
-                                  std::to_string(kMaxInputFileBytes >> 20) +
-                                  " MiB limit of an input file");
-    }
-  }
-  return text;
-}
-
-void WriteFileText(const std::string& path, std::string_view bytes) {
-  errno = 0;
-  std::ofstream file(path, std::ios::binary);
-  file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  file.close();
-  if (!file) {
-    throw std::runtime_error("cannot write '" + path + "'" +
-                             (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string()));
-  }
-}
 
 nlohmann::json ParseJson(std::string_view text, std::string_view what) {
   // The callback sees the depth of every value before the parser (which keeps its own
@@ -52,6 +21,10 @@ nlohmann::json ParseJson(std::string_view text, std::string_view what) {
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string(what) + " is not valid JSON: " + e.what());
   }
+}
+
+nlohmann::json ReadJsonFile(const std::string& path, std::string_view what) {
+  return ParseJson(ReadFile(path, what), std::string(what) + " '" + path + "'");
 }
 
 std::string DescribeJson(const nlohmann::json& value) {

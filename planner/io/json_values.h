@@ -1,8 +1,6 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
-#include <cstddef>
-#include <optional>
 #include <string>
 #include <string_view>
 
@@ -10,30 +8,21 @@
 
 namespace microdex::internal {
 
-/// The largest input file that ReadFileText reads (object, configuration, shard and
-/// list files): far above any real one, and a bound for `/dev/zero` or a FIFO.
-inline constexpr std::size_t kMaxInputFileBytes = std::size_t{64} << 20;
-
 /// The deepest nesting of arrays and objects that ParseJson accepts. Real inputs nest
 /// at most a few levels; the bound keeps every later recursive walk of the value
 /// (nlohmann's dump() among them) far from the end of the stack.
 inline constexpr int kMaxJsonDepth = 64;
 
-/// The contents of the file at `path`, or nothing when it cannot be opened or is a
-/// directory.
-/// @throws std::invalid_argument naming `path` when it holds more than
-/// kMaxInputFileBytes.
-std::optional<std::string> ReadFileText(const std::string& path);
-
-/// Writes `bytes` to the file at `path`, replacing it.
-/// @throws std::runtime_error "cannot write '<path>': <reason>" when it cannot be
-/// created or written in full.
-void WriteFileText(const std::string& path, std::string_view bytes);
-
 /// Parses `text`.
 /// @throws std::invalid_argument "<what> is not valid JSON: ..." on a syntax error or a
 /// number out of range, "<what> nests deeper than 64 levels" past kMaxJsonDepth.
 nlohmann::json ParseJson(std::string_view text, std::string_view what);
+
+/// The JSON document in the file at `path`, read with ReadFile and parsed with
+/// ParseJson; `what` names the file in errors ("server config").
+/// @throws std::invalid_argument "cannot read <what> '<path>': ..." or "<what> '<path>'
+/// is not valid JSON: ..." (and the other errors of ReadFile and ParseJson).
+nlohmann::json ReadJsonFile(const std::string& path, std::string_view what);
 
 /// `value` as compact JSON text, cut to about 80 characters, for error messages.
 std::string DescribeJson(const nlohmann::json& value);

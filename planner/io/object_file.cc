@@ -9,9 +9,10 @@
 #include <stdexcept>
 #include <utility>
 
+#include "planner/base/number_text.h"
+#include "planner/base/file_io.h"
 #include "planner/io/builtin_objects.h"
 #include "planner/io/drawing_outline.h"
-#include "planner/io/file_problem.h"
 #include "planner/io/json_values.h"
 
 namespace microdex {
@@ -58,11 +59,11 @@ std::pair<std::string, std::string> SplitSelector(const std::string& spec) {
 void CheckReadOptions(const ObjectReadOptions& options) {
   if (options.um_per_unit && !(*options.um_per_unit > 0 && std::isfinite(*options.um_per_unit))) {
     throw std::invalid_argument("um per drawing unit must be a positive number, got " +
-                                std::to_string(*options.um_per_unit));
+                                NumberText(*options.um_per_unit));
   }
   if (!(options.chordal_tolerance_um > 0 && std::isfinite(options.chordal_tolerance_um))) {
     throw std::invalid_argument("chordal tolerance must be a positive number of um, got " +
-                                std::to_string(options.chordal_tolerance_um));
+                                NumberText(options.chordal_tolerance_um));
   }
 }
 
@@ -131,10 +132,9 @@ ObjectShape ParseObjectJson(std::string_view text) {
 ObjectShape ReadObjectFile(const std::string& spec, const ObjectReadOptions& options) {
   CheckReadOptions(options);
   const auto [path, selector] = SplitSelector(spec);
-  const std::optional<std::string> text = internal::ReadFileText(path);
-  if (!text) throw std::invalid_argument(UnreadableFileMessage("object file", path));
+  const std::string text = ReadFile(path, "object file");
   try {
-    ObjectShape shape = ReadByExtension(path, selector, *text, options);
+    ObjectShape shape = ReadByExtension(path, selector, text, options);
     if (shape.name.empty()) shape.name = std::filesystem::path(path).stem().string();
     return shape;
   } catch (const std::invalid_argument& e) {

@@ -5,8 +5,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
+
+#include "planner/base/file_io.h"
 
 namespace microdex {
 namespace {
@@ -240,10 +241,7 @@ std::string EncodePng(const RgbImage& image) {
 }
 
 void WritePng(const RgbImage& image, const std::string& path) {
-  const std::string encoded = EncodePng(image);
-  std::ofstream file(path, std::ios::binary);
-  file.write(encoded.data(), static_cast<std::streamsize>(encoded.size()));
-  if (!file) throw std::runtime_error("cannot write PNG file '" + path + "'");
+  WriteFile(path, EncodePng(image));
 }
 
 }  // namespace microdex

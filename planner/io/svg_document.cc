@@ -1,10 +1,11 @@
 #include "planner/io/svg_document.h"
 
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "planner/base/file_io.h"
 
 namespace microdex {
 namespace {
@@ -119,9 +120,7 @@ std::string SvgDocument::ToString() const {
 }
 
 void SvgDocument::WriteFile(const std::string& path) const {
-  std::ofstream file(path, std::ios::binary);
-  file << ToString();
-  if (!file) throw std::runtime_error("cannot write SVG file '" + path + "'");
+  microdex::WriteFile(path, ToString());
 }
 
 }  // namespace microdex

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "planner/maps/combinatorics.h"
+#include "planner/base/number_text.h"
 #include "planner/maps/crc64.h"
 #include "planner/maps/full_maps.h"
 
@@ -161,7 +162,7 @@ FullMaps DeserializeMaps(std::string_view bytes) {
       (flags & ~kFlagIEqualsM) != 0 || !(maps.step_um > 0) || !std::isfinite(maps.step_um)) {
     throw std::runtime_error("maps encoding: bad header (samples " + std::to_string(samples) +
                              ", max_k " + std::to_string(max_k) + ", flags " +
-                             std::to_string(flags) + ", step_um " + std::to_string(maps.step_um) +
+                             std::to_string(flags) + ", step_um " + NumberText(maps.step_um) +
                              ")");
   }
   maps.samples = static_cast<int>(samples);

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "planner/base/number_text.h"
 #include "planner/search/gaiting_path.h"
 #include "planner/trajectory/plan_geometry.h"
 #include "planner/trajectory/rolling_path.h"
@@ -70,9 +71,9 @@ void AppendCorrectedRoll(std::vector<TrajectoryFrame>& frames, const Plan& plan,
   const double planned = RotationRad(sampled, after.rotation_index);
   const double target = target_rad.value_or(planned);
   if (!Between(target, RotationRad(sampled, before.rotation_index), planned)) {
-    ThrowForStep(k, "target rotation " + std::to_string(target) +
+    ThrowForStep(k, "target rotation " + NumberText(target) +
                         " rad is outside the roll's planned span (ends at " +
-                        std::to_string(planned) + " rad)");
+                        NumberText(planned) + " rad)");
   }
   const double r = sampled.radius_um();
   const double missing = target - measured.theta_rad;

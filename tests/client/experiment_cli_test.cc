@@ -35,6 +35,17 @@ std::string ResultText(const std::filesystem::path& path) {
   return json.dump();
 }
 
+// Verifies that an output file that cannot be written (here a directory stands where
+// trials.csv goes) is an error naming it, exit 1, and is not listed as written.
+TEST(ExperimentCliTest, AnOutputThatCannotBeWrittenIsAnErrorNamingIt) {
+  const auto dir = TestDir();
+  std::filesystem::create_directories(dir / "out" / "trials.csv");
+  const CliResult result = RunCli(dir, kSmall + " --trials 1 --rotations 45 --no-images --out out");
+  EXPECT_EQ(result.exit_code, 1) << result.out << result.err;
+  EXPECT_THAT(result.err, HasSubstr("cannot write 'out/trials.csv': Is a directory"));
+  EXPECT_THAT(result.out, ::testing::Not(HasSubstr("trials.csv")));
+}
+
 TEST(ExperimentCliTest, RejectsAnEmptyListOfAmplitudes) {
   ExpectBadInput(RunCli(TestDir(), kSmall + " --rotations ''"),
                  "the list of rotation amplitudes is empty (e.g. 45,90,135,180)");

@@ -22,7 +22,7 @@ TEST(RemoteClientTest, ReadsTheTokenFromItsFileOrTheEnvironment) {
     MakeConnectOptions("127.0.0.1:1", (dir.path() / "missing").string(), "");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "cannot read token file '" + (dir.path() / "missing").string() + "'");
+    EXPECT_EQ(std::string(e.what()), "cannot read token file '" + (dir.path() / "missing").string() + "': it does not exist");
   }
 }
 

@@ -139,7 +139,8 @@ TEST(MapCacheTest, TimeLimitFailsTheWaitersWithLimitExceeded) {
   const MapOutcome outcome = received.future.get();
   EXPECT_EQ(outcome.maps, nullptr);
   EXPECT_TRUE(outcome.limit_exceeded);
-  EXPECT_NE(outcome.error.find("exceeded the server's limit"), std::string::npos);
+  // The limit as other numbers print, not std::to_string's "0.050000".
+  EXPECT_EQ(outcome.error, "the map computation exceeded the server's limit of 0.05 s");
 }
 
 TEST(MapCacheTest, EvictsTheLeastRecentlyUsedEntryOverTheByteBudget) {

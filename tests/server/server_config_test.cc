@@ -80,7 +80,7 @@ TEST(ServerConfigTest, RejectsUnknownFlagsAndBadNumbers) {
   EXPECT_EQ(error({"--workers", "two"}), "--workers expects a number, got 'two'");
   EXPECT_EQ(error({"--workers", "1.5"}), "--workers expects an integer, got '1.5'");
   EXPECT_EQ(error({"--listen"}), "--listen needs a value");
-  EXPECT_EQ(ValidationError(Parse({"--max-samples", "0"})), "max_samples must be positive, got 0.000000");
+  EXPECT_EQ(ValidationError(Parse({"--max-samples", "0"})), "max_samples must be positive, got 0");
 }
 
 // Verifies the finding "Redis on loopback needs no password": --redis needs a password
@@ -95,7 +95,7 @@ TEST(ServerConfigTest, RedisNeedsAPasswordFileAndBoundsAreChecked) {
   EXPECT_EQ(ValidationError(Parse({"--max-message-mb", "4096"})), "max_message_mb must be in 1..1024, got 4096");
   EXPECT_EQ(ValidationError(Parse({"--map-workers", "-1"})), "map_workers must not be negative, got -1");
   EXPECT_EQ(ValidationError(Parse({"--max-registered-objects", "0"})),
-            "max_registered_objects must be positive, got 0.000000");
+            "max_registered_objects must be positive, got 0");
 }
 
 // Verifies the finding "deeply nested JSON in the server's --config crashes".

@@ -140,8 +140,8 @@ TEST(DxfOutlineTest, AGapNamesTheOpenChain) {
                                       "0", "LINE", "10", "10", "20", "10", "11", "0", "21", "0.5",
                                       "0", "SPLINE"})),
               HasSubstr("dxf has no closed outline that encloses an area; open: chain of 3 "
-                        "entities from LINE on line 16 (layer 0) from (0.000000, 0.000000) to "
-                        "(0.000000, 0.500000) um; ignored: 1 SPLINE"));
+                        "entities from LINE on line 16 (layer 0) from (0, 0) to "
+                        "(0, 0.5) um; ignored: 1 SPLINE"));
 }
 
 TEST(DxfOutlineTest, BadValuesAreNamed) {

@@ -44,17 +44,17 @@ TEST(ParseJsonTest, NumberOverflowIsAnErrorNamingTheInput) {
               ThrowsMessage<std::invalid_argument>(HasSubstr("1e309")));
 }
 
-TEST(ReadFileTextTest, RefusesAnEndlessFileNamingIt) {
-  EXPECT_THAT([] { ReadFileText("/dev/zero"); },
+TEST(ReadJsonFileTest, ParsesAFileAndNamesItInErrors) {
+  const auto path = (std::filesystem::path(::testing::TempDir()) / "json_values_read.json").string();
+  std::ofstream(path, std::ios::binary) << R"({"a": [1, 2]})";
+  EXPECT_EQ(ReadJsonFile(path, "server config").at("a").at(1), 2);
+  std::ofstream(path, std::ios::binary) << "{\"a\": ";
+  EXPECT_THAT([&] { ReadJsonFile(path, "server config"); },
               ThrowsMessage<std::invalid_argument>(
-                  StrEq("'/dev/zero' is larger than the 64 MiB limit of an input file")));
-}
-
-TEST(ReadFileTextTest, ReadsAFileAndReportsAMissingOne) {
-  const auto path = std::filesystem::path(::testing::TempDir()) / "json_values_read.txt";
-  std::ofstream(path, std::ios::binary) << "abc\n";
-  EXPECT_EQ(ReadFileText(path.string()), "abc\n");
-  EXPECT_EQ(ReadFileText("/nonexistent/x.json"), std::nullopt);
+                  HasSubstr("server config '" + path + "' is not valid JSON")));
+  EXPECT_THAT([] { ReadJsonFile("/nonexistent/x.json", "precompute list"); },
+              ThrowsMessage<std::invalid_argument>(
+                  StrEq("cannot read precompute list '/nonexistent/x.json': it does not exist")));
 }
 
 }  // namespace

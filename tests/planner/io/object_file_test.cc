@@ -276,8 +276,8 @@ TEST(ReadObjectFileTest, RejectsDxfVertexCountNanNamingIt) {
 TEST(ReadObjectFileTest, RejectsDxfWithoutClosedOutline) {
   const std::string path = WriteFile("line.dxf", Dxf({"0", "LINE", "10", "0", "0", "EOF"}));
   EXPECT_THAT(ReadError(path), HasSubstr("dxf has no closed outline that encloses an area; open: "
-                                         "LINE on line 2 (layer 0) from (0.000000, 0.000000) to "
-                                         "(0.000000, 0.000000) um"));
+                                         "LINE on line 2 (layer 0) from (0, 0) to "
+                                         "(0, 0) um"));
 }
 
 // Verifies "FILE.svg#ID" and "FILE.dxf#LAYER": the part after '#' picks the outline,

@@ -120,7 +120,7 @@ TEST(EncodePngTest, WritesAnRgbPngOfTheImageSize) {
 
 TEST(WritePngTest, NamesAPathThatCannotBeWritten) {
   EXPECT_THAT([] { WritePng(RgbImage(1, 1), "/nonexistent-dir/x.png"); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("cannot write PNG file '/nonexistent-dir/x.png'")));
+              ThrowsMessage<std::runtime_error>(HasSubstr("cannot write '/nonexistent-dir/x.png': No such file or directory")));
 }
 
 }  // namespace

@@ -79,7 +79,7 @@ TEST(SvgDocumentTest, EndGroupWithoutGroupIsALogicError) {
 
 TEST(SvgDocumentTest, NamesAPathThatCannotBeWritten) {
   EXPECT_THAT([] { SvgDocument(1, 1).WriteFile("/nonexistent-dir/x.svg"); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("cannot write SVG file '/nonexistent-dir/x.svg'")));
+              ThrowsMessage<std::runtime_error>(HasSubstr("cannot write '/nonexistent-dir/x.svg': No such file or directory")));
 }
 
 }  // namespace

@@ -210,8 +210,8 @@ TEST(CorrectedStepFrames, RefusesATargetOutsideTheRoll) {
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),
-                 "plan step 1: target rotation 0.250000 rad is outside the roll's planned span "
-                 "(ends at 0.200000 rad)");
+                 "plan step 1: target rotation 0.25 rad is outside the roll's planned span "
+                 "(ends at 0.2 rad)");
   }
   try {
     CorrectedStepFrames(plan, sampled, hand, 2, {{0, 0}, 0.2}, fingers, {}, 0.2);
