@@ -8,7 +8,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -21,6 +20,11 @@
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/health_check_service_interface.h>
 
+#include "common/ready_file.h"
+#include "common/stop_signals.h"
+#include "planner/base/file_io.h"
+#include "planner/experiment/experiment_spec.h"
+#include "planner/io/check_config.h"
 #include "proto/status_code.h"
 #include "server/calls.h"
 #include "server/device_bridge.h"
@@ -29,15 +33,13 @@
 #include "server/health_check.h"
 #include "server/job_registry.h"
 #include "server/map_cache.h"
-#include "planner/experiment/experiment_spec.h"
-#include "planner/io/check_config.h"
 #include "server/planner_service.h"
 #include "server/precompute.h"
 #include "server/problem.h"
 #include "server/redis_store.h"
-#include "server/shared_jobs.h"
 #include "server/server_config.h"
 #include "server/server_metrics.h"
+#include "server/shared_jobs.h"
 #include "server/token_auth.h"
 #include "server/worker_pool.h"
 
@@ -46,24 +48,6 @@ namespace {
 
 // How long in-flight calls may run on after SIGTERM before they are cancelled.
 constexpr auto kDrainGrace = std::chrono::seconds(5);
-
-// The signals that stop the server: SIGTERM and SIGINT.
-sigset_t StopSignals() {
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGTERM);
-  sigaddset(&signals, SIGINT);
-  return signals;
-}
-
-std::string ReadText(const std::string& path, const std::string& what) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  if (!file || !(text << file.rdbuf())) {
-    throw std::invalid_argument("cannot read " + what + " '" + path + "'");
-  }
-  return text.str();
-}
 
 std::filesystem::path DefaultCacheDir() {
   if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg != '\0') {
@@ -76,23 +60,16 @@ std::filesystem::path DefaultCacheDir() {
 std::shared_ptr<grpc::ServerCredentials> Credentials(const ServerConfig& config) {
   if (config.tls_cert_file.empty()) return grpc::InsecureServerCredentials();
   grpc::SslServerCredentialsOptions options;
-  options.pem_key_cert_pairs.push_back({ReadText(config.tls_key_file, "TLS key"),
-                                        ReadText(config.tls_cert_file, "TLS certificate")});
+  options.pem_key_cert_pairs.push_back({ReadFile(config.tls_key_file, "TLS key"),
+                                        ReadFile(config.tls_cert_file, "TLS certificate")});
   return grpc::SslServerCredentials(options);
 }
 
-// Written through a temporary and a rename, so that a reader never sees half of it.
-// " health=PORT" follows only with --health-listen.
-void WriteReadyFile(const std::string& path, int grpc_port, int metrics_port, int health_port) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream file(temporary);
-    file << "grpc=" << grpc_port << " metrics=" << metrics_port;
-    if (health_port != 0) file << " health=" << health_port;
-    file << "\n";
-    if (!file) throw std::runtime_error("cannot write ready file '" + temporary + "'");
-  }
-  std::filesystem::rename(temporary, path);
+// The ready file's line: " health=PORT" follows only with --health-listen.
+std::string ReadyLine(int grpc_port, int metrics_port, int health_port) {
+  std::string line = "grpc=" + std::to_string(grpc_port) + " metrics=" + std::to_string(metrics_port);
+  if (health_port != 0) line += " health=" + std::to_string(health_port);
+  return line;
 }
 
 // The map store of `config`: the shared Redis with --redis, else `disk`.
@@ -103,7 +80,7 @@ std::shared_ptr<const MapStore> MapStoreOf(const ServerConfig& config,
   options.address = config.redis;
   options.timeout = std::chrono::milliseconds(config.redis_timeout_ms);
   if (config.redis_password_file != kNoRedisPassword) {
-    std::istringstream text(ReadText(config.redis_password_file, "Redis password file"));
+    std::istringstream text(ReadFile(config.redis_password_file, "Redis password file"));
     std::getline(text, options.password);
     if (options.password.empty()) {
       throw std::invalid_argument("the first line of Redis password file '" +
@@ -216,14 +193,6 @@ void PrintServing(const ServerConfig& config, const std::string& host, const Grp
   std::cout << std::endl;
 }
 
-// Waits for SIGTERM or SIGINT (blocked in every thread by main) and returns it.
-int WaitForStopSignal() {
-  const sigset_t signals = StopSignals();
-  int received = 0;
-  sigwait(&signals, &received);
-  return received;
-}
-
 // Serves until a signal, then drains: the main server stops taking calls and cancels
 // those still running after kDrainGrace; the order below lets every call finish.
 int Serve(const ServerConfig& config) {
@@ -273,7 +242,7 @@ int Serve(const ServerConfig& config) {
   jobs.SetReplica(!config.replica.empty() ? config.replica : host + ":" + std::to_string(servers.port));
   problems.PreloadBuiltins();
   if (!config.ready_file.empty()) {
-    WriteReadyFile(config.ready_file, servers.port, metrics.port(), servers.health_port);
+    WriteReadyFile(config.ready_file, ReadyLine(servers.port, metrics.port(), servers.health_port));
   }
   servers.SetServing(true);
   PrintServing(config, host, servers, counts, cache_dir, *disk, metrics, bridge.get(), jobs);
@@ -296,9 +265,7 @@ int Serve(const ServerConfig& config) {
 
 int main(int argc, char** argv) {
   using namespace microdex::server;
-  // Every thread inherits this mask, so that only sigwait() sees the signals.
-  const sigset_t signals = StopSignals();
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  microdex::BlockStopSignals();
   signal(SIGPIPE, SIG_IGN);
 
   std::vector<std::string> args(argv + 1, argv + argc);

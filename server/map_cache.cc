@@ -6,6 +6,8 @@
 #include <map>
 #include <set>
 
+#include "planner/base/number_text.h"
+
 namespace microdex::server {
 namespace {
 
@@ -174,7 +176,7 @@ MapCache::Stopped MapCache::AfterStopped(const std::string& key, const std::shar
     outcome.shutting_down = shut_down_;
     outcome.error = shut_down_ ? "the server is shutting down"
                                : "the map computation exceeded the server's limit of " +
-                                     std::to_string(options_.max_compute_seconds) + " s";
+                                     NumberText(options_.max_compute_seconds) + " s";
   }
   return Stopped::kReport;
 }

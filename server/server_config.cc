@@ -33,18 +33,11 @@ void AddMebibytes(FlagParser& parser, const std::string& name, std::uint64_t* by
   });
 }
 
-// The server config file named by `--config`: a JSON object.
-nlohmann::json ReadConfigObject(const std::string& path) {
-  const std::optional<std::string> text = internal::ReadFileText(path);
-  if (!text) throw std::invalid_argument("cannot read server config '" + path + "'");
-  return internal::ParseJson(*text, "server config '" + path + "'");
-}
-
 // Every flag of microdex-server, each writing into `c`; a config file's keys are the
 // same names with '_' for '-'.
 void AddServerFlags(FlagParser& p, ServerConfig& c) {
   p.AddConfigFile("config", "JSON with the flags' names as keys (dashes as underscores)", "server config",
-                  &ReadConfigObject);
+                  [](const std::string& path) { return internal::ReadJsonFile(path, "server config"); });
   p.AddString("listen", &c.listen, "HOST:PORT", "gRPC address (default 127.0.0.1:50051; port 0 picks one)");
   p.AddCustom("metrics", "HOST:PORT", "Prometheus endpoint, loopback only, or 'off' (default 127.0.0.1:9464)",
               [&c](const std::string& v) { c.metrics = v == "off" ? "" : v; });

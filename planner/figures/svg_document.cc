@@ -1,9 +1,11 @@
 #include "planner/figures/svg_document.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "planner/base/file_io.h"
 
 namespace microdex {
 namespace {
@@ -42,11 +44,8 @@ std::string PointList(std::span<const Vec2> points) {
 
 // Rounded to 0.001 user units, so that equal geometry gives equal text.
 std::string SvgNumber(double v) {
-  std::ostringstream out;
-  out.precision(10);
   const double rounded = std::round(v * 1000.0) / 1000.0;
-  out << (rounded == 0.0 ? 0.0 : rounded);
-  return out.str();
+  return fmt::format("{:.10g}", rounded == 0.0 ? 0.0 : rounded);
 }
 
 std::string XmlEscape(std::string_view text) {
@@ -151,9 +150,7 @@ std::string SvgDocument::Root(std::string_view version, const SvgTags& tags) con
 }
 
 void SvgDocument::WriteFile(const std::string& path) const {
-  std::ofstream file(path, std::ios::binary);
-  file << ToString();
-  if (!file) throw std::runtime_error("cannot write SVG file '" + path + "'");
+  microdex::WriteFile(path, ToString());
 }
 
 }  // namespace microdex

@@ -123,7 +123,7 @@ TEST(SvgNumberTest, RoundsToAThousandthInShortestForm) {
 
 TEST(SvgDocumentTest, NamesAPathThatCannotBeWritten) {
   EXPECT_THAT([] { SvgDocument(1, 1).WriteFile("/nonexistent-dir/x.svg"); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("cannot write SVG file '/nonexistent-dir/x.svg'")));
+              ThrowsMessage<std::runtime_error>(HasSubstr("cannot write '/nonexistent-dir/x.svg': No such file or directory")));
 }
 
 }  // namespace
