@@ -9,6 +9,8 @@ packages=(cmake g++ make pkg-config libgtest-dev libgmock-dev libbenchmark-dev l
 packages+=(python3-yaml)
 # The libFuzzer targets (fuzz/, scripts/fuzz.sh): clang and its fuzzer runtime.
 packages+=(clang-15 libfuzzer-15-dev)
+# scripts/lint.sh: clang-format 14 and clang-tidy 14 (run-clang-tidy-14), pinned to Debian 12's.
+packages+=(clang-format-14 clang-tidy-14)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -27,7 +27,7 @@ for step in "${steps[@]}"; do
       mapfile -t sources < <(git ls-files '*.cc' | sed "s|^|$PWD/|")
       root=$(printf '%s' "$PWD" | sed 's/[].[^$*+?(){}|\\]/\\&/g')
       run-clang-tidy-14 -p build -j "${MICRODEX_LINT_JOBS:-2}" -quiet \
-        -header-filter "^$root/(planner|server|client|device|vision|identity|proto|tests|tools)/" \
+        -header-filter "^$root/(planner|server|client|device|vision|identity|proto|tests|tools|flags|common)/" \
         "${sources[@]}" || status=1
       ;;
     *)
