@@ -28,6 +28,7 @@ endif()
 
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(fmt REQUIRED)  # number formatting with a chosen precision, everywhere
 find_package(PNG REQUIRED)
 find_package(pugixml REQUIRED)
 # The service (proto/, server/, client/lib/): gRPC, protobuf, prometheus-cpp, OpenSSL.
@@ -39,6 +40,7 @@ find_package(OpenSSL REQUIRED)
 find_package(CycloneDDS REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc video calib3d imgcodecs)
 
+add_subdirectory(common)
 add_subdirectory(flags)
 add_subdirectory(planner)
 add_subdirectory(identity)

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include <fmt/format.h>
+
 #include "client/cli_options.h"
 #include "planner/io/config_file.h"
 
@@ -14,7 +16,7 @@ CompareSide SideOf(const std::string& name, const std::string& object_spec,
   if (name == "sticky") {
     if (!(base.pull_off_uN > 0)) {
       throw UsageError("--compare: 'sticky' needs a positive pull_off_uN, the configuration "
-                       "gives " + Format("%g", base.pull_off_uN));
+                       "gives " + fmt::format("{:g}", base.pull_off_uN));
     }
     return side;
   }

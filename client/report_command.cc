@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fmt/format.h>
+
 #include "client/cli_options.h"
 #include "client/commands.h"
 #include "client/object_setup.h"
@@ -19,8 +21,8 @@
 #include "device/core/stage_settle.h"
 #include "planner/contact/grasp_model.h"
 #include "planner/io/builtin_objects.h"
+#include "planner/base/file_io.h"
 #include "planner/figures/execution_figure.h"
-#include "planner/io/json_values.h"
 #include "planner/maps/lazy_maps.h"
 #include "planner/search/planner.h"
 #include "planner/trajectory/plan_geometry.h"
@@ -175,20 +177,20 @@ Row RunScenario(const PaperScenario& scenario, ExecutionMode mode,
 }
 
 std::string ErrorSources(const device::SimulationErrors& e) {
-  return "finger radius x" + Format("%.3f", e.finger_radius_scale) + ", calibration scale " +
-         Format("%+.2f", 100 * e.calibration_scale_error) + " % and rotation " +
-         Format("%.2f", e.calibration_rotation_deg) + " deg, repeatability " +
-         Format("%.2f", 100 * e.repeatability_fraction_of_radius) + " % of r, seed " +
+  return "finger radius x" + fmt::format("{:.3f}", e.finger_radius_scale) + ", calibration scale " +
+         fmt::format("{:+.2f}", 100 * e.calibration_scale_error) + " % and rotation " +
+         fmt::format("{:.2f}", e.calibration_rotation_deg) + " deg, repeatability " +
+         fmt::format("{:.2f}", 100 * e.repeatability_fraction_of_radius) + " % of r, seed " +
          std::to_string(e.seed);
 }
 
 std::string PoseSourceText(const std::string& pose) {
   if (pose == "vision") {
     return "vision: synthetic 1024 x 1024 frames tracked by ECC, " +
-           Format("%.0f", 1.0 / kVisionFramePeriodS) + " frames/s of stage time";
+           fmt::format("{:.0f}", 1.0 / kVisionFramePeriodS) + " frames/s of stage time";
   }
-  return "truth + Gaussian tracking noise (" + Format("%.2f", kTrackingSdUm) + " um, " +
-         Format("%.3f", kTrackingSdDeg) + " deg sd)";
+  return "truth + Gaussian tracking noise (" + fmt::format("{:.2f}", kTrackingSdUm) + " um, " +
+         fmt::format("{:.3f}", kTrackingSdDeg) + " deg sd)";
 }
 
 void PrintTable(const std::vector<Row>& rows, const device::SimulationErrors& errors,
@@ -196,11 +198,11 @@ void PrintTable(const std::vector<Row>& rows, const device::SimulationErrors& er
   out << "execution on the simulated stage\n"
       << "error sources  " << ErrorSources(errors) << "\n"
       << "pose source    " << PoseSourceText(pose) << "\n\n"
-      << Format("%-10s %-12s %9s %9s %9s %9s %10s %10s %7s\n", "scenario", "mode", "requested",
+      << fmt::format("{:<10} {:<12} {:>9} {:>9} {:>9} {:>9} {:>10} {:>10} {:>7}\n", "scenario", "mode", "requested",
                 "planned", "tracked", "true", "err/plan", "err/req", "paper");
   for (const Row& row : rows) {
     const ExecutionResult& r = row.result;
-    out << Format("%-10s %-12s %9.2f %9.2f %9.2f %9.2f %8.3f %% %8.3f %% %5.2f %%\n",
+    out << fmt::format("{:<10} {:<12} {:9.2f} {:9.2f} {:9.2f} {:9.2f} {:8.3f} % {:8.3f} % {:5.2f} %\n",
                   row.scenario.c_str(), device::ToString(row.mode).c_str(), r.requested_deg,
                   r.planned_reached_deg, r.tracked_final_deg, r.true_final_deg,
                   r.ErrorVsPlannedPercent(), r.ErrorVsRequestedPercent(), row.paper_error_percent);
@@ -261,9 +263,9 @@ void WriteExecutionFigures(const std::vector<Row>& rows, const std::string& dir)
     std::string mode = device::ToString(row.mode);
     std::replace(mode.begin(), mode.end(), ' ', '_');
     const std::string title =
-        row.scenario + " " + Format("%.0f", row.result.requested_deg) + " deg, " +
-        device::ToString(row.mode) + ": planned " + Format("%.2f", row.result.planned_reached_deg) +
-        " deg, tracked " + Format("%.2f", row.result.tracked_final_deg) + " deg";
+        row.scenario + " " + fmt::format("{:.0f}", row.result.requested_deg) + " deg, " +
+        device::ToString(row.mode) + ": planned " + fmt::format("{:.2f}", row.result.planned_reached_deg) +
+        " deg, tracked " + fmt::format("{:.2f}", row.result.tracked_final_deg) + " deg";
     const Figure figure = ExecutionFigure(row.result.trace, title);
     const std::filesystem::path stem = std::filesystem::path(dir) / (row.scenario + "_" + mode + "_execution");
     WriteFigure(figure, stem.string() + ".svg");
@@ -322,10 +324,10 @@ int RunReportCommand(std::span<const std::string> args) {
   }
   if (o.out) {
     std::filesystem::create_directories(*o.out);
-    internal::WriteFileText((std::filesystem::path(*o.out) / "report.json").string(), json.dump(2) + "\n");
+    WriteFile((std::filesystem::path(*o.out) / "report.json").string(), json.dump(2) + "\n");
     std::ostringstream text;
     PrintTable(rows, errors, o.pose, text);
-    internal::WriteFileText((std::filesystem::path(*o.out) / "report.txt").string(), text.str());
+    WriteFile((std::filesystem::path(*o.out) / "report.txt").string(), text.str());
     WriteExecutionFigures(rows, *o.out);
   }
   const bool all_completed =

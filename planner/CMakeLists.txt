@@ -2,7 +2,7 @@
 # docs/architecture.md), one static library per folder. The folders are layers, lowest
 # first: a layer uses only the layers before it in this list. The list is the one
 # declaration of the order; the build checks every include against it (below).
-set(MICRODEX_PLANNER_LAYERS geometry contact maps search trajectory io figures experiment)
+set(MICRODEX_PLANNER_LAYERS base geometry contact maps search trajectory io figures experiment)
 set(MICRODEX_PLANNER_LAYERS ${MICRODEX_PLANNER_LAYERS} PARENT_SCOPE)  # for the check's tests
 
 set(lower_layer "")
@@ -22,6 +22,8 @@ endforeach()
 # gcc 12 at -O3 warns that std::sort over the first k of a std::array<int, 5> may index
 # past it (-Warray-bounds, a false positive: k <= 5), which -Werror would make fatal.
 set_source_files_properties(search/coverage_bound.cc PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
+# base (number text, file reads and writes) and fmt serve every layer above it.
+target_link_libraries(microdex_planner_base PUBLIC fmt::fmt)
 target_link_libraries(microdex_planner_maps PUBLIC Threads::Threads)
 target_link_libraries(microdex_planner_io
   PUBLIC nlohmann_json::nlohmann_json
@@ -59,7 +61,7 @@ add_custom_command(
   COMMENT "Checking that planner/ includes only lower layers"
   VERBATIM)
 add_custom_target(microdex_planner_layers DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/layers_checked.stamp)
-add_dependencies(microdex_planner_geometry microdex_planner_layers)  # every layer builds on it
+add_dependencies(microdex_planner_base microdex_planner_layers)  # every layer builds on it
 
 # The whole library, for everything outside planner/.
 add_library(microdex_planner INTERFACE)

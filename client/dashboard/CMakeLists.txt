@@ -22,7 +22,7 @@ add_executable(microdex-dashboard main.cc event_topic.cc http_api.cc requests.cc
   ${generated} ${cli}/object_setup.cc ${cli}/server_flags.cc
   ${cli}/experiment_command.cc ${cli}/progress_bar.cc)
 target_include_directories(microdex-dashboard PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(microdex-dashboard PRIVATE microdex::flags microdex::planner microdex::client
+target_link_libraries(microdex-dashboard PRIVATE microdex::flags microdex::planner microdex::common microdex::client
   PkgConfig::HTTPLIB OpenSSL::SSL OpenSSL::Crypto Threads::Threads)
 # Its viewers' tokens and the loopback check of --http, as the server's.
 target_link_libraries(microdex-dashboard PRIVATE microdex::server_access)

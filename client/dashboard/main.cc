@@ -8,7 +8,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -22,6 +21,8 @@
 #include "client/dashboard/http_api.h"
 #include "client/dashboard/upstreams.h"
 #include "client/server_flags.h"
+#include "common/ready_file.h"
+#include "common/stop_signals.h"
 #include "planner/io/check_config.h"
 #include "server/loopback_address.h"
 #include "server/token_auth.h"
@@ -91,16 +92,6 @@ std::pair<std::string, int> SplitAddress(const std::string& address) {
   return {host, port};
 }
 
-void WriteReadyFile(const std::string& path, int port) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream file(temporary);
-    file << "http=" << port << "\n";
-    if (!file) throw std::runtime_error("cannot write ready file '" + temporary + "'");
-  }
-  std::filesystem::rename(temporary, path);
-}
-
 int Run(std::vector<std::string> args) {
   const std::optional<SecretFiles> check = TakeCheckConfigFlag(args);
   Options options;
@@ -140,16 +131,11 @@ int Run(std::vector<std::string> args) {
   const int bound = port == 0 ? http->bind_to_any_port(host) : (http->bind_to_port(host, port) ? port : -1);
   if (bound <= 0) throw std::runtime_error("cannot listen on " + options.http);
   std::thread serving([&http] { http->listen_after_bind(); });
-  if (options.ready_file) WriteReadyFile(*options.ready_file, bound);
+  if (options.ready_file) WriteReadyFile(*options.ready_file, "http=" + std::to_string(bound));
   std::cout << "microdex-dashboard: serving " << (options.tls_cert ? "https" : "http") << "://"
             << host << ":" << bound << "/ for microdex-server at " << *options.server.server << std::endl;
 
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGTERM);
-  sigaddset(&signals, SIGINT);
-  int received = 0;
-  sigwait(&signals, &received);
+  const int received = WaitForStopSignal();
   std::cout << "microdex-dashboard: stopping (signal " << received << ")" << std::endl;
   upstreams.Shutdown();  // closes every topic, so that event streams end
   http->stop();
@@ -163,11 +149,7 @@ int Run(std::vector<std::string> args) {
 }  // namespace microdex::dashboard
 
 int main(int argc, char** argv) {
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGTERM);
-  sigaddset(&signals, SIGINT);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  microdex::BlockStopSignals();
   signal(SIGPIPE, SIG_IGN);
   try {
     const int rc = microdex::dashboard::Run(std::vector<std::string>(argv + 1, argv + argc));

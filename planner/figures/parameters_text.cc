@@ -1,17 +1,14 @@
 #include "planner/figures/parameters_text.h"
 
-#include <cstdio>
+#include <fmt/format.h>
 
 namespace microdex {
 
 std::string ParametersText(const ModelParams& params) {
-  char text[200];
-  std::snprintf(text, sizeof(text),
-                "%d fingers r %g um, mu %g, pull-off %g uN (%s), step %g um, %s hand",
-                params.fingers, params.radius_um, params.mu, params.pull_off_uN,
-                params.pull_off_uN > 0 ? "sticky" : "non-sticky", params.step_um,
-                params.hand.preset.c_str());
-  return text;
+  return fmt::format("{} fingers r {:g} um, mu {:g}, pull-off {:g} uN ({}), step {:g} um, {} hand",
+                     params.fingers, params.radius_um, params.mu, params.pull_off_uN,
+                     params.pull_off_uN > 0 ? "sticky" : "non-sticky", params.step_um,
+                     params.hand.preset);
 }
 
 }  // namespace microdex

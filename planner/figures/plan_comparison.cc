@@ -1,8 +1,9 @@
 #include "planner/figures/plan_comparison.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <memory>
+
+#include <fmt/format.h>
 
 #include "planner/figures/offset_canvas.h"
 #include "planner/figures/storyboard.h"
@@ -17,12 +18,6 @@ constexpr double kRowPx = 22;
 constexpr int kTextScale = 2;
 constexpr Rgb kInk{20, 20, 20};
 constexpr Rgb kRule{170, 170, 170};
-
-std::string Number(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof(text), format, value);
-  return text;
-}
 
 // The storyboard of one side, or a placeholder naming why there is none.
 Figure SideFigure(const std::string& object_name, const ComparedPlan& side) {
@@ -57,14 +52,14 @@ std::vector<std::array<std::string, 3>> ComparisonRows(const ComparedPlan& first
     rows.push_back({name, cell(first.plan), cell(second.plan)});
   };
   rows.push_back({"status", ToString(first.plan.status), ToString(second.plan.status)});
-  row("cost (um)", [](const Plan& p) { return Number("%.3f", p.cost_um); });
+  row("cost (um)", [](const Plan& p) { return fmt::format("{:.3f}", p.cost_um); });
   row("rolls", [](const Plan& p) { return std::to_string(p.roll_steps); });
   row("adds", [](const Plan& p) { return std::to_string(p.add_steps); });
   row("re-adds", [](const Plan& p) { return std::to_string(p.readd_steps); });
   row("removes", [](const Plan& p) { return std::to_string(p.remove_steps); });
   row("gaiting steps", [](const Plan& p) { return std::to_string(p.gaiting_steps); });
-  row("smallest margin", [](const Plan& p) { return Number("%.4g", p.min_margin); });
-  row("largest drift (um)", [](const Plan& p) { return Number("%.3g", p.max_contact_drift_um); });
+  row("smallest margin", [](const Plan& p) { return fmt::format("{:.4g}", p.min_margin); });
+  row("largest drift (um)", [](const Plan& p) { return fmt::format("{:.3g}", p.max_contact_drift_um); });
   rows.push_back({"expansions", std::to_string(first.plan.expansions),
                   std::to_string(second.plan.expansions)});
   return rows;

@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "planner/figures/parameters_text.h"
 #include "planner/figures/plot_axes.h"
@@ -148,9 +149,8 @@ void DrawPanel(Canvas& canvas, const Scene& scene, int panel) {
   const TextStyle style{scene.caption_scale, TextAlign::kCenter, false, kInk};
   canvas.Text(origin + Vec2{side / 2, side + kCaptionPx * 0.3},
               PanelCaption(scene.plan, scene.keys, panel), style);
-  char rotation[48];
-  std::snprintf(rotation, sizeof(rotation), "rotation %.1f deg", step.rotation_deg);
-  canvas.Text(origin + Vec2{side / 2, side + kCaptionPx * 0.72}, rotation, style);
+  canvas.Text(origin + Vec2{side / 2, side + kCaptionPx * 0.72},
+              fmt::format("rotation {:.1f} deg", step.rotation_deg), style);
 }
 
 }  // namespace
@@ -186,10 +186,9 @@ Rgb FaintFingerColour(int finger) {
 
 std::string StoryboardTitle(const std::string& object_name, const Plan& plan,
                             const ModelParams& params) {
-  char head[160];
-  std::snprintf(head, sizeof(head), "%s, %.1f deg (%s, cost %.1f um): ", object_name.c_str(),
-                plan.rotation_deg_reached, ToString(plan.status).c_str(), plan.cost_um);
-  return head + ParametersText(params);
+  return fmt::format("{}, {:.1f} deg ({}, cost {:.1f} um): ", object_name, plan.rotation_deg_reached,
+                     ToString(plan.status), plan.cost_um) +
+         ParametersText(params);
 }
 
 std::string StepCaption(const Plan& plan, int k) {
