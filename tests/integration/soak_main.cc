@@ -11,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -74,6 +75,17 @@ class Tally {
     std::lock_guard lock(mutex_);
     return violations_.size();
   }
+  /// One line of the totals so far, for a long run's progress.
+  std::string Totals() const {
+    std::lock_guard lock(mutex_);
+    const auto sum = [](const std::map<std::string, long>& counts) {
+      long total = 0;
+      for (const auto& [kind, n] : counts) total += n;
+      return std::to_string(total);
+    };
+    return sum(ok_) + " answers, " + sum(errors_) + " clean errors, " + sum(faults_) +
+           " faults, " + std::to_string(violations_.size()) + " violations";
+  }
   void Print(std::ostream& out) const {
     std::lock_guard lock(mutex_);
     const auto print = [&out](const char* title, const std::map<std::string, long>& counts) {
@@ -121,13 +133,59 @@ bool IsCleanError(grpc::StatusCode code) {
   }
 }
 
+// The stage, taken in turn by executions and by the checks that it stays still. A
+// check waiting goes first: a plain mutex let the execution thread, which takes it
+// again right after releasing it, starve the checks and with them the fault schedule.
+class StageTurn {
+ public:
+  void LockForExecution() {
+    std::unique_lock lock(mutex_);
+    released_.wait(lock, [this] { return !held_ && checks_waiting_ == 0; });
+    held_ = true;
+  }
+  void LockForCheck() {
+    std::unique_lock lock(mutex_);
+    ++checks_waiting_;
+    released_.wait(lock, [this] { return !held_; });
+    --checks_waiting_;
+    held_ = true;
+  }
+  void Unlock() {
+    {
+      std::lock_guard lock(mutex_);
+      held_ = false;
+    }
+    released_.notify_all();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable released_;
+  bool held_ = false;
+  int checks_waiting_ = 0;
+};
+
+// Holds the stage's turn for one scope.
+class StageHeld {
+ public:
+  StageHeld(StageTurn& turn, bool check) : turn_(turn) {
+    check ? turn.LockForCheck() : turn.LockForExecution();
+  }
+  ~StageHeld() { turn_.Unlock(); }
+  StageHeld(const StageHeld&) = delete;
+  StageHeld& operator=(const StageHeld&) = delete;
+
+ private:
+  StageTurn& turn_;
+};
+
 struct Shared {
   SoakRig& rig;
   const std::vector<SoakProblem>& problems;
   const SoakStudy& study;
   Tally& tally;
   std::atomic<bool> stop{false};
-  std::mutex stage;  // held by an execution, and by a check that the stage stays still
+  StageTurn stage;  // held by an execution, and by a check that the stage stays still
 };
 
 // One plan through the raw stub with `timeout`; compares it with the offline plan.
@@ -216,13 +274,12 @@ void Executions(Shared& s, std::uint64_t seed, std::atomic<std::int64_t>& beat) 
   request.set_finger_speed_um_per_s(150);
   while (!s.stop) {
     beat = Clock::now().time_since_epoch().count();
-    std::unique_lock stage(s.stage);
     const std::shared_ptr<const client::RemoteClient> client = s.rig.Client(Tier::kDisk);
     if (!client) {
-      stage.unlock();
       std::this_thread::sleep_for(100ms);
       continue;
     }
+    const StageHeld stage(s.stage, false);
     std::string kind = "home";
     try {
       if (client->Home(v1::HomeRequest()).state() != v1::GOAL_STATE_SUCCEEDED) {
@@ -280,7 +337,7 @@ double MaxDistance(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
 // After `fault`, with no execution running: the fingers stay exactly where they are
 // for 2 s (no goal of before the fault is carried out).
 void CheckStageStill(Shared& s, const std::string& fault) {
-  std::lock_guard stage(s.stage);
+  const StageHeld stage(s.stage, true);
   std::this_thread::sleep_for(1s);  // past the link timeout of an aborted goal
   const std::vector<Vec2> before = s.rig.FreshFingers();
   std::this_thread::sleep_for(2s);
@@ -309,7 +366,7 @@ void FinalPass(Shared& s) {
 struct Options {
   double minutes = 2;
   std::uint64_t seed = 1;
-  double fault_every_s = 10;
+  double fault_every_s = 3;
 };
 
 Options ParseOptions(int argc, char** argv) {
@@ -362,8 +419,13 @@ int Run(const Options& o) {
   Clock::time_point next_fault = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                                     std::chrono::duration<double>(o.fault_every_s));
   std::size_t fault = 0;
+  Clock::time_point next_progress = Clock::now() + 5min;
   while (Clock::now() < end) {
     std::this_thread::sleep_for(1s);
+    if (Clock::now() >= next_progress) {
+      std::cout << "microdex_soak: so far " << tally.Totals() << std::endl;
+      next_progress += 5min;
+    }
     tally.Sample(rig.Usages());
     for (const auto& beat : beats) {
       if (Clock::now().time_since_epoch().count() - beat > std::chrono::nanoseconds(kHungCall).count()) {
@@ -397,7 +459,7 @@ int Run(const Options& o) {
       } else if (name == "redis entries swapped") {
         injected = rig.SwapRedisEntries(random);
       } else if (name == "disk full") {
-        injected = rig.FillDisk(5);
+        injected = rig.FillDisk(3);
       }
     } catch (const std::exception& e) {
       tally.Violation("the fault '" + name + "' could not be injected or recovered from: " + e.what());
