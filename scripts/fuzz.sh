@@ -56,8 +56,9 @@ case "${1:-}" in
       bin=$(binary "$target")
       inputs=("$root/fuzz/corpus/$target"/*)
       # -runs=0 runs the inputs once each and stops; -rss_limit_mb and -timeout make a
-      # runaway input a failure as well.
-      if "$bin" -runs=0 -rss_limit_mb=2048 -timeout=60 "${inputs[@]}" > "$build/replay-$target.log" 2>&1; then
+      # runaway input a failure as well; -dict fails on a dictionary libFuzzer cannot read.
+      if "$bin" -runs=0 -rss_limit_mb=2048 -timeout=60 -dict="$root/fuzz/dict/$target.dict" \
+          "${inputs[@]}" > "$build/replay-$target.log" 2>&1; then
         echo "$target: ${#inputs[@]} inputs passed"
       else
         echo "$target: FAILED (log: $build/replay-$target.log)"
