@@ -16,14 +16,14 @@ microdex_fuzzer(config)
 microdex_fuzzer(map_entry ${PROJECT_SOURCE_DIR}/server/map_store.cc)
 microdex_fuzzer(experiment_merge)
 microdex_fuzzer(proto_model ${PROJECT_SOURCE_DIR}/server/problem.cc
-                ${PROJECT_SOURCE_DIR}/server/map_key.cc ${PROJECT_SOURCE_DIR}/server/map_store.cc)
+                ${PROJECT_SOURCE_DIR}/server/map_key.cc ${PROJECT_SOURCE_DIR}/server/map_store.cc
+                ${PROJECT_SOURCE_DIR}/server/disk_store.cc)
 target_link_libraries(proto_model_fuzzer PRIVATE microdex::proto_convert microdex::identity)
 microdex_fuzzer(dashboard_form ${PROJECT_SOURCE_DIR}/client/dashboard/requests.cc
                 ${PROJECT_SOURCE_DIR}/client/object_setup.cc)
 target_link_libraries(dashboard_form_fuzzer PRIVATE microdex::client microdex::flags)
 
-# What scripts/fuzz.sh builds and CI replays. proto_model and dashboard_form are not in
-# it yet: they need the gRPC-generated code, the server and the client built under the
-# sanitizers, which no build has done yet (README.md).
+# What scripts/fuzz.sh builds and CI replays: every target.
 add_custom_target(microdex_fuzzers DEPENDS object_json_fuzzer object_svg_fuzzer
-                  object_dxf_fuzzer config_fuzzer map_entry_fuzzer experiment_merge_fuzzer)
+                  object_dxf_fuzzer config_fuzzer map_entry_fuzzer experiment_merge_fuzzer
+                  proto_model_fuzzer dashboard_form_fuzzer)

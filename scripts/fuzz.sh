@@ -11,7 +11,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 build=${MICRODEX_FUZZ_BUILD:-$root/build-fuzz}
-targets=(object_json object_svg object_dxf config map_entry experiment_merge)
+targets=(object_json object_svg object_dxf config map_entry experiment_merge proto_model
+         dashboard_form)
 
 usage() {
   sed -n '2,9s/^# \{0,1\}//p' "$0" >&2
