@@ -12,16 +12,17 @@ cd "$(dirname "$0")/.."
 root=$PWD
 
 # The test executables of each stage; ctest runs the tests labelled with their names.
-# asan lists what has passed under it (CI runs it); to add, each once it has passed:
-# server_tests, integration_tests, shared_cache_tests, planner_tests,
-# cli_integration_tests, device_integration_tests. tsan (not yet in CI: neither these
-# tests nor tsan.supp have been run) is the server, cache and device tests.
+# Each list holds what has passed under its sanitizer (CI runs both stages). To add,
+# each once it has passed (the plan, one tree per sanitizer):
+#   asan: planner_tests server_tests integration_tests cli_integration_tests
+#         shared_cache_tests device_integration_tests (the unit and integration tests);
+#   tsan: server_tests integration_tests shared_cache_tests device_integration_tests
+#         (the server, cache and device tests, where the threads are).
 # Left out on purpose: vision_tests (OpenCV image code), client_tests (their long
 # report runs; cli_integration_tests run the same CLI), device_day_tests (25
 # executions) and the benchmarks: too slow under the sanitizers for CI.
-asan_tests=(device_tests)
-tsan_tests=(server_tests device_tests integration_tests shared_cache_tests
-            device_integration_tests)
+asan_tests=(device_tests flags_tests)
+tsan_tests=(device_tests)
 # -O1 keeps the sanitized tests fast enough; -g1 gives the reports file:line.
 common_flags="-O1 -g1 -fno-omit-frame-pointer"
 asan_flags="-fsanitize=address,undefined -fno-sanitize-recover=all"
@@ -29,6 +30,14 @@ tsan_flags="-fsanitize=thread"
 # UBSan linked statically: only then does it write to UBSAN_OPTIONS' log_path (GCC 12).
 asan_link_flags="$asan_flags -static-libubsan"
 tsan_link_flags=$tsan_flags
+
+# Runs "$@" and prints its wall and CPU seconds, labelled $1 (CI's stage costs).
+timed() {
+  local TIMEFORMAT="sanitize.sh: $1: %R s wall, %U s user + %S s sys CPU"
+  shift
+  time "$@"
+  echo "sanitize.sh: load $(cut -d' ' -f1-3 /proc/loadavg)"
+}
 
 # Configures and builds stage $1's tree with its sanitizer flags, only the stage's tests.
 build_stage() {
@@ -83,6 +92,6 @@ for stage in "${stages[@]}"; do
     asan | tsan) ;;
     *) echo "unknown stage '$stage' (asan or tsan)" >&2; exit 2 ;;
   esac
-  build_stage "$stage"
-  test_stage "$stage"
+  timed "$stage build" build_stage "$stage"
+  timed "$stage tests" test_stage "$stage"
 done

@@ -25,7 +25,7 @@ gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS planne
 add_executable(flags_tests ${CMAKE_CURRENT_SOURCE_DIR}/flags/flag_parser_test.cc)
 target_link_libraries(flags_tests PRIVATE microdex::flags GTest::gtest_main)
 target_compile_options(flags_tests PRIVATE -Wall -Wextra)
-gtest_discover_tests(flags_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(flags_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS flags_tests)
 
 file(GLOB_RECURSE MICRODEX_VISION_TESTS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/vision/*_test.cc)
