@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, runs every test (ctest prints the summary), then the
-# ASan+UBSan stage (scripts/sanitize.sh).
+# sanitizer stages (scripts/sanitize.sh): ASan+UBSan, then TSan.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -9,5 +9,6 @@ MICRODEX_WERROR=ON bash scripts/build.sh  # CI: warnings are errors
 bash scripts/fuzz.sh build
 bash scripts/install.sh
 ctest --test-dir build --output-on-failure -j2 --timeout 600
-# Tests again under ASan+UBSan, in a build tree of their own (the script lists which).
-bash scripts/sanitize.sh asan
+# Tests again under ASan+UBSan and under TSan, each in a build tree of its own (the
+# script lists which tests); each stage prints its build and test times.
+bash scripts/sanitize.sh asan tsan
