@@ -169,7 +169,11 @@ class StageTurn {
 class StageHeld {
  public:
   StageHeld(StageTurn& turn, bool check) : turn_(turn) {
-    check ? turn.LockForCheck() : turn.LockForExecution();
+    if (check) {
+      turn.LockForCheck();
+    } else {
+      turn.LockForExecution();
+    }
   }
   ~StageHeld() { turn_.Unlock(); }
   StageHeld(const StageHeld&) = delete;
