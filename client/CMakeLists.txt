@@ -3,7 +3,8 @@
 file(GLOB MICRODEX_CLIENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 if(MICRODEX_CLIENT_SOURCES)
   add_executable(microdex ${MICRODEX_CLIENT_SOURCES})
-  target_link_libraries(microdex PRIVATE microdex::flags microdex::planner microdex::client microdex::device_core)
+  target_link_libraries(microdex PRIVATE microdex::flags microdex::planner microdex::client microdex::device_core
+                                         microdex::device_recording)
   target_compile_options(microdex PRIVATE -Wall -Wextra)
   # `microdex contour` (client/contour_command.cc) reads images.
   target_link_libraries(microdex PRIVATE microdex::vision opencv_imgcodecs)

@@ -56,4 +56,8 @@ int RunWatchCommand(std::span<const std::string> args);
 /// (client/device_command.cc).
 int RunDeviceCommand(std::span<const std::string> args);
 
+/// `microdex replay`: the summary and figure of an execution's recording
+/// (client/replay_command.cc).
+int RunReplayCommand(std::span<const std::string> args);
+
 }  // namespace microdex::cli

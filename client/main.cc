@@ -32,6 +32,8 @@ constexpr Command kCommands[] = {
      RunWatchCommand},
     {"device", "send the server's device home or reset its simulated scene (object, pose, hand)",
      RunDeviceCommand},
+    {"replay", "summarise and plot the recording of an execution that microdex-device wrote",
+     RunReplayCommand},
 };
 
 std::string Usage() {

@@ -9,7 +9,7 @@ target_compile_options(microdex_server_access PRIVATE -Wall -Wextra)
 # microdex-server: the gRPC service over the planner (docs/architecture.md). The library
 # holds everything but main(), so that tests link the same code.
 add_library(microdex_server_core STATIC
-  call_runner.cc calls.cc device_bridge.cc device_bridge_command.cc device_bridge_execution.cc device_bridge_service.cc
+  call_runner.cc calls.cc device_bridge.cc device_bridge_command.cc device_bridge_execution.cc device_bridge_service.cc goal_plan.cc
   disk_store.cc experiment_call.cc job.cc job_registry.cc job_store.cc map_cache.cc map_key.cc map_store.cc planner_service.cc
   precompute.cc problem.cc redis_store.cc server_config.cc server_metrics.cc worker_pool.cc)
 add_library(microdex::server_core ALIAS microdex_server_core)

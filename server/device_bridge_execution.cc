@@ -12,6 +12,7 @@
 #include "planner/trajectory/finger_trajectory.h"
 #include "planner/trajectory/plan_geometry.h"
 #include "server/device_event_queue.h"
+#include "server/goal_plan.h"
 
 namespace microdex::server {
 namespace {
@@ -34,6 +35,7 @@ constexpr double kSettleS = 0.1;
 constexpr double kFinishGraceS = 10.0;
 
 std::atomic<std::uint64_t> goal_counter{0};
+std::atomic<std::uint64_t> execution_counter{0};
 
 // `value` as the shortest text that reads back the same ("1e-09", not "0.000000").
 std::string Number(double value) {
@@ -115,13 +117,16 @@ struct GoalOutcome {
 class Execution {
  public:
   Execution(DeviceBridge& bridge, const CallControl& control, const ExecutionSink& sink,
-            double link_timeout_ms, const dds::DeviceInfo& device)
+            double link_timeout_ms, const dds::DeviceInfo& device, dds::GoalPlan plan)
       : bridge_(bridge), control_(control), sink_(sink), link_timeout_ms_(link_timeout_ms),
-        object_id_(device.object_id), hand_digest_(device.hand_digest), events_(bridge) {}
+        object_id_(device.object_id), hand_digest_(device.hand_digest), plan_(std::move(plan)), events_(bridge) {}
 
-  // Sends `trajectory` as one goal and waits for its end, reporting as it goes.
-  GoalOutcome Run(device::Trajectory trajectory, int step, RotationTracker& rotation) {
+  // Sends `trajectory` (ending with the planned `frames`; the execution's `last` goal
+  // or not) as one goal and waits for its end, reporting as it goes.
+  GoalOutcome Run(device::Trajectory trajectory, std::span<const TrajectoryFrame> frames, bool last, int step,
+                  RotationTracker& rotation) {
     dds::TrajectoryGoal goal;
+    goal.plan = GoalPlanOf(plan_, trajectory, frames, last);
     goal.goal_id = bridge_.executor() + "-" + std::to_string(++goal_counter);
     goal.link_timeout_ms = link_timeout_ms_;
     goal.object_id = object_id_;
@@ -212,6 +217,7 @@ class Execution {
   const double link_timeout_ms_;
   const std::string object_id_;
   const std::string hand_digest_;
+  const dds::GoalPlan plan_;  // what every goal's recording says of the execution
   DeviceEventQueue events_;
   int goals_ = 0;
 };
@@ -299,16 +305,17 @@ GoalOutcome RunGoals(Execution& execution, const Plan& plan, const Problem& prob
                      const std::vector<TrajectoryFrame>& frames, const ExecutionSettings& settings,
                      const std::vector<Vec2>& at_start, RotationTracker& rotation) {
   const double speed = settings.trajectory.max_speed_um_per_s;
-  if (!settings.closed_loop) return execution.Run(WithApproach(at_start, frames, speed), -1, rotation);
-  GoalOutcome outcome = execution.Run(WithApproach(at_start, StepFrames(frames, 0), speed), 0, rotation);
+  if (!settings.closed_loop) return execution.Run(WithApproach(at_start, frames, speed), frames, true, -1, rotation);
   const int steps = static_cast<int>(plan.steps.size());
+  const std::vector<TrajectoryFrame> first = StepFrames(frames, 0);
+  GoalOutcome outcome = execution.Run(WithApproach(at_start, first, speed), first, steps == 1, 0, rotation);
   for (int k = 1; k < steps && outcome.state == dds::GoalState::kSucceeded; ++k) {
     execution.WaitFreshPose(outcome.stamp_ns, rotation);
     const std::vector<Vec2> fingers = execution.FreshFingers(outcome.stamp_ns);
     const std::vector<TrajectoryFrame> step_frames = CorrectedStepFrames(
         plan, problem.sampled(), problem.hand(), k, rotation.Pose(), fingers, settings.trajectory,
         ClosedLoopRollEndRad(plan, problem.sampled(), k));
-    outcome = execution.Run(device::ToStageTrajectory(step_frames), k, rotation);
+    outcome = execution.Run(device::ToStageTrajectory(step_frames), step_frames, k + 1 == steps, k, rotation);
   }
   return outcome;
 }
@@ -419,7 +426,14 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
   const Clock::time_point started = Clock::now();
   // Heartbeats go out while the lease lives: the daemon stops the goal if they stop.
   const DeviceBridge::Lease lease(bridge, HeartbeatPeriod(settings.link_timeout_ms));
-  Execution execution(bridge, control, sink, settings.link_timeout_ms, *device);
+  dds::GoalPlan execution_plan;
+  execution_plan.execution_id = bridge.executor() + "-x" + std::to_string(++execution_counter);
+  execution_plan.scenario = problem.object_name() + " " + Number(plan.rotation_deg_requested) + " deg, " +
+                            (settings.closed_loop ? "closed loop" : "open loop");
+  execution_plan.start_rad = RotationRad(problem.sampled(), plan.steps.front().rotation_index);
+  execution_plan.requested_rad = plan.rotation_deg_requested / kDegPerRad;
+  execution_plan.planned_rad = plan.rotation_deg_reached / kDegPerRad;
+  Execution execution(bridge, control, sink, settings.link_timeout_ms, *device, std::move(execution_plan));
   // A frame taken after the call began: the latest pose kept by the bridge may be a
   // previous daemon's, or show the scene before a reset.
   const dds::ObjectPose first_pose = FreshPose(bridge, dds::NowNs());

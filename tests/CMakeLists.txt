@@ -50,11 +50,14 @@ if(MICRODEX_CLIENT_TESTS AND TARGET microdex)
   gtest_discover_tests(client_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS client_tests)
 endif()
 
-# The device core (device/core): stage, simulation, follower, checks, execution.
+# The device core (device/core): stage, simulation, follower, checks, execution; the
+# recordings (device/recording) and the stage controller simulator (device/stage_sim).
 file(GLOB MICRODEX_DEVICE_CORE_TESTS CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/device/core/*_test.cc)
+     ${CMAKE_CURRENT_SOURCE_DIR}/device/core/*_test.cc ${CMAKE_CURRENT_SOURCE_DIR}/device/recording/*_test.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/device/stage_sim/*_test.cc)
 add_executable(device_tests ${MICRODEX_DEVICE_CORE_TESTS})
-target_link_libraries(device_tests PRIVATE microdex::device_core GTest::gtest_main)
+target_link_libraries(device_tests PRIVATE microdex::device_core microdex::device_recording microdex_stage_sim
+  GTest::gtest_main)
 gtest_discover_tests(device_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS device_tests)
 
 # The planner's include layering: the check on the tree (the build runs it too), and the

@@ -15,7 +15,7 @@ import subprocess
 import sys
 
 COMMANDS = ["plan", "maps", "experiment", "experiment merge", "contour", "report", "execute",
-            "watch"]
+            "watch", "replay"]
 
 # Examples per command: each line runs as written from the repository's root. Commands
 # that need a running server or device are marked so by their --server flag (the

@@ -87,6 +87,20 @@ void SimulatedStage::Stop() {
   }
 }
 
+void SimulatedStage::Follow(std::span<const Vec2> measured_um) {
+  if (measured_um.size() != positions_.size()) {
+    throw std::invalid_argument(FormatText("%zu measured positions for a stage of %zu fingers",
+                                           measured_um.size(), positions_.size()));
+  }
+  for (std::size_t f = 0; f < positions_.size(); ++f) {
+    const Vec2 p = measured_um[f];
+    positions_[f] = p;
+    setpoints_[f] = p;
+    x_axes_[f] = {p.x, p.x};
+    y_axes_[f] = {p.y, p.y};
+  }
+}
+
 void SimulatedStage::MoveAxis(Axis& axis, double& finger, double step_um) {
   axis.actuator += std::clamp(axis.target - axis.actuator, -step_um, step_um);
   // Backlash: the finger follows the drive with a dead band of backlash_um.

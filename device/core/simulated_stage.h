@@ -42,6 +42,11 @@ class SimulatedStage : public StageDriver {
   std::vector<Vec2> Read() const override { return positions_; }
   void Stop() override;
   void Update(double dt_s) override;
+  /// Puts the fingers where an external controller measured them (stage frame, one
+  /// per finger), at rest: the stage then only carries the calibration between stage
+  /// and world and the engaged flags (SimulatedWorld with a controller).
+  /// @throws std::invalid_argument when the count differs from the stage's fingers.
+  void Follow(std::span<const Vec2> measured_um);
 
   /// The world positions of the finger centres: the calibration error applied to
   /// the stage positions.

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "device/core/trajectory.h"
@@ -40,6 +42,10 @@ class StageDriver {
   /// One control period of `dt_s` seconds has passed: the simulation moves; a real
   /// driver polls its controller here.
   virtual void Update(double dt_s) = 0;
+  /// Why the stage cannot be driven now (a controller that stopped answering), or
+  /// nullopt. The daemon halts the executing goal with this reason and refuses goals
+  /// while it lasts. A stage that cannot fail keeps the default.
+  virtual std::optional<std::string> Fault() const { return std::nullopt; }
 };
 
 }  // namespace microdex::device

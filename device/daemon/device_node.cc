@@ -48,6 +48,8 @@ DeviceNode::DeviceNode(const DaemonConfig& config, SimulatedLab lab)
       pose_(participant_.MakeWriter(dds::kObjectPoseTopic)),
       latest_pose_(participant_.MakeWriter(dds::kLatestPoseTopic)),
       info_(participant_.MakeWriter(dds::kDeviceInfoTopic)),
+      recorder_({config.recordings_dir.empty() ? DefaultRecordingsDir() : config.recordings_dir,
+                 config.recordings_keep}),
       camera_(std::make_unique<SceneCamera>(lab_, world(), config.errors.seed)),
       calibrated_at_ns_(dds::NowNs()) {
   Log("camera calibrated: RMS reprojection " + Format("%.3f", camera_->reprojection_px()) +
@@ -118,6 +120,7 @@ void DeviceNode::ControlLoop() {
     } else {
       world().Update(dt_s);
     }
+    CheckStage();
     TakeSnapshot();
     PublishPeriodic();
     next += period;
@@ -170,6 +173,7 @@ std::optional<std::string> DeviceNode::BusyRefusal(const std::string& goal_id,
            Format("%g", link_timeout_ms);
   }
   if (estop_reason_) return "emergency stop latched (" + *estop_reason_ + "); release it first";
+  if (std::optional<std::string> fault = world().Fault()) return "the stage is faulted: " + *fault;
   if (active_) return "goal '" + active_->goal_id + "' is executing";
   return std::nullopt;
 }
@@ -212,6 +216,19 @@ std::optional<std::string> DeviceNode::IdentityRefusal(const dds::TrajectoryGoal
   return std::nullopt;
 }
 
+RecordingHeader DeviceNode::RecordingIdentity() const {
+  RecordingHeader header;
+  header.device_id = config_.device_id;
+  header.software_version = MICRODEX_VERSION;
+  header.stage_driver = config_.stage;
+  header.object_name = lab_.contour.name();
+  header.object_id = object_id_;
+  header.hand_digest = hand_digest_;
+  header.fingers = lab_.hand.fingers();
+  header.finger_radius_um = lab_.params.radius_um;
+  return header;
+}
+
 void DeviceNode::PublishInfo() {
   object_id_ = ObjectId(lab_.contour);
   hand_digest_ = HandDigest(lab_.hand);
@@ -238,6 +255,7 @@ void DeviceNode::Handle(dds::TrajectoryGoal goal) {
     PublishStatus(goal.goal_id, dds::GoalState::kRejected, *reason, 0);
     return;
   }
+  recorder_.GoalStarted(RecordingIdentity(), goal);
   StartGoal(goal.goal_id, goal.executor, goal.link_timeout_ms, std::move(goal.trajectory));
 }
 
@@ -305,6 +323,10 @@ std::optional<std::string> DeviceNode::ResetScene(const dds::DeviceCommand& comm
   } catch (const std::invalid_argument& e) {
     return std::string(e.what());
   }
+  if (request.lab && world().has_controller()) {
+    return "another object or hand needs another stage: the fingers are the controller's at " +
+           config_.stage + " (restart the daemon with a controller for the new hand)";
+  }
   std::lock_guard camera_lock(camera_mutex_);
   if (request.lab) {
     std::unique_ptr<SceneCamera> camera;
@@ -369,6 +391,22 @@ void DeviceNode::CheckLink() {
   Finish(dds::GoalState::kAborted, fault_reason_);
 }
 
+void DeviceNode::CheckStage() {
+  const std::optional<std::string> fault = world().Fault();
+  if (!fault) {
+    if (stage_faulted_) Log("the stage answers again");
+    stage_faulted_ = false;
+    return;
+  }
+  const std::string reason = "stage fault: " + *fault;
+  if (!stage_faulted_) Log(reason);
+  stage_faulted_ = true;
+  fault_reason_ = reason;
+  if (!active_) return;
+  follower_.Cancel(world());
+  Finish(dds::GoalState::kAborted, fault_reason_);
+}
+
 void DeviceNode::Finish(dds::GoalState state, const std::string& reason) {
   Log("goal '" + active_->goal_id + "' " + std::string(dds::ToString(state)) +
       (reason.empty() ? "" : ": " + reason));
@@ -379,7 +417,9 @@ void DeviceNode::Finish(dds::GoalState state, const std::string& reason) {
 
 void DeviceNode::PublishStatus(const std::string& goal_id, dds::GoalState state,
                                const std::string& reason, double progress) {
-  status_.Write({goal_id, state, reason, progress, dds::NowNs()});
+  const dds::GoalStatus status{goal_id, state, reason, progress, dds::NowNs()};
+  status_.Write(status);
+  recorder_.Status(status);
 }
 
 void DeviceNode::PublishPeriodic() {
@@ -396,11 +436,13 @@ void DeviceNode::PublishPeriodic() {
   state.halt_reason = estop_reason_ ? *estop_reason_ : fault_reason_;
   state.stamp_ns = dds::NowNs();
   stage_state_.Write(state);
+  recorder_.Stage(state);
   if (active_) {
-    feedback_.Write({active_->goal_id, follower_.progress() * active_->duration_s,
-                     static_cast<int>(follower_.current_waypoint()),
-                     active_->waypoints,
-                     follower_.max_following_error_um()});
+    const dds::GoalFeedback feedback{active_->goal_id, follower_.progress() * active_->duration_s,
+                                     static_cast<int>(follower_.current_waypoint()), active_->waypoints,
+                                     follower_.max_following_error_um()};
+    feedback_.Write(feedback);
+    recorder_.Feedback(feedback);
   }
 }
 
@@ -410,6 +452,7 @@ void DeviceNode::PublishPose(const vision::TrackResult& result, std::int64_t cap
   const dds::ObjectPose pose{result.pose_stage, result.ok, result.score, frame_++, captured_ns};
   pose_.Write(pose);
   latest_pose_.Write(pose);
+  recorder_.Pose(pose);
 }
 
 }  // namespace microdex::device

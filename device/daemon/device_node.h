@@ -14,6 +14,7 @@
 
 #include "device/core/trajectory_follower.h"
 #include "device/daemon/daemon_config.h"
+#include "device/daemon/recorder.h"
 #include "device/daemon/scene_camera.h"
 #include "device/daemon/simulated_lab.h"
 #include "device/dds/participant.h"
@@ -85,6 +86,8 @@ class DeviceNode {
   SimulatedWorld& world() { return *lab_.world; }
   const SimulatedWorld& world() const { return *lab_.world; }
   void CheckLink();
+  /// Halts the executing goal when the stage reports a fault (StageDriver::Fault).
+  void CheckStage();
   void Finish(dds::GoalState state, const std::string& reason);
   void PublishStatus(const std::string& goal_id, dds::GoalState state, const std::string& reason,
                      double progress);
@@ -92,6 +95,8 @@ class DeviceNode {
   /// Publishes the device info of the lab and camera now (camera_mutex_ held or no
   /// camera thread yet).
   void PublishInfo();
+  /// The device's part of a recording's header (control loop).
+  RecordingHeader RecordingIdentity() const;
   /// Publishes a tracked pose stamped with the time its scene was captured (camera_mutex_ held).
   void PublishPose(const vision::TrackResult& result, std::int64_t captured_ns);
   /// Takes a fresh snapshot of the scene for the camera (scene_mutex_ free).
@@ -116,6 +121,7 @@ class DeviceNode {
   dds::Writer<dds::ObjectPose> latest_pose_;
   dds::Writer<dds::DeviceInfo> info_;
   dds::WaitSet waitset_;
+  Recorder recorder_;  // every execution's recording; called from the control and camera threads
 
   // Shared between the threads.
   std::mutex inbox_mutex_;
@@ -140,6 +146,7 @@ class DeviceNode {
   std::optional<ActiveGoal> active_;
   std::optional<std::string> estop_reason_;  // latched until a release
   std::string fault_reason_;                 // the last halt that was not an estop
+  bool stage_faulted_ = false;               // the stage reported a fault last period
   Clock::time_point next_publish_;
 
   std::thread receive_thread_;

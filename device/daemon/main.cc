@@ -1,36 +1,25 @@
 // microdex-device: the daemon on the stage computer (docs/architecture.md, issue 6). Joins
 // a DDS domain (CYCLONEDDS_URI names the Cyclone configuration), executes trajectory
-// goals on the stage (the simulated one: `--stage sim`), publishes goal status,
+// goals on the stage (the simulated one, `--stage sim`, or an external controller,
+// `--stage tcp:HOST:PORT`), publishes goal status,
 // feedback, stage state and the tracked object pose; exits cleanly on SIGTERM or
 // SIGINT. `--check-config` parses the flags, loads the object and checks the files
 // named (the Cyclone configuration of CYCLONEDDS_URI too), and joins no domain.
 #include <signal.h>
 
-#include <filesystem>
-#include <fstream>
 #include <cstdlib>
 #include <iostream>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "device/core/atomic_file.h"
 #include "device/daemon/daemon_config.h"
 #include "device/daemon/device_node.h"
 #include "device/daemon/simulated_lab.h"
 #include "planner/io/check_config.h"
 
 namespace {
-
-// Written through a temporary and a rename, so that a reader never sees half of it.
-void WriteReadyFile(const std::string& path, int domain_id) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream file(temporary);
-    file << "domain=" << domain_id << "\n";
-    if (!file) throw std::runtime_error("cannot write ready file '" + temporary + "'");
-  }
-  std::filesystem::rename(temporary, path);
-}
 
 // The Cyclone DDS configuration file that CYCLONEDDS_URI names ("file://PATH" or a
 // plain path); empty when it is unset or inline XML.
@@ -70,11 +59,14 @@ int main(int argc, char** argv) {
                 << lab.contour.name() << ")" << std::endl;
       return 0;
     }
+    AttachConfiguredStage(lab, config);
     const std::string object = lab.contour.name();
     {
       DeviceNode node(config, std::move(lab));
-      if (!config.ready_file.empty()) WriteReadyFile(config.ready_file, config.domain_id);
-      std::cout << "microdex-device: serving DDS domain " << config.domain_id << " (stage sim, "
+      if (!config.ready_file.empty()) {
+        WriteFileAtomically(config.ready_file, "domain=" + std::to_string(config.domain_id) + "\n");
+      }
+      std::cout << "microdex-device: serving DDS domain " << config.domain_id << " (stage " << config.stage << ", "
                 << object << ", " << config.rate_hz << " Hz control, " << config.camera_hz
                 << " Hz camera, link timeout " << config.link_timeout_ms << " ms)" << std::endl;
       int received = 0;

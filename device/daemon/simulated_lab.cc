@@ -3,6 +3,9 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <stdexcept>
+
+#include "device/core/tcp_stage.h"
 
 #include "planner/io/config_file.h"
 #include "planner/io/object_file.h"
@@ -45,6 +48,21 @@ Pose2 RandomPlacement(const ModelParams& params, std::uint64_t seed) {
   const double direction = 2 * std::numbers::pi * unit(rng);
   const double rotation = std::numbers::pi * (2 * unit(rng) - 1);
   return {params.object_position_um + distance * Vec2{std::cos(direction), std::sin(direction)}, rotation};
+}
+
+void AttachConfiguredStage(SimulatedLab& lab, const DaemonConfig& config) {
+  const std::optional<std::pair<std::string, int>> address = TcpStageAddress(config.stage);
+  if (!address) return;
+  TcpStageOptions options;
+  options.host = address->first;
+  options.port = address->second;
+  options.timeout = std::chrono::milliseconds(static_cast<long>(config.stage_timeout_ms));
+  auto stage = std::make_unique<TcpStage>(options);
+  try {
+    lab.world->AttachController(std::move(stage));
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(config.stage + ": " + e.what());
+  }
 }
 
 void PlaceObject(SimulatedLab& lab, const Pose2& placement) {

@@ -45,6 +45,13 @@ Pose2 PlannedPlacement(const ModelParams& params);
 /// `seed`: within one finger radius of the object position, at any rotation.
 Pose2 RandomPlacement(const ModelParams& params, std::uint64_t seed);
 
+/// Hands the fingers of `lab` to the stage driver `config.stage` names: nothing for
+/// "sim"; for "tcp:HOST:PORT" the external controller there (TcpStage, with
+/// `config.stage_timeout_ms`), whose positions the simulated world follows from now on.
+/// @throws std::runtime_error when the controller cannot be reached or does not fit
+/// the hand (another number of fingers).
+void AttachConfiguredStage(SimulatedLab& lab, const DaemonConfig& config);
+
 /// Replaces the object of `lab` by a fresh one (no contacts) at world pose `placement`.
 void PlaceObject(SimulatedLab& lab, const Pose2& placement);
 

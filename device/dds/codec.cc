@@ -144,6 +144,12 @@ dds_return_t WriteSample(dds_entity_t writer, const TrajectoryGoal& message) {
   BorrowSequence(sample.waypoints, waypoints);
   sample.object_id = Borrow(message.object_id);
   sample.hand_digest = Borrow(message.hand_digest);
+  const GoalPlan& plan = message.plan;
+  std::vector<microdex_dds_PlannedRotation> planned;
+  for (const PlannedRotation& p : plan.planned) planned.push_back({p.t_s, p.theta_rad, p.step});
+  sample.plan = {Borrow(plan.execution_id), Borrow(plan.scenario), plan.last, plan.start_rad,
+                 plan.requested_rad,        plan.planned_rad,        {}};
+  BorrowSequence(sample.plan.planned, planned);
   return dds_write(writer, &sample);
 }
 
@@ -253,6 +259,13 @@ void FromSample(const void* sample, TrajectoryGoal& out) {
   }
   out.object_id = Text(wire.object_id);
   out.hand_digest = Text(wire.hand_digest);
+  const microdex_dds_GoalPlan& plan = wire.plan;
+  out.plan = {Text(plan.execution_id), Text(plan.scenario), plan.last,
+              plan.start_rad,          plan.requested_rad,  plan.planned_rad, {}};
+  for (uint32_t i = 0; i < plan.planned._length; ++i) {
+    const microdex_dds_PlannedRotation& p = plan.planned._buffer[i];
+    out.plan.planned.push_back({p.t_s, p.theta_rad, p.step});
+  }
 }
 
 void FromSample(const void* sample, CancelGoal& out) {

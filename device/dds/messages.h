@@ -17,6 +17,25 @@ namespace microdex::dds {
 /// what each field means); device/dds/codec.h converts them to and from the C types
 /// that idlc generates. Positions are stage-frame micrometres, angles radians.
 
+/// One planned instant of the object during a goal.
+struct PlannedRotation {
+  double t_s = 0;       ///< the goal's clock
+  double theta_rad = 0; ///< the object's planned rotation, stage frame
+  int step = 0;         ///< the plan step
+};
+
+/// What an executor says a trajectory goal carries out, for the daemon's recording
+/// (empty `execution_id`: nothing said, the goal is an execution of its own).
+struct GoalPlan {
+  std::string execution_id;  ///< the goals of one execution share it
+  std::string scenario;      ///< what was asked ("arbitrary 132 deg, closed loop")
+  bool last = false;         ///< the execution's last goal (if it succeeds)
+  double start_rad = 0;      ///< the planned rotation at the execution's start
+  double requested_rad = 0;  ///< the requested rotation, from the start
+  double planned_rad = 0;    ///< the rotation the plan reaches, from the start
+  std::vector<PlannedRotation> planned;  ///< the planned rotation over the goal
+};
+
 /// A trajectory for the daemon to execute (topic microdex_goal).
 struct TrajectoryGoal {
   std::string goal_id;
@@ -25,6 +44,7 @@ struct TrajectoryGoal {
   device::Trajectory trajectory;
   std::string object_id;    ///< the object it was planned for (empty: a free motion)
   std::string hand_digest;  ///< the hand it was planned for (empty: a free motion)
+  GoalPlan plan;            ///< what it carries out (for the recording)
 };
 
 /// Stop one goal (topic microdex_cancel).

@@ -64,9 +64,10 @@ target_link_libraries(device_integration_tests PRIVATE microdex_server_process m
   GTest::gtest_main)
 target_compile_definitions(device_integration_tests PRIVATE
   MICRODEX_DEVICE_BIN="$<TARGET_FILE:microdex-device>"
+  MICRODEX_STAGE_SIM_BIN="$<TARGET_FILE:microdex-stage-sim>"
   MICRODEX_CLI_BIN="$<TARGET_FILE:microdex>"
   MICRODEX_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
-add_dependencies(device_integration_tests microdex-device microdex-server microdex)
+add_dependencies(device_integration_tests microdex-device microdex-stage-sim microdex-server microdex)
 gtest_discover_tests(device_integration_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS device_integration_tests TIMEOUT 240)
 
@@ -74,11 +75,12 @@ gtest_discover_tests(device_integration_tests DISCOVERY_TIMEOUT 60
 # daemons: its own executable for its longer timeout (some 25 executions).
 add_executable(device_day_tests device_day_test.cc device_process.cc)
 target_link_libraries(device_day_tests PRIVATE microdex_server_process microdex::device_dds
-  GTest::gtest_main)
+  microdex::device_recording GTest::gtest_main)
 target_compile_definitions(device_day_tests PRIVATE
   MICRODEX_DEVICE_BIN="$<TARGET_FILE:microdex-device>"
+  MICRODEX_STAGE_SIM_BIN="$<TARGET_FILE:microdex-stage-sim>"
   MICRODEX_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
-add_dependencies(device_day_tests microdex-device microdex-server)
+add_dependencies(device_day_tests microdex-device microdex-stage-sim microdex-server)
 gtest_discover_tests(device_day_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS device_day_tests TIMEOUT 900)
 
@@ -91,7 +93,8 @@ target_link_libraries(microdex_soak PRIVATE microdex_server_process microdex::de
   PkgConfig::HIREDIS)
 target_compile_definitions(microdex_soak PRIVATE
   MICRODEX_DEVICE_BIN="$<TARGET_FILE:microdex-device>"
+  MICRODEX_STAGE_SIM_BIN="$<TARGET_FILE:microdex-stage-sim>"
   MICRODEX_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
-add_dependencies(microdex_soak microdex-device microdex-server)
+add_dependencies(microdex_soak microdex-device microdex-stage-sim microdex-server)
 add_test(NAME soak_2min COMMAND microdex_soak --minutes 2 --fault-every-s 3)
 set_tests_properties(soak_2min PROPERTIES TIMEOUT 900)

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <future>
 #include <iostream>
 #include <map>
@@ -18,6 +19,8 @@
 
 #include "client/lib/remote_client.h"
 #include "device/dds/participant.h"
+#include "device/recording/recording_reader.h"
+#include "device/recording/recording_summary.h"
 #include "planner/io/builtin_objects.h"
 #include "tests/integration/device_process.h"
 #include "tests/integration/server_process.h"
@@ -147,6 +150,7 @@ TEST_F(DeviceDayTest, TenExecutionsInARowEndAsOnFreshDaemons) {
       {"arbitrary", v1::EXECUTION_MODE_CLOSED_LOOP}, {"arbitrary", v1::EXECUTION_MODE_OPEN_LOOP},
       {"polygon", v1::EXECUTION_MODE_CLOSED_LOOP}, {"polygon", v1::EXECUTION_MODE_OPEN_LOOP},
       {"arbitrary", v1::EXECUTION_MODE_OPEN_LOOP}, {"polygon", v1::EXECUTION_MODE_CLOSED_LOOP}};
+  std::vector<double> tracked;  // of the ten, in order
   for (size_t i = 0; i < day.size(); ++i) {
     const Run& run = day[i];
     if (i > 0) new_scene(run.object);
@@ -158,6 +162,7 @@ TEST_F(DeviceDayTest, TenExecutionsInARowEndAsOnFreshDaemons) {
     std::cout << what << ", error vs request " << result.error_vs_requested_percent() << " %\n";
     ASSERT_TRUE(result.completed()) << what << ": " << result.reason() << device.Log();
     EXPECT_FALSE(result.tracking_lost()) << what;
+    tracked.push_back(result.tracked_final_deg());
     if (run.mode == v1::EXECUTION_MODE_CLOSED_LOOP) {
       EXPECT_LT(result.error_vs_requested_percent(), 0.5) << what;
     } else {
@@ -209,6 +214,33 @@ TEST_F(DeviceDayTest, TenExecutionsInARowEndAsOnFreshDaemons) {
       remote.EmergencyStop("", true);
     }
   }
+
+  // With recordings on (the default), every execution wrote a whole one: the ten,
+  // each with the tracked rotation of its result, and the cancelled and the stopped.
+  const auto finished = [&] {
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::directory_iterator(device.recordings_dir())) {
+      if (e.path().extension() == ".jsonl") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+  };
+  ASSERT_TRUE(testing::WaitUntil([&] { return finished().size() >= day.size() + 2; }, 10s)) << device.Log();
+  const std::vector<std::filesystem::path> files = finished();
+  ASSERT_EQ(files.size(), day.size() + 2);
+  std::vector<double> recorded;
+  int interrupted = 0;
+  for (const std::filesystem::path& file : files) {
+    const device::RecordingSummary summary = device::SummariseRecording(device::ReadRecording(file.string()));
+    if (summary.end.state == "succeeded") {
+      recorded.push_back(summary.tracked_final_deg);
+    } else {
+      ++interrupted;
+    }
+  }
+  EXPECT_EQ(interrupted, 2);
+  ASSERT_EQ(recorded.size(), tracked.size());
+  for (size_t i = 0; i < tracked.size(); ++i) EXPECT_NEAR(recorded[i], tracked[i], 0.5) << "execution " << i + 1;
 }
 
 }  // namespace

@@ -5,10 +5,15 @@
 // goals and to watch goal status and stage state as any DDS participant would.
 #include <signal.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <future>
+#include <iostream>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -33,6 +38,7 @@ namespace {
 
 using namespace std::chrono_literals;
 using testing::DeviceProcess;
+using testing::StageSimProcess;
 using testing::ServerProcess;
 using testing::TempDir;
 
@@ -154,23 +160,46 @@ class DeviceTest : public ::testing::Test {
   int domain_ = 0;
 };
 
+// The execution tests that run on every stage driver: the simulated stage ("sim") and
+// the TCP driver against the controller simulator ("tcp").
+class DeviceOnDriverTest : public DeviceTest, public ::testing::WithParamInterface<const char*> {
+ protected:
+  // A daemon with `args` on the parameter's driver. For "tcp", a controller simulator
+  // of its own with `stage_args` (the fingers of the default hand, from their homes)
+  // and the daemon's --stage naming it.
+  std::unique_ptr<DeviceProcess> StartDevice(std::vector<std::string> args,
+                                             std::vector<std::string> stage_args = {}) {
+    if (std::string(GetParam()) == "tcp") {
+      stages_.push_back(std::make_unique<StageSimProcess>(dir_.path(), std::move(stage_args)));
+      args.insert(args.end(), {"--stage", stages_.back()->stage()});
+    }
+    return std::make_unique<DeviceProcess>(dir_.path(), domain_, std::move(args));
+  }
+
+  std::vector<std::unique_ptr<StageSimProcess>> stages_;
+};
+
+INSTANTIATE_TEST_SUITE_P(Drivers, DeviceOnDriverTest, ::testing::Values("sim", "tcp"),
+                         [](const ::testing::TestParamInfo<const char*>& info) { return std::string(info.param); });
+
 // Verifies the whole chain with no error source: the client plans on the server, the
 // server executes the plan on the device over DDS, and the rotation the camera
 // tracks at the end is the planned one (the synthetic scene's ground truth), within
 // the tracker's accuracy (ECC on 1024 x 1024 frames, well under a degree).
-TEST_F(DeviceTest, ExecutesPlanAndReportsTheTrackedRotationWithoutErrorSources) {
-  DeviceProcess device(dir_.path(), domain_, {"--no-errors"});
+TEST_P(DeviceOnDriverTest, ExecutesPlanAndReportsTheTrackedRotationWithoutErrorSources) {
+  const std::unique_ptr<DeviceProcess> device = StartDevice({"--no-errors"});
   ServerProcess server(dir_.path() / "cache", ServerArgs());
   const testing::CliRun run = testing::RunCli(
       dir_.path(), {"execute", "--server", server.address(), "--speed-um-s", "150", "--json"});
-  ASSERT_EQ(run.exit_code, 0) << run.out << run.err << server.Log() << device.Log();
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err << server.Log() << device->Log();
   const std::string& output = run.out;
   const nlohmann::json result = nlohmann::json::parse(output);
   EXPECT_TRUE(result["completed"].get<bool>()) << output;
   EXPECT_FALSE(result["tracking_lost"].get<bool>()) << output;
   const double planned = result["planned_reached_deg"].get<double>();
   EXPECT_NEAR(planned, 132.0, 12.0);  // within half a rotation step of the request
-  EXPECT_NEAR(result["tracked_final_deg"].get<double>(), planned, 1.0) << output << device.Log();
+  EXPECT_NEAR(result["tracked_final_deg"].get<double>(), planned, 1.0) << output << device->Log();
+  std::cout << GetParam() << " stage: execution " << result["seconds"].get<double>() << " s\n";
 }
 
 // Verifies open loop with the default error sources (true radius 2 % off, calibration
@@ -179,8 +208,11 @@ TEST_F(DeviceTest, ExecutesPlanAndReportsTheTrackedRotationWithoutErrorSources) 
 // kind of errors; 5 % bounds the sum of the radius and scale errors with margin),
 // then closed loop corrects between steps to within 1 % of the requested rotation (it
 // shortens the plan's last roll, which overshoots 132 to 137.4 degrees).
-TEST_F(DeviceTest, DefaultErrorSourcesDriftOpenLoopAndClosedLoopCorrects) {
-  DeviceProcess open_device(dir_.path(), domain_);
+TEST_P(DeviceOnDriverTest, DefaultErrorSourcesDriftOpenLoopAndClosedLoopCorrects) {
+  // The controller simulator's landing error is the daemon's default repeatability.
+  const std::vector<std::string> stage_args = {
+      "--repeatability-um", std::to_string(0.003 * DefaultParamsFor("builtin:arbitrary").radius_um)};
+  std::unique_ptr<DeviceProcess> open_device = StartDevice({}, stage_args);
   ServerProcess server(dir_.path() / "cache", ServerArgs());
   const client::RemoteClient remote(server.connect());
   int poses = 0;
@@ -190,25 +222,28 @@ TEST_F(DeviceTest, DefaultErrorSourcesDriftOpenLoopAndClosedLoopCorrects) {
                                                   poses += e.has_pose();
                                                   if (e.has_goal()) last_state = e.goal().state();
                                                 });
-  ASSERT_TRUE(open.completed()) << open.reason() << open_device.Log();
+  ASSERT_TRUE(open.completed()) << open.reason() << open_device->Log();
   EXPECT_EQ(open.goals(), 1);
   EXPECT_EQ(last_state, v1::GOAL_STATE_SUCCEEDED);
   EXPECT_GT(poses, 0);
   EXPECT_FALSE(open.tracking_lost());
   EXPECT_LT(open.error_vs_planned_percent(), 5.0) << open.tracked_final_deg();
-  open_device.Stop(SIGTERM);
+  open_device->Stop(SIGTERM);
 
-  DeviceProcess closed_device(dir_.path(), domain_);  // a fresh stage, object at its start
+  // A fresh stage, object at its start.
+  const std::unique_ptr<DeviceProcess> closed_device = StartDevice({}, stage_args);
   const v1::ExecuteResult closed = remote.Execute(Request(v1::EXECUTION_MODE_CLOSED_LOOP, 150), nullptr);
-  ASSERT_TRUE(closed.completed()) << closed.reason() << closed_device.Log();
+  ASSERT_TRUE(closed.completed()) << closed.reason() << closed_device->Log();
   EXPECT_GT(closed.goals(), 2);
   EXPECT_LT(closed.error_vs_requested_percent(), 1.0) << closed.tracked_final_deg();
 }
 
 // Verifies that a trajectory outside the travel and one above the speed limit are
 // refused before any motion, with the reason, and that the fingers stay put.
-TEST_F(DeviceTest, RefusesBadTrajectoriesWithTheReasonAndNothingMoves) {
-  DeviceProcess device(dir_.path(), domain_, {"--max-speed-um-s", "200"});
+TEST_P(DeviceOnDriverTest, RefusesBadTrajectoriesWithTheReasonAndNothingMoves) {
+  // On tcp the limits are the controller's.
+  const std::unique_ptr<DeviceProcess> device =
+      StartDevice({"--max-speed-um-s", "200"}, {"--max-speed-um-s", "200"});
   Probe probe(domain_);
   probe.WaitForDevice();
   const std::vector<Vec2> before = probe.FreshPositions();
@@ -280,8 +315,8 @@ TEST_F(DeviceTest, WatchMarksThePoseOfADeadDaemonNotTracking) {
 
 // Verifies that an emergency stop through the service halts a moving finger at once,
 // aborts its goal with the reason, latches (a new goal is refused) until released.
-TEST_F(DeviceTest, EmergencyStopHaltsAbortsAndLatchesUntilReleased) {
-  DeviceProcess device(dir_.path(), domain_);
+TEST_P(DeviceOnDriverTest, EmergencyStopHaltsAbortsAndLatchesUntilReleased) {
+  const std::unique_ptr<DeviceProcess> device = StartDevice({});
   ServerProcess server(dir_.path() / "cache", ServerArgs());
   Probe probe(domain_);
   probe.WaitForDevice();
@@ -621,6 +656,169 @@ TEST_F(DeviceTest, PlansForAnotherObjectOrHandAreRefusedAndTheStageDoesNotMove) 
   const testing::CliRun shown = testing::RunCli(dir_.path(), {"device", "info", "--server", server.address()});
   ASSERT_EQ(shown.exit_code, 0) << shown.err;
   EXPECT_NE(shown.out.find("object    polygon, id " + info.object_id()), std::string::npos) << shown.out;
+}
+
+// Verifies that a stage controller that stops answering (SIGSTOP) halts the
+// executing goal within the driver's timeout with a reason naming the controller,
+// that the stage state says so and goals are refused while it lasts, and that once it
+// answers again (SIGCONT) the daemon reconnects and runs goals.
+TEST_F(DeviceTest, TcpControllerThatStopsAnsweringHaltsTheGoalWithTheReason) {
+  StageSimProcess stage(dir_.path());
+  DeviceProcess device(dir_.path(), domain_, {"--stage", stage.stage(), "--stage-timeout-ms", "200"});
+  Probe probe(domain_);
+  probe.WaitForDevice();
+  probe.StartBeating();
+  const std::vector<Vec2> start = probe.FreshPositions();
+  probe.Send("long", Move(start, {0.0, 20.0}, 4.0));  // 5 um/s
+  ASSERT_TRUE(probe.WaitStatus("long", dds::GoalState::kExecuting, 5s).has_value());
+  ASSERT_TRUE(testing::WaitUntil([&] { return MaxDistance(probe.FreshPositions(), start) > 0.5; }, 5s));
+
+  stage.Signal(SIGSTOP);
+  const std::optional<dds::GoalStatus> aborted = probe.WaitStatus("long", dds::GoalState::kAborted, 5s);
+  ASSERT_TRUE(aborted.has_value()) << device.Log();
+  EXPECT_EQ(aborted->state, dds::GoalState::kAborted);
+  const std::string reason = "stage fault: stage controller " + stage.stage() + " failed: no answer to";
+  EXPECT_NE(aborted->reason.find(reason), std::string::npos) << aborted->reason;
+  EXPECT_NE(aborted->reason.find("within 200 ms"), std::string::npos) << aborted->reason;
+  ASSERT_TRUE(testing::WaitUntil(
+      [&] {
+        probe.FreshPositions();
+        return probe.last_halt_reason().find(reason) != std::string::npos;
+      },
+      5s))
+      << probe.last_halt_reason();
+  const std::vector<Vec2> halted = probe.FreshPositions();
+  probe.Send("while-faulted", Move(halted, {0.0, 1.0}, 1.0));
+  const std::optional<dds::GoalStatus> refused = probe.WaitStatus("while-faulted", dds::GoalState::kRejected, 5s);
+  ASSERT_TRUE(refused.has_value());
+  EXPECT_EQ(refused->state, dds::GoalState::kRejected);
+  EXPECT_NE(refused->reason.find("the stage is faulted"), std::string::npos) << refused->reason;
+
+  stage.Signal(SIGCONT);
+  // The daemon reconnects within about a second; until then goals are refused.
+  bool ran = false;
+  for (int attempt = 0; attempt < 30 && !ran; ++attempt) {
+    const std::string id = "after-" + std::to_string(attempt);
+    const std::vector<Vec2> now = probe.FreshPositions();
+    probe.Send(id, Move(now, {0.0, 1.0}, 0.5));
+    const std::optional<dds::GoalStatus> done = probe.WaitStatus(id, dds::GoalState::kSucceeded, 10s);
+    ASSERT_TRUE(done.has_value());
+    ran = done->state == dds::GoalState::kSucceeded;
+    if (!ran) std::this_thread::sleep_for(200ms);  // a retry pace, not a synchronisation
+  }
+  EXPECT_TRUE(ran) << device.Log();
+}
+
+// Verifies that a stage controller that dies (SIGKILL) mid-goal halts it with the
+// reason: the connection closed.
+TEST_F(DeviceTest, TcpControllerThatDiesHaltsTheGoalWithTheReason) {
+  StageSimProcess stage(dir_.path());
+  DeviceProcess device(dir_.path(), domain_, {"--stage", stage.stage()});
+  Probe probe(domain_);
+  probe.WaitForDevice();
+  probe.StartBeating();
+  const std::vector<Vec2> start = probe.FreshPositions();
+  probe.Send("long", Move(start, {0.0, 20.0}, 4.0));
+  ASSERT_TRUE(probe.WaitStatus("long", dds::GoalState::kExecuting, 5s).has_value());
+  stage.Stop(SIGKILL);
+  const std::optional<dds::GoalStatus> aborted = probe.WaitStatus("long", dds::GoalState::kAborted, 5s);
+  ASSERT_TRUE(aborted.has_value()) << device.Log();
+  EXPECT_EQ(aborted->state, dds::GoalState::kAborted);
+  EXPECT_NE(aborted->reason.find("stage fault: stage controller " + stage.stage() + " failed"), std::string::npos)
+      << aborted->reason;
+}
+
+// Verifies that a daemon refuses a TCP controller off loopback unless allowed, and
+// names an unreachable one.
+TEST_F(DeviceTest, TcpStageOffLoopbackIsRefusedAndAnUnreachableOneNamed) {
+  try {
+    DeviceProcess device(dir_.path(), domain_, {"--stage", "tcp:10.1.2.3:5000"});
+    ADD_FAILURE() << "the daemon started with a controller off loopback";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("is not on loopback"), std::string::npos) << e.what();
+  }
+  try {
+    // Port 1 on loopback: nobody listens there.
+    DeviceProcess device(dir_.path(), domain_, {"--stage", "tcp:127.0.0.1:1"});
+    ADD_FAILURE() << "the daemon started without its controller";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("stage controller tcp:127.0.0.1:1: cannot connect"), std::string::npos)
+        << e.what();
+  }
+}
+
+// The recordings a daemon has finished (not .part), oldest first.
+std::vector<std::filesystem::path> FinishedRecordings(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> found;
+  if (!std::filesystem::exists(dir)) return found;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() == ".jsonl") found.push_back(entry.path());
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+// Verifies that an execution writes one recording and that `microdex replay`
+// summarises it with the execution's own result (requested and planned rotation
+// exactly, the tracked final rotation within 0.5 degrees: both unwrap the same camera
+// frames, the server's may miss best-effort ones), one per-step error per closed-loop
+// goal, small with no error sources; and that truncated and foreign files are refused
+// naming the file and line.
+TEST_F(DeviceTest, ExecutionWritesARecordingThatReplaySummarisesAndBadFilesAreRefused) {
+  DeviceProcess device(dir_.path(), domain_, {"--no-errors"});
+  ServerProcess server(dir_.path() / "cache", ServerArgs());
+  const client::RemoteClient remote(server.connect());
+  const v1::ExecuteResult result = remote.Execute(Request(v1::EXECUTION_MODE_CLOSED_LOOP, 300), nullptr);
+  ASSERT_TRUE(result.completed()) << result.reason() << device.Log();
+  ASSERT_TRUE(testing::WaitUntil([&] { return !FinishedRecordings(device.recordings_dir()).empty(); }, 10s))
+      << device.Log();
+  const std::vector<std::filesystem::path> files = FinishedRecordings(device.recordings_dir());
+  ASSERT_EQ(files.size(), 1u);
+  const std::string file = files[0].string();
+  std::cout << "recording " << file << ": " << std::filesystem::file_size(files[0]) << " bytes for "
+            << result.seconds() << " s of execution\n";
+
+  const std::filesystem::path figure = dir_.path() / "replay.svg";
+  const testing::CliRun run = testing::RunCli(dir_.path(), {"replay", file, "--json", "--figure", figure.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  const nlohmann::json replay = nlohmann::json::parse(run.out);
+  EXPECT_EQ(replay["object_name"], "arbitrary");
+  EXPECT_EQ(replay["stage_driver"], "sim");
+  EXPECT_NE(replay["scenario"].get<std::string>().find("closed loop"), std::string::npos) << run.out;
+  EXPECT_EQ(replay["state"], "succeeded") << run.out;
+  EXPECT_NEAR(replay["requested_deg"].get<double>(), result.requested_deg(), 1e-9);
+  EXPECT_NEAR(replay["planned_reached_deg"].get<double>(), result.planned_reached_deg(), 1e-9);
+  EXPECT_NEAR(replay["tracked_final_deg"].get<double>(), result.tracked_final_deg(), 0.5) << run.out;
+  EXPECT_EQ(replay["goals"].get<int>(), result.goals());
+  EXPECT_EQ(replay["frames_lost"].get<int>() > 0, result.tracking_lost());
+  EXPECT_GT(replay["duration_s"].get<double>(), 0.0);
+  EXPECT_LE(replay["duration_s"].get<double>(), result.seconds() + 0.5);
+  ASSERT_EQ(replay["steps"].size(), static_cast<size_t>(result.goals())) << run.out;
+  for (const nlohmann::json& step : replay["steps"]) {
+    EXPECT_LT(std::abs(step["error_deg"].get<double>()), 1.5) << step.dump() << "\n" << run.out;
+  }
+  EXPECT_EQ(testing::ReadFile(figure).rfind("<svg", 0) == 0 || testing::ReadFile(figure).rfind("<?xml", 0) == 0,
+            true);
+
+  // A recording cut mid-line, one without its end line, and a foreign file.
+  const std::string bytes = testing::ReadFile(files[0]);
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir_.path() / name, std::ios::binary) << text;
+    return (dir_.path() / name).string();
+  };
+  const std::string cut = write("cut.jsonl", bytes.substr(0, bytes.size() / 2));
+  const std::string no_end = write("no_end.jsonl", bytes.substr(0, bytes.rfind('\n', bytes.size() - 2) + 1));
+  const std::string foreign = write("foreign.jsonl", "{\"name\": \"L-part\", \"kind\": \"polygon\"}\n");
+  const int cut_line = static_cast<int>(std::count(bytes.begin(), bytes.begin() + bytes.size() / 2, '\n')) + 1;
+  for (const auto& [path, what] : std::vector<std::pair<std::string, std::string>>{
+           {cut, cut + ":" + std::to_string(cut_line) + ": "},
+           {no_end, "without its 'end' line"},
+           {foreign, foreign + ":1: not a microdex recording"}}) {
+    const testing::CliRun bad = testing::RunCli(dir_.path(), {"replay", path});
+    EXPECT_EQ(bad.exit_code, 2) << path << bad.out << bad.err;
+    EXPECT_NE(bad.err.find(what), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find(path), std::string::npos) << bad.err;
+  }
 }
 
 }  // namespace
