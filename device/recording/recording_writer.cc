@@ -69,8 +69,8 @@ fs::path RecordingWriter::Finish(const RecordingEnd& end) {
   WriteLine(RecordingLine(end).dump());
   file_.close();
   if (!file_) throw std::runtime_error("cannot write the recording '" + part_.string() + "'");
-  std::string name = part_.string();
-  const fs::path finished = name.substr(0, name.size() - std::string(kPart).size()) + kFinished;
+  const std::string name = part_.string();
+  fs::path finished = name.substr(0, name.size() - std::string(kPart).size()) + kFinished;
   std::error_code error;
   fs::rename(part_, finished, error);
   if (error) throw std::runtime_error("cannot rename '" + part_.string() + "': " + error.message());

@@ -139,6 +139,17 @@ device::Trajectory Move(const std::vector<Vec2>& from, Vec2 offset, double secon
   return {start, end};
 }
 
+// Joins the device through `probe`, beats its heartbeat and starts goal "long": finger
+// 0 moves 20 um over 4 s (5 um/s). The fingers' start, once the goal executes.
+std::vector<Vec2> StartLongMove(Probe& probe) {
+  probe.WaitForDevice();
+  probe.StartBeating();
+  const std::vector<Vec2> start = probe.FreshPositions();
+  probe.Send("long", Move(start, {0.0, 20.0}, 4.0));
+  EXPECT_TRUE(probe.WaitStatus("long", dds::GoalState::kExecuting, 5s).has_value());
+  return start;
+}
+
 class DeviceTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -319,11 +330,8 @@ TEST_P(DeviceOnDriverTest, EmergencyStopHaltsAbortsAndLatchesUntilReleased) {
   const std::unique_ptr<DeviceProcess> device = StartDevice({});
   ServerProcess server(dir_.path() / "cache", ServerArgs());
   Probe probe(domain_);
-  probe.WaitForDevice();
-  probe.StartBeating();
-  const std::vector<Vec2> start = probe.FreshPositions();
-  probe.Send("long", Move(start, {0.0, 20.0}, 4.0));  // 5 um/s
-  ASSERT_TRUE(probe.WaitStatus("long", dds::GoalState::kExecuting, 5s).has_value());
+  const std::vector<Vec2> start = StartLongMove(probe);
+  if (HasFailure()) return;
   std::this_thread::sleep_for(500ms);
   ASSERT_GT(MaxDistance(probe.FreshPositions(), start), 0.5);  // it moves
 
@@ -666,11 +674,8 @@ TEST_F(DeviceTest, TcpControllerThatStopsAnsweringHaltsTheGoalWithTheReason) {
   StageSimProcess stage(dir_.path());
   DeviceProcess device(dir_.path(), domain_, {"--stage", stage.stage(), "--stage-timeout-ms", "200"});
   Probe probe(domain_);
-  probe.WaitForDevice();
-  probe.StartBeating();
-  const std::vector<Vec2> start = probe.FreshPositions();
-  probe.Send("long", Move(start, {0.0, 20.0}, 4.0));  // 5 um/s
-  ASSERT_TRUE(probe.WaitStatus("long", dds::GoalState::kExecuting, 5s).has_value());
+  const std::vector<Vec2> start = StartLongMove(probe);
+  if (HasFailure()) return;
   ASSERT_TRUE(testing::WaitUntil([&] { return MaxDistance(probe.FreshPositions(), start) > 0.5; }, 5s));
 
   stage.Signal(SIGSTOP);
@@ -715,11 +720,8 @@ TEST_F(DeviceTest, TcpControllerThatDiesHaltsTheGoalWithTheReason) {
   StageSimProcess stage(dir_.path());
   DeviceProcess device(dir_.path(), domain_, {"--stage", stage.stage()});
   Probe probe(domain_);
-  probe.WaitForDevice();
-  probe.StartBeating();
-  const std::vector<Vec2> start = probe.FreshPositions();
-  probe.Send("long", Move(start, {0.0, 20.0}, 4.0));
-  ASSERT_TRUE(probe.WaitStatus("long", dds::GoalState::kExecuting, 5s).has_value());
+  StartLongMove(probe);
+  if (HasFailure()) return;
   stage.Stop(SIGKILL);
   const std::optional<dds::GoalStatus> aborted = probe.WaitStatus("long", dds::GoalState::kAborted, 5s);
   ASSERT_TRUE(aborted.has_value()) << device.Log();
