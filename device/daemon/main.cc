@@ -1,6 +1,7 @@
 // microdex-device: the daemon on the stage computer (docs/architecture.md, issue 6). Joins
 // a DDS domain (CYCLONEDDS_URI names the Cyclone configuration), executes trajectory
-// goals on the stage (the simulated one: `--stage sim`), publishes goal status,
+// goals on the stage (the simulated one, `--stage sim`, or an external controller,
+// `--stage tcp:HOST:PORT`), publishes goal status,
 // feedback, stage state and the tracked object pose; exits cleanly on SIGTERM or
 // SIGINT. `--check-config` parses the flags, loads the object and checks the files
 // named (the Cyclone configuration of CYCLONEDDS_URI too), and joins no domain.
@@ -52,11 +53,14 @@ int main(int argc, char** argv) {
                 << lab.contour.name() << ")" << std::endl;
       return 0;
     }
+    AttachConfiguredStage(lab, config);
     const std::string object = lab.contour.name();
     {
       DeviceNode node(config, std::move(lab));
-      if (!config.ready_file.empty()) microdex::WriteReadyFile(config.ready_file, "domain=" + std::to_string(config.domain_id));
-      std::cout << "microdex-device: serving DDS domain " << config.domain_id << " (stage sim, "
+      if (!config.ready_file.empty()) {
+        microdex::WriteReadyFile(config.ready_file, "domain=" + std::to_string(config.domain_id));
+      }
+      std::cout << "microdex-device: serving DDS domain " << config.domain_id << " (stage " << config.stage << ", "
                 << object << ", " << config.rate_hz << " Hz control, " << config.camera_hz
                 << " Hz camera, link timeout " << config.link_timeout_ms << " ms)" << std::endl;
       const int received = microdex::WaitForStopSignal();
