@@ -31,6 +31,7 @@ file(GLOB_RECURSE MICRODEX_VISION_TESTS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/vision/*_test.cc)
 add_executable(vision_tests ${MICRODEX_VISION_TESTS})
 target_link_libraries(vision_tests PRIVATE microdex::vision GTest::gtest_main GTest::gmock)
+target_compile_definitions(vision_tests PRIVATE MICRODEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(vision_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(vision_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS vision_tests)
 

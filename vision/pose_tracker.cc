@@ -1,19 +1,20 @@
 #include "vision/pose_tracker.h"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
-#include "vision/stage_transforms.h"
+#include "vision/ecc_alignment.h"
 
 namespace microdex::vision {
 namespace {
 
 constexpr int kMaxPyramidLevels = 5;
-constexpr int kEccGaussianFilterSize = 5;
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 void CheckOptions(const TrackerOptions& o) {
   auto require = [](bool ok, const std::string& what, double value) {
@@ -30,6 +31,9 @@ void CheckOptions(const TrackerOptions& o) {
   require(o.min_correlation > 0 && o.min_correlation < 1, "min_correlation must be in (0, 1)", o.min_correlation);
   require(o.finger_radius_um >= 0, "finger_radius_um must be >= 0", o.finger_radius_um);
   require(o.finger_mask_margin_um >= 0, "finger_mask_margin_um must be >= 0", o.finger_mask_margin_um);
+  require(o.search_steps >= 0, "search_steps must be >= 0", o.search_steps);
+  require(o.search_step_deg > 0 && o.search_step_deg < 180, "search_step_deg must be in (0, 180)",
+          o.search_step_deg);
 }
 
 void CheckFrame(const cv::Mat& frame, cv::Size expected) {
@@ -41,70 +45,6 @@ void CheckFrame(const cv::Mat& frame, cv::Size expected) {
                                 ", the tracker's first frame was " + std::to_string(expected.width) + " x " +
                                 std::to_string(expected.height));
   }
-}
-
-// The sampling grid of one pyramid level: template pixel (u, v) is the object-frame
-// point resolution * (u - centre, v - centre).
-struct Grid {
-  double resolution_um_per_px;
-  double centre_px;
-  int size_px;
-
-  cv::Matx33d PixelToObject() const {
-    return {resolution_um_per_px, 0, -resolution_um_per_px * centre_px,
-            0, resolution_um_per_px, -resolution_um_per_px * centre_px, 0, 0, 1};
-  }
-};
-
-Grid GridOf(const TrackerOptions& o, int level) {
-  const double resolution = o.resolution_um_per_px * std::ldexp(1.0, level);
-  const int half = static_cast<int>(std::ceil((o.object_radius_um + o.margin_um) / resolution));
-  return {resolution, static_cast<double>(half), 2 * half + 1};
-}
-
-// The frame resampled on `grid` in the frame of an object at `pose`.
-cv::Mat Rectify(const cv::Mat& frame, const cv::Matx33d& stage_to_image, const Pose2& pose, const Grid& grid) {
-  cv::Mat out;
-  cv::warpPerspective(frame, out, cv::Mat(stage_to_image * PoseMatrix(pose) * grid.PixelToObject()),
-                      cv::Size(grid.size_px, grid.size_px), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                      cv::BORDER_REPLICATE);
-  return out;
-}
-
-// Pixels of `grid` that carry object information for an object at `pose`: inside the
-// template disk, inside the frame, away from the fingers.
-cv::Mat ValidMask(const Grid& grid, const Pose2& pose, const cv::Matx33d& stage_to_image, cv::Size frame,
-                  std::span<const Vec2> fingers_stage_um, double finger_mask_radius_um) {
-  cv::Mat mask = cv::Mat::zeros(grid.size_px, grid.size_px, CV_8U);
-  const cv::Point centre(static_cast<int>(grid.centre_px), static_cast<int>(grid.centre_px));
-  cv::circle(mask, centre, static_cast<int>(grid.centre_px), cv::Scalar(255), cv::FILLED);
-  const cv::Matx33d to_image = stage_to_image * PoseMatrix(pose) * grid.PixelToObject();
-  const double last = grid.size_px - 1.0;
-  for (cv::Point2d corner : {cv::Point2d(0, 0), cv::Point2d(last, 0), cv::Point2d(0, last), cv::Point2d(last, last)}) {
-    const cv::Point2d p = ToImage(to_image, {corner.x, corner.y});
-    if (p.x < 0 || p.y < 0 || p.x > frame.width - 1 || p.y > frame.height - 1) {
-      cv::Mat inside;
-      cv::warpPerspective(cv::Mat(frame, CV_8U, cv::Scalar(255)), inside, cv::Mat(to_image), mask.size(),
-                          cv::INTER_NEAREST | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, cv::Scalar(0));
-      mask &= inside;
-      break;
-    }
-  }
-  if (finger_mask_radius_um > 0) {
-    const cv::Matx33d object_to_pixel = grid.PixelToObject().inv();
-    for (Vec2 finger : fingers_stage_um) {
-      const cv::Point2d f = ToImage(object_to_pixel, pose.ApplyInverse(finger));
-      constexpr int kShift = 4;
-      cv::circle(mask, cv::Point(static_cast<int>(std::lround(f.x * 16)), static_cast<int>(std::lround(f.y * 16))),
-                 static_cast<int>(std::ceil(finger_mask_radius_um / grid.resolution_um_per_px * 16)), cv::Scalar(0),
-                 cv::FILLED, cv::LINE_8, kShift);
-    }
-  }
-  return mask;
-}
-
-double FingerMaskRadius(const TrackerOptions& o) {
-  return o.finger_radius_um > 0 ? o.finger_radius_um + o.finger_mask_margin_um : 0.0;
 }
 
 }  // namespace
@@ -121,50 +61,41 @@ PoseTracker::PoseTracker(const cv::Mat& first_frame, const Pose2& initial_pose_s
   }
   stage_to_image_ = image_to_stage_.inv();
   for (int level = 0; level < options_.pyramid_levels; ++level) {
-    const Grid grid = GridOf(options_, level);
-    template_levels_.push_back(Rectify(first_frame, stage_to_image_, pose_, grid));
-    template_mask_levels_.push_back(
-        ValidMask(grid, pose_, stage_to_image_, frame_size_, fingers_stage_um, FingerMaskRadius(options_)));
+    const internal::Grid grid = internal::GridOf(options_, level);
+    template_levels_.push_back(internal::Rectify(first_frame, stage_to_image_, pose_, grid));
+    template_mask_levels_.push_back(internal::ValidMask(grid, pose_, stage_to_image_, frame_size_, fingers_stage_um,
+                                                        internal::FingerMaskRadius(options_)));
   }
 }
 
-TrackResult PoseTracker::Track(const cv::Mat& frame, std::span<const Vec2> fingers_stage_um) {
+TrackResult PoseTracker::Track(const cv::Mat& frame, std::span<const Vec2> fingers_stage_um,
+                               const std::optional<Pose2>& predicted_pose_stage) {
   CheckFrame(frame, frame_size_);
-  Pose2 estimate{pose_.position_um + velocity_.position_um, pose_.theta_rad + velocity_.theta_rad};
-  double score = 0.0;
-  const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, options_.max_iterations,
-                                  options_.epsilon);
-  try {
-    for (int level = options_.pyramid_levels - 1; level >= 0; --level) {
-      const Grid grid = GridOf(options_, level);
-      const cv::Mat input = Rectify(frame, stage_to_image_, estimate, grid);
-      // The masks of the template and of this frame agree up to the small residual
-      // motion that the finger mask margin covers.
-      const cv::Mat mask = template_mask_levels_[level] &
-                           ValidMask(grid, estimate, stage_to_image_, frame_size_, fingers_stage_um,
-                                     FingerMaskRadius(options_));
-      cv::Mat warp = cv::Mat::eye(2, 3, CV_32F);
-      score = cv::findTransformECC(template_levels_[level], input, warp, cv::MOTION_EUCLIDEAN, criteria, mask,
-                                   kEccGaussianFilterSize);
-      // input(W u) = template(u): the object-frame correction p -> R p + d with
-      // d = resolution * (R c + t - c), composed onto the estimate.
-      const double angle = std::atan2(warp.at<float>(1, 0), warp.at<float>(0, 0));
-      const double c = grid.centre_px, r = grid.resolution_um_per_px;
-      const Vec2 d{r * (warp.at<float>(0, 0) * c + warp.at<float>(0, 1) * c + warp.at<float>(0, 2) - c),
-                   r * (warp.at<float>(1, 0) * c + warp.at<float>(1, 1) * c + warp.at<float>(1, 2) - c)};
-      estimate = {estimate.Apply(d), estimate.theta_rad + angle};
+  const Pose2 prediction = predicted_pose_stage.value_or(
+      Pose2{pose_.position_um + velocity_.position_um, pose_.theta_rad + velocity_.theta_rad});
+  std::optional<internal::Alignment> best;
+  // The prediction first; only when ECC does not converge from it, rotations around it
+  // (nearest first), so a prediction off by more than ECC's basin is still found.
+  for (int k = 0; k <= 2 * options_.search_steps; ++k) {
+    const int side = (k + 1) / 2 * (k % 2 == 1 ? 1 : -1);
+    const Pose2 start{prediction.position_um, prediction.theta_rad + side * options_.search_step_deg * kRadPerDeg};
+    try {
+      const internal::Alignment a = internal::AlignToTemplate(template_levels_, template_mask_levels_, frame,
+                                                              stage_to_image_, start, fingers_stage_um, options_,
+                                                              cv::MOTION_EUCLIDEAN);
+      if (!best || a.score > best->score) best = a;
+    } catch (const cv::Exception&) {
+      continue;  // ECC diverged from this start
     }
-  } catch (const cv::Exception&) {
-    velocity_ = {};
-    return {pose_, false, 0.0};
+    if (best->score >= options_.min_correlation) break;
   }
-  if (!(score >= options_.min_correlation)) {
+  if (!best || !(best->score >= options_.min_correlation)) {
     velocity_ = {};
-    return {pose_, false, score};
+    return {pose_, false, best ? best->score : 0.0};
   }
-  velocity_ = {estimate.position_um - pose_.position_um, estimate.theta_rad - pose_.theta_rad};
-  pose_ = estimate;
-  return {pose_, true, score};
+  velocity_ = {best->pose_stage.position_um - pose_.position_um, best->pose_stage.theta_rad - pose_.theta_rad};
+  pose_ = best->pose_stage;
+  return {pose_, true, best->score};
 }
 
 }  // namespace microdex::vision

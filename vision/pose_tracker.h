@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -34,6 +35,11 @@ struct TrackerOptions {
   double finger_radius_um = 0.0;
   /// Extra mask radius around each finger (um): blur and residual motion.
   double finger_mask_margin_um = 4.0;
+  /// When ECC does not converge from the predicted pose, it is tried again from
+  /// rotations `search_step_deg` apart on both sides of it, `search_steps` each way
+  /// (0: only the prediction).
+  int search_steps = 3;
+  double search_step_deg = 8.0;
 };
 
 /// One tracking answer.
@@ -48,8 +54,8 @@ struct TrackResult {
 
 /// Tracks the planar pose of an object from camera frames. The template is the first
 /// frame rectified into the object frame (through the homography and the initial
-/// pose); each new frame is rectified around the predicted pose (constant velocity)
-/// and aligned to the template by ECC with a Euclidean warp (cv::findTransformECC),
+/// pose); each new frame is rectified around the predicted pose (given, or constant
+/// velocity; when ECC does not converge from it, from rotations around it) and aligned to the template by ECC with a Euclidean warp (cv::findTransformECC),
 /// coarse-to-fine. Rectifying through the homography makes the warp exactly rigid,
 /// even under perspective. Finger disks occlude the object: when their stage
 /// positions are given (and finger_radius_um > 0), pixels near them in either image
@@ -67,9 +73,12 @@ class PoseTracker {
               std::span<const Vec2> fingers_stage_um = {});
 
   /// The pose of the object in `frame` (CV_8UC1, the size of the first frame), with
-  /// the fingers at `fingers_stage_um` when known.
+  /// the fingers at `fingers_stage_um` when known, searched from
+  /// `predicted_pose_stage` (e.g. the motion the fingers were commanded applied to the
+  /// last pose) or, without one, from the last pose moved by the last frame's change.
   /// @throws std::invalid_argument for a frame of another size or type.
-  TrackResult Track(const cv::Mat& frame, std::span<const Vec2> fingers_stage_um = {});
+  TrackResult Track(const cv::Mat& frame, std::span<const Vec2> fingers_stage_um = {},
+                    const std::optional<Pose2>& predicted_pose_stage = std::nullopt);
 
   /// The last pose tracked successfully (the initial pose at first).
   const Pose2& pose_stage() const { return pose_; }
@@ -79,7 +88,7 @@ class PoseTracker {
   cv::Size frame_size_;
   cv::Matx33d image_to_stage_;
   cv::Matx33d stage_to_image_;
-  std::vector<cv::Mat> template_levels_;       // CV_32F, finest first
+  std::vector<cv::Mat> template_levels_;       // CV_8U, finest first
   std::vector<cv::Mat> template_mask_levels_;  // CV_8U, finest first
   Pose2 pose_;
   Pose2 velocity_;  // change of pose over the last frame (zero after a failure)
