@@ -34,7 +34,8 @@ constexpr const char* kUsage =
     "info: the device's id, stage, object (name, content id), hand and calibration.\n"
     "home: the fingers move, free, to their homes. reset (simulated stage, fingers at home):\n"
     "the object is placed at the pose (stage frame, um and degrees), at a random pose near\n"
-    "the hand's centre, or at the configuration's object position; --object and --config\n"
+    "the hand's centre, or at the configuration's placement; the camera then localises it\n"
+    "(an object out of its view ends the reset aborted); --object and --config\n"
     "change the object and the hand (the configuration applies over the object's defaults).\n\n"
     "flags:\n";
 

@@ -8,6 +8,7 @@
 
 #include "device/core/trajectory.h"
 #include "identity/content_id.h"
+#include "planner/geometry/symmetry.h"
 #include "planner/trajectory/closed_loop.h"
 #include "planner/trajectory/finger_trajectory.h"
 #include "planner/trajectory/plan_geometry.h"
@@ -45,9 +46,11 @@ std::string Number(double value) {
 // the object by far less than half a turn).
 class RotationTracker {
  public:
-  explicit RotationTracker(const dds::ObjectPose& start)
+  // `plan_start_rad`: the plan's start rotation, which the measured start stands for
+  // (the start check allows them 2 degrees apart).
+  RotationTracker(const dds::ObjectPose& start, double plan_start_rad)
       : start_rad_(start.pose_stage.theta_rad), last_raw_rad_(start_rad_), unwrapped_rad_(start_rad_),
-        last_(start) {}
+        plan_offset_rad_(start_rad_ - plan_start_rad), last_(start) {}
 
   // Frames where the tracker lost the object carry a stale pose: noted, not used.
   void Add(const dds::ObjectPose& pose) {
@@ -63,8 +66,10 @@ class RotationTracker {
   }
   /// The rotation since the start, degrees.
   double RotationDeg() const { return (unwrapped_rad_ - start_rad_) * kDegPerRad; }
-  /// The latest pose with its unwrapped rotation.
-  Pose2 Pose() const { return {last_.pose_stage.position_um, unwrapped_rad_}; }
+  /// The latest pose with its unwrapped rotation, counted from the plan's start: the
+  /// plan runs from where the camera found the object, not from where it was meant
+  /// to lie.
+  Pose2 Pose() const { return {last_.pose_stage.position_um, unwrapped_rad_ - plan_offset_rad_}; }
   std::int64_t stamp_ns() const { return last_.stamp_ns; }
   bool lost() const { return lost_; }
 
@@ -72,6 +77,7 @@ class RotationTracker {
   double start_rad_;
   double last_raw_rad_;
   double unwrapped_rad_;
+  double plan_offset_rad_;
   dds::ObjectPose last_;
   bool lost_ = false;
 };
@@ -423,12 +429,20 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
   // A frame taken after the call began: the latest pose kept by the bridge may be a
   // previous daemon's, or show the scene before a reset.
   const dds::ObjectPose first_pose = FreshPose(bridge, dds::NowNs());
+  if (!first_pose.tracking_ok) {
+    throw DeviceMismatch("the device's camera has not found the object (placed out of its view, or lost by its "
+                         "tracker): reset the scene");
+  }
+  // A symmetric outline's rotation is measured modulo its symmetry: the plan's start
+  // on the branch nearest to what the camera reports.
+  const RotationalSymmetry symmetry = SymmetryOf(problem.sampled().contour());
   const Pose2 planned_start{problem.hand().object_position_um(),
-                            RotationRad(problem.sampled(), plan.steps.front().rotation_index)};
+                            symmetry.Nearest(RotationRad(problem.sampled(), plan.steps.front().rotation_index),
+                                             first_pose.pose_stage.theta_rad)};
   if (std::optional<std::string> away = StartMismatch(first_pose.pose_stage, planned_start)) {
     throw DeviceMismatch(*away);
   }
-  RotationTracker rotation(first_pose);
+  RotationTracker rotation(first_pose, planned_start.theta_rad);
   const std::vector<Vec2> at_start = execution.FreshFingers(0);
   const GoalOutcome outcome = RunGoals(execution, plan, problem, frames, settings, at_start, rotation);
   FinishResult(execution, plan, outcome, rotation, result);

@@ -29,8 +29,8 @@ struct Localisation {
   bool found = false;
   /// Why the object was not found (empty when found).
   std::string reason;
-  /// The object's pose in the stage frame; its rotation is in [0, period) of
-  /// `symmetry` (0 when every rotation looks the same).
+  /// The object's pose in the stage frame; its rotation is in [-period / 2, period / 2)
+  /// of `symmetry` ((-180, 180] degrees without one; 0 when every rotation looks the same).
   Pose2 pose_stage;
   /// The ECC correlation of the outline at the pose, 0..1.
   double confidence = 0;

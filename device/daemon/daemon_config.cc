@@ -19,6 +19,16 @@ void AddDaemonFlags(flags::FlagParser& p, DaemonConfig& c) {
   });
   p.AddDouble("rate-hz", &c.rate_hz, "X", "control loop rate [200]", Positive());
   p.AddDouble("camera-hz", &c.camera_hz, "X", "camera frames tracked per second [10]", Positive());
+  p.AddCustom("tracker-prediction", "KIND",
+              "where the tracker searches each frame: motion (around the pose the commanded finger "
+              "motion implies) or velocity (the former tracker, for comparison: at the last pose moved as "
+              "over the last frame, no search around it) [motion]",
+              [&c](const std::string& v) {
+                if (v != "motion" && v != "velocity") {
+                  throw flags::UsageError("--tracker-prediction must be 'motion' or 'velocity', got '" + v + "'");
+                }
+                c.motion_prediction = v == "motion";
+              });
   p.AddDouble("link-timeout-ms", &c.link_timeout_ms, "X", "halt a goal whose executor is silent this long [500]",
               Positive());
   p.AddDouble("feedback-hz", &c.feedback_hz, "X", "feedback and stage state rate [20]", Positive());

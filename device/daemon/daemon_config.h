@@ -14,6 +14,10 @@ struct DaemonConfig {
   std::string stage = "sim";          ///< the stage driver; only "sim" so far
   double rate_hz = 200;               ///< control loop rate
   double camera_hz = 10;              ///< camera frames (tracked poses) per second
+  /// The tracker predicts each frame's pose from the commanded finger motion and
+  /// searches around it (false: the former tracker, for comparison: its
+  /// constant-velocity guess, no search).
+  bool motion_prediction = true;
   double link_timeout_ms = 500;       ///< executor heartbeat timeout during a goal
   double feedback_hz = 20;            ///< feedback and stage state rate
   std::string object = "builtin:arbitrary";  ///< builtin:NAME or an object file
@@ -27,7 +31,7 @@ struct DaemonConfig {
 
 /// Parses the daemon's arguments (without the program name): `--domain N --stage sim
 /// [--rate-hz X] [--camera-hz X] [--link-timeout-ms X] [--feedback-hz X] [--object
-/// SPEC] [--config FILE] [--max-speed-um-s X] [--start-tolerance-um X]
+/// SPEC] [--config FILE] [--max-speed-um-s X] [--start-tolerance-um X] [--tracker-prediction KIND]
 /// [--radius-scale X] [--calibration-scale-error X] [--calibration-rotation-deg X]
 /// [--repeatability X] [--no-errors] [--seed N] [--ready-file FILE] [--device-id NAME]`.
 /// @throws std::invalid_argument naming an unknown flag or a bad value.

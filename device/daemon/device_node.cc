@@ -48,11 +48,12 @@ DeviceNode::DeviceNode(const DaemonConfig& config, SimulatedLab lab)
       pose_(participant_.MakeWriter(dds::kObjectPoseTopic)),
       latest_pose_(participant_.MakeWriter(dds::kLatestPoseTopic)),
       info_(participant_.MakeWriter(dds::kDeviceInfoTopic)),
-      camera_(std::make_unique<SceneCamera>(lab_, world(), config.errors.seed)),
+      camera_(std::make_unique<SceneCamera>(lab_, world(), config.errors.seed, config.motion_prediction)),
       calibrated_at_ns_(dds::NowNs()) {
   Log("camera calibrated: RMS reprojection " + Format("%.3f", camera_->reprojection_px()) +
       " px over " + std::to_string(camera_->inliers()) + " of " + std::to_string(camera_->points()) +
       " finger positions");
+  RestartMotionModel();
   waitset_.Attach(goals_);
   waitset_.Attach(commands_);
   waitset_.Attach(cancels_);
@@ -60,7 +61,7 @@ DeviceNode::DeviceNode(const DaemonConfig& config, SimulatedLab lab)
   waitset_.Attach(heartbeats_);
   PublishInfo();
   TakeSnapshot();
-  CaptureLatestScene();
+  PublishLocalisation();
   next_publish_ = Clock::now();
   PublishPeriodic();
   receive_thread_ = std::thread([this] { ReceiveLoop(); });
@@ -155,8 +156,19 @@ void DeviceNode::CaptureLatestScene() {
   PublishPose(camera_->Capture(scene), captured_ns);
 }
 
+void DeviceNode::PublishLocalisation() {
+  const vision::Localisation& found = camera_->localisation();
+  std::int64_t captured_ns = 0;
+  {
+    std::lock_guard lock(scene_mutex_);
+    captured_ns = scene_stamp_ns_;
+  }
+  PublishPose({found.pose_stage, found.found, found.confidence}, captured_ns);
+}
+
 void DeviceNode::TakeSnapshot() {
-  SceneSnapshot scene = Snapshot(lab_);
+  motion_model_->Update(lab_);
+  SceneSnapshot scene = Snapshot(lab_, *motion_model_);
   std::lock_guard lock(scene_mutex_);
   scene_ = std::move(scene);
   scene_stamp_ns_ = dds::NowNs();
@@ -282,6 +294,14 @@ void DeviceNode::Handle(const dds::DeviceCommand& command) {
     PublishStatus(command.goal_id, dds::GoalState::kRejected, *refusal, 0);
     return;
   }
+  if (!camera_->localisation().found) {
+    // The scene changed, but no execution may start from a guess.
+    const std::string reason = "the object was placed, but " + camera_->localisation().reason;
+    Log(what + " '" + command.goal_id + "' aborted: " + reason);
+    PublishStatus(command.goal_id, dds::GoalState::kAborted, reason, 1);
+    next_publish_ = Clock::now();
+    return;
+  }
   fault_reason_.clear();
   Log(what + " '" + command.goal_id + "' succeeded");
   PublishStatus(command.goal_id, dds::GoalState::kSucceeded, "", 1);
@@ -309,7 +329,8 @@ std::optional<std::string> DeviceNode::ResetScene(const dds::DeviceCommand& comm
   if (request.lab) {
     std::unique_ptr<SceneCamera> camera;
     try {
-      camera = std::make_unique<SceneCamera>(*request.lab, *request.lab->world, config_.errors.seed);
+      camera = std::make_unique<SceneCamera>(*request.lab, *request.lab->world, config_.errors.seed,
+                                             config_.motion_prediction);
     } catch (const std::runtime_error& e) {
       return "the camera does not calibrate on the new hand: " + std::string(e.what());
     }
@@ -323,12 +344,26 @@ std::optional<std::string> DeviceNode::ResetScene(const dds::DeviceCommand& comm
     PlaceObject(lab_, request.placement);
     camera_->Restart(lab_);
   }
+  RestartMotionModel();
   Log("object placed at (" + Format("%.3f", request.placement.position_um.x) + ", " +
       Format("%.3f", request.placement.position_um.y) + ") um, " +
       Format("%.3f", request.placement.theta_rad * 180 / std::numbers::pi) + " deg");
   TakeSnapshot();
-  CaptureLatestScene();
+  PublishLocalisation();
   return std::nullopt;
+}
+
+void DeviceNode::RestartMotionModel() {
+  const vision::Localisation& found = camera_->localisation();
+  motion_model_.emplace(lab_, found.pose_stage);
+  if (!found.found) {
+    Log(found.reason);
+    return;
+  }
+  Log("object localised at (" + Format("%.3f", found.pose_stage.position_um.x) + ", " +
+      Format("%.3f", found.pose_stage.position_um.y) + ") um, " +
+      Format("%.3f", found.pose_stage.theta_rad * 180 / std::numbers::pi) + " deg (outline symmetry: " +
+      found.symmetry.Describe() + "), confidence " + Format("%.3f", found.confidence));
 }
 
 void DeviceNode::Handle(const dds::CancelGoal& cancel) {

@@ -28,13 +28,16 @@ namespace microdex::device {
 ///   stall, and publishes goal status, feedback and stage state. Command goals follow
 ///   the same rules: Home runs a free move to the homes through the follower;
 ///   ResetScene (fingers home) places the object, or builds a new lab for another
-///   object or hand (and calibrates its camera), and restarts the tracker there;
+///   object or hand (and calibrates its camera), then localises the object in a
+///   camera frame without being told where it is; a scene whose object the camera
+///   does not find ends aborted with the reason;
 /// - the receive thread waits on the command readers and only queues what arrives
 ///   (goals, commands, cancels, emergency stops) and notes heartbeats, so that DDS
 ///   never waits on motion;
 /// - the camera thread renders the simulated scene at the camera rate, tracks the
-///   object and publishes its pose (stream and latest).
-/// Construction calibrates the camera and publishes the first tracked pose; the
+///   object from the pose that the commanded finger motion predicts (MotionModel,
+///   stepped by the control loop) and publishes its pose (stream and latest).
+/// Construction calibrates the camera and publishes the localised pose; the
 /// destructor stops and joins the threads.
 class DeviceNode {
  public:
@@ -94,10 +97,18 @@ class DeviceNode {
   void PublishInfo();
   /// Publishes a tracked pose stamped with the time its scene was captured (camera_mutex_ held).
   void PublishPose(const vision::TrackResult& result, std::int64_t captured_ns);
-  /// Takes a fresh snapshot of the scene for the camera (scene_mutex_ free).
+  /// Takes a fresh snapshot of the scene for the camera, after one step of the motion
+  /// model (scene_mutex_ free).
   void TakeSnapshot();
+  /// Starts the motion model at the camera's localisation, and logs it (or why the
+  /// object is not found).
+  void RestartMotionModel();
   /// Tracks the latest snapshot and publishes the pose (camera_mutex_ held).
   void CaptureLatestScene();
+  /// Publishes the camera's localisation of a new scene as its first pose (score: the
+  /// localisation's confidence; not ok when the object was not found), stamped with
+  /// the latest snapshot (camera_mutex_ held or no camera thread yet).
+  void PublishLocalisation();
 
   const DaemonConfig config_;
   SimulatedLab lab_;  // its world is driven by the control loop alone
@@ -134,7 +145,10 @@ class DeviceNode {
   std::mutex stop_mutex_;
   std::condition_variable stop_;  // wakes the camera thread's wait for its next frame
 
-  // Owned by the control loop: the identity of what the lab holds (DeviceInfo).
+  // Owned by the control loop: the object's motion as the commanded finger motion
+  // implies it (the camera's prediction), and the identity of what the lab holds
+  // (DeviceInfo).
+  std::optional<MotionModel> motion_model_;
   std::string object_id_;
   std::string hand_digest_;
   std::optional<ActiveGoal> active_;

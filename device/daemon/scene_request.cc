@@ -26,15 +26,8 @@ Pose2 Placement(const dds::DeviceCommand& command, const ModelParams& params) {
     throw std::invalid_argument(FormatText("the pose (%g, %g) um, %g rad is not finite", pose.position_um.x,
                                            pose.position_um.y, pose.theta_rad));
   }
-  const double distance = Norm(pose.position_um - params.object_position_um);
-  const double limit = 2 * params.radius_um;
-  if (distance > limit) {
-    throw std::invalid_argument(FormatText(
-        "the pose (%.3f, %.3f) um is %.3f um from the object position (%.3f, %.3f) um of the "
-        "configuration; at most %.3f um (two finger radii) lies in the camera's view",
-        pose.position_um.x, pose.position_um.y, distance, params.object_position_um.x,
-        params.object_position_um.y, limit));
-  }
+  // Anywhere: the camera finds the object or says why not (an operator may put it
+  // outside the field of view).
   return pose;
 }
 

@@ -28,9 +28,7 @@ double RotationalSymmetry::period_rad() const { return order == 0 ? 0.0 : kTwoPi
 double RotationalSymmetry::Reduce(double theta_rad) const {
   if (continuous()) return 0.0;
   const double period = period_rad();
-  double reduced = std::fmod(theta_rad, period);
-  if (reduced < 0) reduced += period;
-  return reduced;
+  return theta_rad - period * std::floor(theta_rad / period + 0.5);
 }
 
 double RotationalSymmetry::Nearest(double theta_rad, double reference_rad) const {

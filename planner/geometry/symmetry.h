@@ -17,7 +17,7 @@ struct RotationalSymmetry {
   bool continuous() const { return order == 0; }
   /// The rotation that the outline repeats after, radians (0 when continuous).
   double period_rad() const;
-  /// `theta_rad` reduced to [0, period) (0 when continuous).
+  /// `theta_rad` reduced to [-period / 2, period / 2) (0 when continuous).
   double Reduce(double theta_rad) const;
   /// The rotation of `theta_rad` that is closest to `reference_rad` among those the
   /// outline cannot tell apart (`reference_rad` itself when continuous).

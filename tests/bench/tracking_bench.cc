@@ -10,7 +10,9 @@
 //   first frame and the whole current frame, started from the previous warp, with the
 //   same iteration limit (no region of interest, no pyramid, no rectification);
 // - BM_Render: SyntheticCamera::Render of one frame, for information (the simulated
-//   device renders one per tracked frame).
+//   device renders one per tracked frame);
+// - BM_LocaliseObject: vision::LocaliseObject of the same frames with no prior pose
+//   (what the device does once per scene), against BM_PoseTracker's per-frame cost.
 // Counters: frames_per_s (wall), frames_per_s_cpu (process CPU time, which includes
 // OpenCV's worker threads) and, for the
 // tracker, the worst position and angle errors against the rendered truth. On a
@@ -34,6 +36,7 @@
 
 #include "tests/vision/scene.h"
 #include "vision/camera_model.h"
+#include "vision/object_localisation.h"
 #include "vision/pose_tracker.h"
 #include "vision/synthetic_camera.h"
 
@@ -85,9 +88,7 @@ void SetRates(benchmark::State& state, double cpu_seconds) {
 
 void BM_PoseTracker(benchmark::State& state) {
   const Sequence& s = TheSequence();
-  TrackerOptions options;
-  options.object_radius_um = s.object.characteristic_length_um();
-  options.finger_radius_um = kFingerRadiusUm;
+  const TrackerOptions options = testing::TrackerOptionsFor(s.object, kFingerRadiusUm);
   PoseTracker tracker(s.frames[0].image, s.frames[0].pose, s.camera.stage_to_image.inv(), options, s.frames[0].fingers);
   std::size_t k = 0;
   double worst_um = 0, worst_deg = 0, lost = 0;
@@ -141,6 +142,28 @@ void BM_Render(benchmark::State& state) {
   SetRates(state, ProcessCpuSeconds() - cpu_start);
 }
 BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+
+void BM_LocaliseObject(benchmark::State& state) {
+  const Sequence& s = TheSequence();
+  const TrackerOptions options = testing::TrackerOptionsFor(s.object, kFingerRadiusUm);
+  std::size_t k = 0;
+  double worst_um = 0, worst_deg = 0, not_found = 0;
+  const double cpu_start = ProcessCpuSeconds();
+  for (auto _ : state) {
+    k = (k + 1) % s.frames.size();
+    const Frame& frame = s.frames[k];
+    const Localisation found =
+        LocaliseObject(frame.image, s.camera.stage_to_image.inv(), s.object, options, frame.fingers);
+    not_found += found.found ? 0 : 1;
+    worst_um = std::max(worst_um, Norm(found.pose_stage.position_um - frame.pose.position_um));
+    worst_deg = std::max(worst_deg, std::abs(found.pose_stage.theta_rad - frame.pose.theta_rad) * 180 / std::numbers::pi);
+  }
+  SetRates(state, ProcessCpuSeconds() - cpu_start);
+  state.counters["worst_um"] = worst_um;
+  state.counters["worst_deg"] = worst_deg;
+  state.counters["not_found"] = not_found;
+}
+BENCHMARK(BM_LocaliseObject)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
 }  // namespace
 }  // namespace microdex::vision

@@ -25,6 +25,7 @@
 #include "planner/io/config_file.h"
 #include "tests/integration/cli_process.h"
 #include "tests/integration/device_process.h"
+#include "tests/integration/execute_refusal.h"
 #include "tests/integration/server_process.h"
 #include "tests/integration/wait_until.h"
 
@@ -514,11 +515,15 @@ TEST_F(DeviceTest, CommandsFollowTheGoalRulesAndRefuseWithTheReason) {
       dir_.path(), {"device", "reset", "--server", server.address(), "--object", "builtin:nope"});
   EXPECT_EQ(unknown.exit_code, 1) << unknown.out << unknown.err;
   EXPECT_NE(unknown.out.find("REJECTED (unknown built-in object \"nope\""), std::string::npos) << unknown.out;
+  // An object placed outside the camera's view: the reset ends aborted with the reason,
+  // and no execution may start (the camera has no pose to start from).
   v1::ResetSceneRequest far;
   far.mutable_pose()->set_x_um(1e6);
   const v1::GoalUpdate out_of_view = remote.ResetScene(far);
-  EXPECT_EQ(out_of_view.state(), v1::GOAL_STATE_REJECTED);
-  EXPECT_NE(out_of_view.reason().find("lies in the camera's view"), std::string::npos) << out_of_view.reason();
+  EXPECT_EQ(out_of_view.state(), v1::GOAL_STATE_ABORTED);
+  EXPECT_NE(out_of_view.reason().find("outside the field of view"), std::string::npos) << out_of_view.reason();
+  const std::string unseen = testing::ExecuteRefusal(remote, Request(v1::EXECUTION_MODE_OPEN_LOOP, 150));
+  EXPECT_NE(unseen.find("has not found the object"), std::string::npos) << unseen;
   v1::ResetSceneRequest bad_config;
   bad_config.set_config_json(R"({"fingers": "three"})");
   const v1::GoalUpdate refused_config = remote.ResetScene(bad_config);
@@ -539,23 +544,19 @@ TEST_F(DeviceTest, CommandsFollowTheGoalRulesAndRefuseWithTheReason) {
     return !event.has_pose();
   });
   ASSERT_TRUE(first.has_value() && first->has_pose());
-  EXPECT_NEAR(first->pose().x_um(), 1.5, 0.1);  // the tracker restarted at the placement
-  EXPECT_NEAR(first->pose().y_um(), -2.0, 0.1);
-  EXPECT_NEAR(first->pose().theta_deg(), 30.0, 0.1);
+  // The camera localised the object at the placement: within the localisation's
+  // bounds (1 um, 0.5 degree), widened by the default calibration error between the
+  // world, where it was placed, and the stage frame that the camera reports (0.5 %
+  // scale, 0.2 degree).
+  EXPECT_NEAR(first->pose().x_um(), 1.5, 1.0);
+  EXPECT_NEAR(first->pose().y_um(), -2.0, 1.0);
+  EXPECT_NEAR(first->pose().theta_deg(), 30.0, 0.7);
   // Plans start the object at the configuration's placement: elsewhere, Execute is
   // refused before any motion.
-  try {
-    remote.Execute(Request(v1::EXECUTION_MODE_OPEN_LOOP, 150), nullptr);
-    ADD_FAILURE() << "an execution from another placement was not refused";
-  } catch (const client::RemoteError& e) {
-    EXPECT_EQ(e.code(), grpc::StatusCode::FAILED_PRECONDITION) << e.what();
-    // The tracked pose (within 0.1 um and 0.1 degrees of the placement, checked above)
-    // and the plan's start, both named.
-    EXPECT_NE(std::string(e.what()).find("the object lies at ("), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("the plan starts it at (0.000, 0.000) um, 0.00 deg"),
-              std::string::npos)
-        << e.what();
-  }
+  // The tracked pose and the plan's start, both named.
+  const std::string elsewhere = testing::ExecuteRefusal(remote, Request(v1::EXECUTION_MODE_OPEN_LOOP, 150));
+  EXPECT_NE(elsewhere.find("the object lies at ("), std::string::npos) << elsewhere;
+  EXPECT_NE(elsewhere.find("the plan starts it at (0.000, 0.000) um, 0.00 deg"), std::string::npos) << elsewhere;
   EXPECT_EQ(MaxDistance(probe.FreshPositions(), homed_at), 0.0);
 }
 

@@ -32,12 +32,7 @@ Contour ObjectNamed(const std::string& spec) {
   return testing::BuiltinContour(spec);
 }
 
-TrackerOptions OptionsFor(const Contour& object) {
-  TrackerOptions options;
-  options.object_radius_um = object.characteristic_length_um();
-  options.finger_radius_um = kFingerRadiusUm;
-  return options;
-}
+TrackerOptions OptionsFor(const Contour& object) { return testing::TrackerOptionsFor(object, kFingerRadiusUm); }
 
 // Three fingers parked around the object, clear of it wherever it lies (as at their
 // homes before an execution).
@@ -96,7 +91,7 @@ INSTANTIATE_TEST_SUITE_P(Objects, LocalisationTest,
                          });
 
 // Verifies that a symmetric outline is reported modulo its symmetry and says so: the
-// square's rotation lies in [0, 90) degrees, the disk's is 0, and the arbitrary
+// square's rotation lies in [-45, 45) degrees, the disk's is 0, and the arbitrary
 // object has none.
 TEST(LocalisationSymmetryTest, ReportsTheRotationModuloTheSymmetry) {
   const CameraModel model = DefaultCameraModel();

@@ -47,12 +47,7 @@ std::vector<Step> RollingSequence(const Contour& object) {
   return steps;
 }
 
-TrackerOptions OptionsFor(const Contour& object) {
-  TrackerOptions options;
-  options.object_radius_um = object.characteristic_length_um();
-  options.finger_radius_um = kFingerRadiusUm;
-  return options;
-}
+TrackerOptions OptionsFor(const Contour& object) { return testing::TrackerOptionsFor(object, kFingerRadiusUm); }
 
 class TrackerSequenceTest : public ::testing::TestWithParam<std::string> {};
 

@@ -39,15 +39,17 @@ TEST(SymmetryTest, FindsTheOrderOfKnownShapes) {
 TEST(SymmetryTest, ReducesRotationsModuloThePeriod) {
   const RotationalSymmetry square{4};
   EXPECT_NEAR(square.period_rad(), kPi / 2, 1e-12);
-  EXPECT_NEAR(square.Reduce(-0.1), kPi / 2 - 0.1, 1e-12);
+  EXPECT_NEAR(square.Reduce(-0.1), -0.1, 1e-12);
   EXPECT_NEAR(square.Reduce(kPi + 0.2), 0.2, 1e-12);
+  EXPECT_NEAR(square.Reduce(kPi / 4 + 0.1), -kPi / 4 + 0.1, 1e-12);
   EXPECT_NEAR(square.Nearest(0.2, 3.2), 0.2 + kPi, 1e-12);
   EXPECT_EQ(square.Describe(), "modulo 90 deg");
   const RotationalSymmetry disk{0};
   EXPECT_EQ(disk.Reduce(1.3), 0.0);
   EXPECT_EQ(disk.Nearest(1.3, 0.4), 0.4);
   EXPECT_EQ(RotationalSymmetry{1}.Describe(), "none");
-  EXPECT_NEAR(RotationalSymmetry{1}.Reduce(-0.5), 2 * kPi - 0.5, 1e-12);
+  EXPECT_NEAR(RotationalSymmetry{1}.Reduce(-0.5), -0.5, 1e-12);
+  EXPECT_NEAR(RotationalSymmetry{1}.Reduce(2 * kPi - 0.5), -0.5, 1e-12);
 }
 
 }  // namespace
