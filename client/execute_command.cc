@@ -1,6 +1,8 @@
 // `microdex execute`: plans a rotation on microdex-server and executes it on the
 // device behind it (microdex-device over DDS), open or closed loop, printing the
-// goals' states as they come and the tracked final rotation with its errors.
+// goals' states as they come and the tracked final rotation with its errors, and
+// with --out writing the execution figure (planned against tracked, over time).
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -14,9 +16,11 @@
 #include "client/object_setup.h"
 #include "client/progress_bar.h"
 #include "client/server_flags.h"
+#include "planner/figures/execution_figure.h"
 #include "planner/io/builtin_objects.h"
 #include "planner/io/config_file.h"
 #include "planner/search/start_spec.h"
+#include "planner/trajectory/plan_geometry.h"
 #include "proto/convert.h"
 
 namespace microdex::cli {
@@ -35,6 +39,7 @@ struct ExecuteOptions {
   std::string mode = "open";
   std::optional<double> speed_um_per_s;
   std::optional<double> link_timeout_ms;
+  std::optional<std::string> out;
   bool json = false;
   ServerFlags remote;
   bool quiet = false;
@@ -53,6 +58,9 @@ FlagParser MakeParser(ExecuteOptions& o) {
   p.AddString("mode", &o.mode, "open|closed", "open loop (as planned) or closed loop [open]");
   p.AddDouble("speed-um-s", &o.speed_um_per_s, "X", "largest finger speed [100]");
   p.AddDouble("link-timeout-ms", &o.link_timeout_ms, "X", "halt when the server is silent this long [device's]");
+  p.AddString("out", &o.out, "DIR",
+              "also write the execution figure (OBJECT_MODE_loop_execution.svg, .png: rotation "
+              "and position over time, planned and tracked) here");
   p.AddBool("json", &o.json, "print the result as JSON");
   p.AddString("token-file", &o.remote.token_file, "FILE", "bearer token for --server [$MICRODEX_TOKEN]");
   p.AddString("ca-file", &o.remote.ca_file, "FILE", "CA certificate of a TLS --server");
@@ -70,14 +78,26 @@ double DefaultRotationOf(const std::string& name) {
   }
 }
 
-v1::ExecuteRequest MakeRequest(const ExecuteOptions& o, const client::RemoteClient& remote) {
-  v1::ObjectRef object;
+// The request and what the execution figure needs to plan the same trajectory: the
+// object's name, shape and parameters.
+struct ExecutionSetup {
+  v1::ExecuteRequest request;
+  std::string name;
+  ObjectShape shape;
   ModelParams params;
+};
+
+ExecutionSetup MakeRequest(const ExecuteOptions& o, const client::RemoteClient& remote) {
+  ExecutionSetup setup;
+  v1::ObjectRef object;
+  ModelParams& params = setup.params;
   double default_rotation_deg = 90.0;
   if (o.object) {
-    const ObjectSetup setup = LoadObjectSetup(*o.object, o.config, o.step_um, o.drawing.Options());
+    ObjectSetup loaded = LoadObjectSetup(*o.object, o.config, o.step_um, o.drawing.Options());
     object = client::ObjectRefFor(*o.object, o.drawing.Options());
-    params = setup.params;
+    params = loaded.params;
+    setup.name = loaded.name;
+    setup.shape = std::move(loaded.shape);
     if (o.object->starts_with(kBuiltinPrefix)) {
       default_rotation_deg = BuiltinDefaultRotationDeg(o.object->substr(kBuiltinPrefix.size()));
     }
@@ -86,6 +106,8 @@ v1::ExecuteRequest MakeRequest(const ExecuteOptions& o, const client::RemoteClie
     // configuration file and the step over them.
     const v1::DeviceInfoReply device = remote.DeviceInfo();
     *object.mutable_shape() = device.object();
+    setup.name = device.object_name();
+    setup.shape = ShapeFromProto(device.object());
     params = ApplyConfigJson(device.config_json(), ModelParams{});
     if (o.config) params = ApplyConfigFile(*o.config, params);
     if (o.step_um) params.step_um = *o.step_um;
@@ -95,12 +117,42 @@ v1::ExecuteRequest MakeRequest(const ExecuteOptions& o, const client::RemoteClie
   PlanRequest plan;
   plan.rotate_deg = o.rotation_deg.value_or(default_rotation_deg);
   plan.start = ParseStartSpec(o.start);
-  v1::ExecuteRequest request;
+  v1::ExecuteRequest& request = setup.request;
   *request.mutable_plan() = client::PlanRequestMessage(object, params, plan);
   request.set_mode(o.mode == "open" ? v1::EXECUTION_MODE_OPEN_LOOP : v1::EXECUTION_MODE_CLOSED_LOOP);
   if (o.speed_um_per_s) request.set_finger_speed_um_per_s(*o.speed_um_per_s);
   if (o.link_timeout_ms) request.set_link_timeout_ms(*o.link_timeout_ms);
-  return request;
+  return setup;
+}
+
+// The execution figure of `plan` executed as `setup` asked, with the `tracked` poses
+// the server streamed, as OBJECT_MODE_loop_execution.svg and .png in `dir`: the planned
+// series is the plan's trajectory at the request's finger speed, as the server built
+// it (and as `plan --csv` writes it). Returns the paths written.
+std::vector<std::string> WriteExecutionFigure(const ExecutionSetup& setup, Plan plan,
+                                              std::vector<TimedPose> tracked, const v1::ExecuteResult& result,
+                                              const std::string& mode, const std::string& dir) {
+  const SampledContour sampled(Contour::Make(setup.shape), setup.params);
+  const HandModel hand(setup.params.hand, setup.params.fingers, sampled.contour(),
+                       setup.params.radius_um, setup.params.object_position_um);
+  FillPlanGeometry(plan, sampled, hand);
+  TrajectoryOptions speed;
+  if (setup.request.has_finger_speed_um_per_s()) {
+    speed.max_speed_um_per_s = setup.request.finger_speed_um_per_s();
+  }
+  const ExecutionTrace trace{PlannedPoses(BuildTrajectory(plan, sampled, hand, speed)), std::move(tracked)};
+  const Figure figure =
+      ExecutionFigure(trace, ExecutionTitle(setup.name, result.requested_deg(), mode + " loop",
+                                            result.planned_reached_deg(), result.tracked_final_deg()));
+  std::filesystem::create_directories(dir);
+  const std::string stem =
+      (std::filesystem::path(dir) / (FileStem(setup.name) + "_" + mode + "_loop_execution")).string();
+  std::vector<std::string> written;
+  for (const char* extension : {".svg", ".png"}) {
+    WriteFigure(figure, stem + extension);
+    written.push_back(stem + extension);
+  }
+  return written;
 }
 
 nlohmann::json ResultJson(const v1::ExecuteResult& r, const std::string& mode) {
@@ -152,17 +204,26 @@ int RunExecuteCommand(std::span<const std::string> args) {
     throw UsageError("--mode must be 'open' or 'closed', got '" + o.mode + "'");
   }
   const std::unique_ptr<client::RemoteClient> remote = ConnectToServer(o.remote);
-  v1::ExecuteRequest request;  // asks the device for its object unless --object is given
-  CallDevice(*o.remote.server, [&] { request = MakeRequest(o, *remote); });
+  ExecutionSetup setup;  // asks the device for its object unless --object is given
+  CallDevice(*o.remote.server, [&] { setup = MakeRequest(o, *remote); });
   const bool json = o.json;
   v1::ExecuteResult result;
+  Plan plan;
   PlanStatus plan_status = PlanStatus::kFound;
+  std::vector<TimedPose> tracked;
   {
     // Planning (the maps' progress) fills the first fifth of the bar, the waypoints the rest.
     ProgressBar bar("executing", ProgressWanted(o.quiet));
     CallDevice(*o.remote.server, [&] {
-      result = remote->Execute(request, [&](const v1::ExecuteEvent& event) {
-        if (event.has_plan()) plan_status = PlanFromProto(event.plan().plan()).status;
+      result = remote->Execute(setup.request, [&](const v1::ExecuteEvent& event) {
+        if (event.has_plan()) {
+          plan = PlanFromProto(event.plan().plan());
+          plan_status = plan.status;
+        }
+        if (event.has_execution()) {
+          const v1::ExecutionProgress& p = event.execution();
+          tracked.push_back({p.t_s(), p.tracked_deg(), {p.tracked_dx_um(), p.tracked_dy_um()}});
+        }
         if (event.has_progress()) bar.Update(kPlanningShare * event.progress().fraction_done());
         if (event.has_feedback() && event.feedback().waypoint_count() > 0) {
           const v1::ExecuteFeedback& f = event.feedback();
@@ -175,10 +236,17 @@ int RunExecuteCommand(std::span<const std::string> args) {
       });
     });
   }
+  std::vector<std::string> written;
+  if (o.out && plan_status == PlanStatus::kFound && !tracked.empty()) {
+    written = WriteExecutionFigure(setup, std::move(plan), std::move(tracked), result, o.mode, *o.out);
+  }
   if (json) {
-    std::cout << ResultJson(result, o.mode).dump(2) << "\n";
+    nlohmann::json out = ResultJson(result, o.mode);
+    if (o.out) out["files"] = written;
+    std::cout << out.dump(2) << "\n";
   } else {
     PrintResult(result, o.mode, std::cout);
+    for (const std::string& path : written) std::cout << "figure    " << path << "\n";
   }
   if (plan_status != PlanStatus::kFound) return ExitCodeFor(plan_status);
   return result.completed() ? kExitOk : kExitDeviceError;

@@ -137,7 +137,9 @@ std::vector<std::string> SplitObjects(const std::string& text) {
 ExperimentSpec MakeSpec(const ExperimentFlags& o) {
   ExperimentSpec spec;
   for (const std::string& source : SplitObjects(o.objects)) {
-    ObjectSetup setup = LoadObjectSetup(source, o.config, o.step_um, o.drawing.Options());
+    // With --server, the server's warnings are printed (RunRemotely).
+    ObjectSetup setup =
+        LoadObjectSetup(source, o.config, o.step_um, o.drawing.Options(), !o.remote.server);
     setup.shape.name = setup.name;
     spec.objects.push_back({source, std::move(setup.shape), setup.params});
   }
@@ -355,6 +357,7 @@ ExperimentReport RunRemotely(const ExperimentFlags& options, const ExperimentSpe
     ProgressBar bar("experiment", ProgressWanted(options.quiet));
     remote = ConnectToServer(options.remote)->RunExperiment(spec, [&bar](double f) { bar.Update(f); });
   }
+  PrintObjectWarnings(remote.warnings);
   ExperimentReport report = ParseExperimentReport(
       internal::ParseJson(remote.report_json, "the server's Experiment JSON"), "the server's Experiment JSON");
   WriteStudyFiles(options, spec, report, written);

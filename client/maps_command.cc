@@ -164,11 +164,8 @@ void WriteImages(const std::string& dir, MapsRun& run) {
     write(figure, kind + "_svg", path + ".svg");
   };
   const ModelParams& params = run.report.params;
-  const std::string condition =
-      run.non_sticky ? Format("sticky, pull-off %g uN", params.pull_off_uN) : std::string("non-sticky");
   const std::string parameters = "; " + ParametersText(params);
-  both(M2Figure(run.maps, "M_2 of " + name + " (" + condition + ")" + parameters), "m2",
-       stem + "_m2");
+  both(M2Figure(run.maps, M2Title(name, params)), "m2", stem + "_m2");
   if (run.non_sticky) {
     both(M2OverlayFigure(run.maps, *run.non_sticky,
                          "M_2 of " + name + ": sticky vs non-sticky" + parameters),
@@ -176,8 +173,7 @@ void WriteImages(const std::string& dir, MapsRun& run) {
   }
   const int removed = run.report.d3_removed_sample;
   if (removed >= 0) {
-    const std::string title = "D_3 of " + name + ", removed s = " +
-                              Format("%.1f", run.report.d3_removed_s_um) + " um" + parameters;
+    const std::string title = D3SliceTitle(name, run.report.d3_removed_s_um, params);
     both(D3SliceFigure(run.maps, run.non_sticky ? &*run.non_sticky : nullptr, removed, title),
          "d3_slice", stem + "_d3_slice_" + std::to_string(removed));
   }

@@ -260,11 +260,10 @@ void WriteExecutionFigures(const std::vector<Row>& rows, const std::string& dir)
   for (const Row& row : rows) {
     std::string mode = device::ToString(row.mode);
     std::replace(mode.begin(), mode.end(), ' ', '_');
-    const std::string title =
-        row.scenario + " " + Format("%.0f", row.result.requested_deg) + " deg, " +
-        device::ToString(row.mode) + ": planned " + Format("%.2f", row.result.planned_reached_deg) +
-        " deg, tracked " + Format("%.2f", row.result.tracked_final_deg) + " deg";
-    const Figure figure = ExecutionFigure(row.result.trace, title);
+    const Figure figure = ExecutionFigure(
+        row.result.trace,
+        ExecutionTitle(row.scenario, row.result.requested_deg, device::ToString(row.mode),
+                       row.result.planned_reached_deg, row.result.tracked_final_deg));
     const std::filesystem::path stem = std::filesystem::path(dir) / (row.scenario + "_" + mode + "_execution");
     WriteFigure(figure, stem.string() + ".svg");
     WriteFigure(figure, stem.string() + ".png");

@@ -1,5 +1,6 @@
-// `microdex watch`: streams the device's tracked object pose (the latest first) and
-// goal updates through microdex-server, one line each (or one JSON object a line).
+// `microdex watch`: streams the device's tracked object pose (the latest first), goal
+// updates and the progress of executions through microdex-server, one line each (or
+// one JSON object a line).
 #include <iostream>
 #include <optional>
 #include <string>
@@ -26,6 +27,13 @@ nlohmann::json EventJson(const v1::WatchEvent& event) {
                       {"tracking_ok", p.tracking_ok()}, {"score", p.score()}, {"frame", p.frame()},
                       {"stamp_ns", p.stamp_ns()}}}};
   }
+  if (event.has_execution()) {
+    const v1::ExecutionProgress& e = event.execution();
+    return {{"execution", {{"execution_id", e.execution_id()}, {"step", e.step()}, {"steps", e.steps()},
+                           {"t_s", e.t_s()}, {"planned_deg", e.planned_deg()},
+                           {"tracked_deg", e.tracked_deg()}, {"tracked_dx_um", e.tracked_dx_um()},
+                           {"tracked_dy_um", e.tracked_dy_um()}, {"final", e.final()}}}};
+  }
   const v1::GoalUpdate& g = event.goal();
   return {{"goal", {{"goal_id", g.goal_id()}, {"state", GoalStateName(g.state())},
                     {"reason", g.reason()}, {"progress", g.progress()}}}};
@@ -37,6 +45,13 @@ std::string EventLine(const v1::WatchEvent& event) {
     return "pose  frame " + std::to_string(p.frame()) + ": x " + Format("%.3f", p.x_um()) + " um, y " +
            Format("%.3f", p.y_um()) + " um, theta " + Format("%.3f", p.theta_deg()) + " deg, " +
            (p.tracking_ok() ? "tracking" : "LOST") + ", score " + Format("%.3f", p.score());
+  }
+  if (event.has_execution()) {
+    const v1::ExecutionProgress& e = event.execution();
+    return "exec  " + e.execution_id() + (e.final() ? " final" : "") + ": step " +
+           std::to_string(e.step()) + " of " + std::to_string(e.steps()) + ", t " +
+           Format("%.3f", e.t_s()) + " s, planned " + Format("%.2f", e.planned_deg()) +
+           " deg, tracked " + Format("%.2f", e.tracked_deg()) + " deg";
   }
   const v1::GoalUpdate& g = event.goal();
   return "goal  " + g.goal_id() + ": " + GoalStateName(g.state()) +
@@ -64,8 +79,9 @@ int RunWatchCommand(std::span<const std::string> args) {
   const std::vector<std::string> positional = parser.Parse(args);
   if (help) {
     std::cout << "usage: microdex watch --server ADDR [--count N] [--json]\n\nStreams the tracked "
-                 "pose and goal updates of the server's device.\nExits 8 (device_error) when the "
-                 "server has no device or no event comes within --idle-timeout.\n\nflags:\n"
+                 "pose, goal updates and execution progress of the server's device.\nExits 8 "
+                 "(device_error) when the server has no device or no event comes within "
+                 "--idle-timeout.\n\nflags:\n"
               << parser.Help() << kExitStatusHelp;
     return kExitOk;
   }

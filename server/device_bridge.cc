@@ -168,6 +168,8 @@ void DeviceBridge::ReceiveLoop() {
   }
 }
 
+void DeviceBridge::Announce(const v1::ExecutionProgress& progress) { Dispatch(progress); }
+
 void DeviceBridge::Dispatch(const DeviceEvent& event) {
   std::lock_guard lock(mutex_);
   for (const auto& [id, listener] : listeners_) listener(event);

@@ -13,11 +13,14 @@
 #include <variant>
 
 #include "device/dds/participant.h"
+#include "microdex/v1/device.pb.h"
 
 namespace microdex::server {
 
-/// What the device publishes, as the bridge hands it on.
-using DeviceEvent = std::variant<dds::GoalStatus, dds::GoalFeedback, dds::ObjectPose>;
+/// What the device publishes, as the bridge hands it on, and the progress of the
+/// server's own executions (Announce).
+using DeviceEvent =
+    std::variant<dds::GoalStatus, dds::GoalFeedback, dds::ObjectPose, v1::ExecutionProgress>;
 
 /// How long a tracked pose stays current without a newer one (the device publishes
 /// one per camera frame, many a second).
@@ -47,6 +50,9 @@ class DeviceBridge {
   /// from now on; returns the subscription's id.
   std::uint64_t Subscribe(Listener listener);
   void Unsubscribe(std::uint64_t id);
+  /// Hands an execution's `progress` to every listener, on the calling thread, so that
+  /// watchers follow any client's execution.
+  void Announce(const v1::ExecutionProgress& progress);
 
   /// The last tracked pose received. One received more than kStalePoseAfter ago
   /// comes marked not tracking (`tracking_ok` false): the device stopped publishing.

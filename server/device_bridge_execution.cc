@@ -46,8 +46,8 @@ std::string Number(double value) {
 class RotationTracker {
  public:
   explicit RotationTracker(const dds::ObjectPose& start)
-      : start_rad_(start.pose_stage.theta_rad), last_raw_rad_(start_rad_), unwrapped_rad_(start_rad_),
-        last_(start) {}
+      : start_rad_(start.pose_stage.theta_rad), start_um_(start.pose_stage.position_um),
+        last_raw_rad_(start_rad_), unwrapped_rad_(start_rad_), last_(start) {}
 
   // Frames where the tracker lost the object carry a stale pose: noted, not used.
   void Add(const dds::ObjectPose& pose) {
@@ -65,11 +65,14 @@ class RotationTracker {
   double RotationDeg() const { return (unwrapped_rad_ - start_rad_) * kDegPerRad; }
   /// The latest pose with its unwrapped rotation.
   Pose2 Pose() const { return {last_.pose_stage.position_um, unwrapped_rad_}; }
+  /// The latest position less the start's, um.
+  Vec2 DisplacementUm() const { return last_.pose_stage.position_um - start_um_; }
   std::int64_t stamp_ns() const { return last_.stamp_ns; }
   bool lost() const { return lost_; }
 
  private:
   double start_rad_;
+  Vec2 start_um_;
   double last_raw_rad_;
   double unwrapped_rad_;
   dds::ObjectPose last_;
@@ -88,21 +91,43 @@ v1::GoalState ToProto(dds::GoalState state) {
   return v1::GOAL_STATE_UNSPECIFIED;
 }
 
+// A goal's trajectory and the time in it at which the plan's frames begin (after an
+// approach; 0 without one).
+struct GoalMotion {
+  device::Trajectory trajectory;
+  double plan_start_s = 0;
+};
+
 // Moves the fingers, free, from where they are to the first frame's positions, then
 // engages the first frame's fingers and runs `frames` (times shifted after the
 // approach). `speed` bounds the approach as BuildTrajectory bounds the plan.
-device::Trajectory WithApproach(const std::vector<Vec2>& from, std::span<const TrajectoryFrame> frames,
-                                double speed_um_per_s) {
+GoalMotion WithApproach(const std::vector<Vec2>& from, std::span<const TrajectoryFrame> frames,
+                        double speed_um_per_s) {
   const device::Trajectory planned = device::ToStageTrajectory(frames);
   std::vector<Vec2> grasp;
   for (const device::FingerTarget& f : planned.front().fingers) grasp.push_back(f.position_um);
   device::Trajectory trajectory = device::FreeMove(from, grasp, speed_um_per_s, kSettleS);
-  const double arrive_s = trajectory.back().t_s;
+  const double plan_start_s = trajectory.back().t_s + kSettleS;
   for (device::Waypoint w : planned) {
-    w.t_s += arrive_s + kSettleS;
+    w.t_s += plan_start_s;
     trajectory.push_back(std::move(w));
   }
-  return trajectory;
+  return {std::move(trajectory), plan_start_s};
+}
+
+// The plan step under way and the planned rotation from the start (degrees) at time
+// `t_s` of the planned `frames` (linear between frames, the last one after the end).
+std::pair<int, double> PlannedAt(std::span<const TrajectoryFrame> frames, double t_s) {
+  const double t = frames.front().time_s + t_s;
+  const auto after = std::upper_bound(frames.begin(), frames.end(), t,
+                                      [](double time, const TrajectoryFrame& f) { return time < f.time_s; });
+  const double start_rad = frames.front().theta_rad;
+  if (after == frames.begin()) return {frames.front().step, 0.0};
+  const TrajectoryFrame& before = *(after - 1);
+  if (after == frames.end()) return {before.step, (before.theta_rad - start_rad) * kDegPerRad};
+  const double share = (t - before.time_s) / (after->time_s - before.time_s);
+  const double theta_rad = before.theta_rad + share * (after->theta_rad - before.theta_rad);
+  return {after->step, (theta_rad - start_rad) * kDegPerRad};
 }
 
 // The outcome of one goal.
@@ -112,15 +137,24 @@ struct GoalOutcome {
   std::int64_t stamp_ns = 0;
 };
 
+// One execution of the planned `frames`: its goals sent one after the other, and
+// what it reports as it goes (goal updates, feedback, poses, ExecutionProgress).
 class Execution {
  public:
   Execution(DeviceBridge& bridge, const CallControl& control, const ExecutionSink& sink,
-            double link_timeout_ms, const dds::DeviceInfo& device)
+            double link_timeout_ms, const dds::DeviceInfo& device,
+            const std::vector<TrajectoryFrame>& frames, int steps)
       : bridge_(bridge), control_(control), sink_(sink), link_timeout_ms_(link_timeout_ms),
-        object_id_(device.object_id), hand_digest_(device.hand_digest), events_(bridge) {}
+        object_id_(device.object_id), hand_digest_(device.hand_digest), frames_(frames),
+        steps_(steps), execution_id_(bridge.executor() + "-x" + std::to_string(++goal_counter)),
+        events_(bridge) {}
 
-  // Sends `trajectory` as one goal and waits for its end, reporting as it goes.
-  GoalOutcome Run(device::Trajectory trajectory, int step, RotationTracker& rotation) {
+  // Sends `motion` as one goal and waits for its end, reporting as it goes. `step` is
+  // the plan step it executes, -1 for all of them (open loop).
+  GoalOutcome Run(GoalMotion motion, int step, RotationTracker& rotation) {
+    device::Trajectory& trajectory = motion.trajectory;
+    // The trajectory time of the plan at the goal's time 0.
+    const double plan_time_at_goal_s = plan_time_s_ - motion.plan_start_s;
     dds::TrajectoryGoal goal;
     goal.goal_id = bridge_.executor() + "-" + std::to_string(++goal_counter);
     goal.link_timeout_ms = link_timeout_ms_;
@@ -166,13 +200,21 @@ class Execution {
         f.set_max_following_error_um(feedback->max_following_error_um);
         f.set_step(step);
         sink_.latest(std::move(out));
+        // On the device's own goal clock (a simulated stage under load runs it slower
+        // than the wall clock, so the poses' stamps would not match it), with the
+        // rotation tracked last.
+        const double plan_time_s = plan_time_at_goal_s + feedback->t_s;
+        if (plan_time_s >= 0) SendProgress(plan_time_s, step, rotation, false);
       } else if (const auto* status = std::get_if<dds::GoalStatus>(&*event)) {
         if (status->goal_id != id) continue;
         answered = true;
         v1::ExecuteEvent out;
         *out.mutable_goal() = GoalToProto(*status);
         sink_.send(std::move(out));
-        if (dds::IsTerminal(status->state)) return {status->state, status->reason, status->stamp_ns};
+        if (dds::IsTerminal(status->state)) {
+          plan_time_s_ = plan_time_at_goal_s + duration_s;
+          return {status->state, status->reason, status->stamp_ns};
+        }
       }
     }
   }
@@ -203,17 +245,50 @@ class Execution {
     throw DeviceUnavailable("the device published no stage state");
   }
 
+  // The last progress event, after the execution ended: at the end of the
+  // trajectory when every goal succeeded, else where the last one was.
+  void SendFinalProgress(bool completed, RotationTracker& rotation) {
+    SendProgress(completed ? std::max(plan_time_s_, last_progress_s_) : last_progress_s_, -1, rotation,
+                 true);
+  }
+
   int goals() const { return goals_; }
 
  private:
+  // Sends where the execution is at trajectory time `plan_time_s` to the caller and
+  // every watcher; `step` -1: the planned step at that time.
+  void SendProgress(double plan_time_s, int step, const RotationTracker& rotation, bool final) {
+    const auto [planned_step, planned_deg] = PlannedAt(frames_, plan_time_s);
+    v1::ExecutionProgress progress;
+    progress.set_execution_id(execution_id_);
+    progress.set_step(step >= 0 ? step : planned_step);
+    progress.set_steps(steps_);
+    progress.set_t_s(plan_time_s);
+    progress.set_planned_deg(planned_deg);
+    progress.set_tracked_deg(rotation.RotationDeg());
+    progress.set_tracked_dx_um(rotation.DisplacementUm().x);
+    progress.set_tracked_dy_um(rotation.DisplacementUm().y);
+    progress.set_final(final);
+    last_progress_s_ = plan_time_s;
+    bridge_.Announce(progress);
+    v1::ExecuteEvent out;
+    *out.mutable_execution() = std::move(progress);
+    sink_.send(std::move(out));
+  }
+
   DeviceBridge& bridge_;
   const CallControl& control_;
   const ExecutionSink& sink_;
   const double link_timeout_ms_;
   const std::string object_id_;
   const std::string hand_digest_;
+  const std::vector<TrajectoryFrame>& frames_;
+  const int steps_;
+  const std::string execution_id_;
   DeviceEventQueue events_;
   int goals_ = 0;
+  double plan_time_s_ = 0;      // the trajectory time reached by the goals done
+  double last_progress_s_ = 0;  // the trajectory time of the last progress event
 };
 
 // How far the tracked object may lie from the plan's start: the calibration errors
@@ -308,7 +383,7 @@ GoalOutcome RunGoals(Execution& execution, const Plan& plan, const Problem& prob
     const std::vector<TrajectoryFrame> step_frames = CorrectedStepFrames(
         plan, problem.sampled(), problem.hand(), k, rotation.Pose(), fingers, settings.trajectory,
         ClosedLoopRollEndRad(plan, problem.sampled(), k));
-    outcome = execution.Run(device::ToStageTrajectory(step_frames), k, rotation);
+    outcome = execution.Run({device::ToStageTrajectory(step_frames), 0.0}, k, rotation);
   }
   return outcome;
 }
@@ -419,7 +494,8 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
   const Clock::time_point started = Clock::now();
   // Heartbeats go out while the lease lives: the daemon stops the goal if they stop.
   const DeviceBridge::Lease lease(bridge, HeartbeatPeriod(settings.link_timeout_ms));
-  Execution execution(bridge, control, sink, settings.link_timeout_ms, *device);
+  Execution execution(bridge, control, sink, settings.link_timeout_ms, *device, frames,
+                      static_cast<int>(plan.steps.size()));
   // A frame taken after the call began: the latest pose kept by the bridge may be a
   // previous daemon's, or show the scene before a reset.
   const dds::ObjectPose first_pose = FreshPose(bridge, dds::NowNs());
@@ -432,6 +508,7 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
   const std::vector<Vec2> at_start = execution.FreshFingers(0);
   const GoalOutcome outcome = RunGoals(execution, plan, problem, frames, settings, at_start, rotation);
   FinishResult(execution, plan, outcome, rotation, result);
+  execution.SendFinalProgress(result.completed(), rotation);
   result.set_seconds(std::chrono::duration<double>(Clock::now() - started).count());
   return result;
 }

@@ -34,8 +34,8 @@ std::optional<std::string> IdentityMismatch(const Problem& problem, const dds::D
 /// @throws DeviceUnavailable when none comes within a few seconds.
 dds::ObjectPose FreshPose(const DeviceBridge& bridge, std::int64_t after_ns);
 
-/// Where an execution reports as it goes: `send` in order (goal updates), `latest`
-/// newest only (feedback and tracked poses).
+/// Where an execution reports as it goes: `send` in order (goal updates, progress),
+/// `latest` newest only (feedback and tracked poses).
 struct ExecutionSink {
   std::function<void(v1::ExecuteEvent)> send;
   std::function<void(v1::ExecuteEvent)> latest;
@@ -50,7 +50,10 @@ struct ExecutionSink {
 /// roll ending at the requested rotation when that shortens it (ClosedLoopRollEndRad).
 /// Heartbeats go out while it runs; the client's cancellation (`control`) cancels the
 /// goal. The tracked rotation is unwrapped over the pose stream, from the pose at
-/// the start.
+/// the start. At each feedback of the device while the plan's trajectory runs (at its
+/// time in the goal, with the rotation tracked last), and once after the end, an
+/// ExecutionProgress goes to `sink.send` and to every listener of `bridge`
+/// (DeviceBridge::Announce: the Watch streams).
 /// Before any motion the device's info must match the problem's object and hand,
 /// and every goal names them (the daemon checks them too).
 /// @throws std::invalid_argument for a bad finger speed or link timeout;

@@ -90,6 +90,10 @@ grpc::ServerWriteReactor<v1::WatchEvent>* DeviceService::Watch(grpc::CallbackSer
           } else if (const auto* status = std::get_if<dds::GoalStatus>(&event)) {
             *out.mutable_goal() = GoalToProto(*status);
             call->Send(std::move(out));
+          } else if (const auto* progress = std::get_if<v1::ExecutionProgress>(&event)) {
+            // Each one is a point of the execution figure: queued, never replaced.
+            *out.mutable_execution() = *progress;
+            call->Send(std::move(out));
           }
         });
         call->control()->OnCancelled([bridge = &bridge_, id] { bridge->Unsubscribe(id); });

@@ -9,9 +9,10 @@ namespace microdex::server {
 /// microdex.v1.Device: execution on the device through the DDS bridge (issue 6,
 /// item 5), on gRPC's callback API. Execute plans through the planner service (same
 /// problems, same map cache), then runs the execution on the worker pool, never in a
-/// reaction; Watch streams the tracked pose (the latest first) and every goal status
-/// to any number of clients until they cancel; EmergencyStop sends one; Home and
-/// ResetScene send a command goal and answer with its final update.
+/// reaction; Watch streams the tracked pose (the latest first), every goal status and
+/// every execution's progress to any number of clients until they cancel;
+/// EmergencyStop sends one; Home and ResetScene send a command goal and answer with its
+/// final update.
 class DeviceService final : public v1::Device::CallbackService {
  public:
   /// `planner`, `bridge` and the dependencies outlive the service.

@@ -14,13 +14,17 @@ namespace {
 
 // The object of `study` as the CLI gives it: the built-in or inline shape (named
 // "object" when it has no name), the parameters a plan of it would use, its source.
-ExperimentObject ObjectFromProto(const v1::StudyObject& study, ProblemBuilder& problems) {
+ExperimentObject ObjectFromProto(const v1::StudyObject& study, ProblemBuilder& problems,
+                                 std::vector<std::string>* warnings) {
   const v1::ObjectRef& ref = study.object();
   if (ref.has_object_id()) {
     throw std::invalid_argument("experiments take built-in or inline objects, got object_id '" +
                                 ref.object_id() + "'");
   }
   const std::shared_ptr<const Problem> problem = problems.Build(ref, study.params());
+  if (warnings != nullptr) {
+    warnings->insert(warnings->end(), problem->warnings().begin(), problem->warnings().end());
+  }
   ExperimentObject object;
   object.shape = ref.has_builtin() ? BuiltinObject(ref.builtin()) : ShapeFromProto(ref.shape());
   if (object.shape.name.empty()) object.shape.name = "object";
@@ -63,10 +67,10 @@ v1::ExperimentResult ResultToProto(const ConditionSummary& summary) {
 }  // namespace
 
 ExperimentSpec StudyFromProto(const v1::ExperimentRequest& request, ProblemBuilder& problems,
-                              const ServerLimits& limits) {
+                              const ServerLimits& limits, std::vector<std::string>* warnings) {
   ExperimentSpec spec;
   for (const v1::StudyObject& object : request.objects()) {
-    spec.objects.push_back(ObjectFromProto(object, problems));
+    spec.objects.push_back(ObjectFromProto(object, problems, warnings));
   }
   spec.rotations_deg.assign(request.rotations_deg().begin(), request.rotations_deg().end());
   if (request.trials() != 0) spec.trials = request.trials();

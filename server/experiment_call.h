@@ -17,12 +17,14 @@ namespace microdex::server {
 /// from the same objects and flags: every object resolved by `problems` (so that the
 /// server's limits on points, perimeter, samples and map bytes hold, and the
 /// parameters are those a plan would use), then ValidateExperimentSpec.
+/// Appends the objects' warnings (Problem::warnings) to `warnings` when given.
 /// @throws std::invalid_argument naming a bad value (an object id, an unknown
 /// condition, a malformed shard, ValidateExperimentSpec's reasons); LimitError for an
 /// expansion budget over `limits.max_expansions` (unset or 0: none) or more plans than
 /// `limits.max_experiment_plans`.
 ExperimentSpec StudyFromProto(const v1::ExperimentRequest& request, ProblemBuilder& problems,
-                              const ServerLimits& limits);
+                              const ServerLimits& limits,
+                              std::vector<std::string>* warnings = nullptr);
 
 /// Runs `spec` on `threads` threads of the calling worker and returns the events that
 /// answer it: one result per object, condition and amplitude, the map figures (whole

@@ -107,12 +107,16 @@ JobWatcher StreamWatcher(const std::shared_ptr<StreamCall<v1::JobEvent>>& call) 
 v1::MapImage MapImageOf(const Problem& problem, const FullMaps& maps,
                         const v1::MapImageRequest& request) {
   const std::string& name = problem.object_name();
+  // A removed sample out of range has no abscissa: D3SliceFigure refuses it, naming it.
+  const int removed = request.slice_sample();
+  const SampledContour& sampled = problem.sampled();
+  const double removed_s_um =
+      removed >= 0 && removed < sampled.size() ? sampled.sample(removed).s_um : 0.0;
   const Figure figure =
       request.kind() == v1::MAP_IMAGE_KIND_M2
-          ? M2Figure(maps, "M_2 of " + name)
-          : D3SliceFigure(maps, nullptr, request.slice_sample(),
-                          "D_3 of " + name + ", removed sample " +
-                              std::to_string(request.slice_sample()));
+          ? M2Figure(maps, M2Title(name, problem.params()))
+          : D3SliceFigure(maps, nullptr, removed,
+                          D3SliceTitle(name, removed_s_um, problem.params()));
   v1::MapImage image;
   image.set_width(figure.width);
   image.set_height(figure.height);
@@ -432,9 +436,16 @@ std::shared_ptr<Job> PlannerService::LaunchJob(const v1::JobSpec& spec,
                                                v1::JobInfo* registered) {
   std::shared_ptr<Job> job;
   if (spec.has_study()) {
-    ExperimentSpec study = StudyFromProto(spec.study(), *deps_.problems, config_.limits);
+    std::vector<std::string> warnings;
+    ExperimentSpec study = StudyFromProto(spec.study(), *deps_.problems, config_.limits, &warnings);
     job = deps_.jobs->Create(spec, deadline);
     if (registered != nullptr) *registered = job->Info();
+    // The objects' warnings open the job's log, before a worker can start it.
+    for (std::string& warning : warnings) {
+      v1::JobEvent event;
+      event.mutable_study()->set_warning(std::move(warning));
+      job->Append(std::move(event));
+    }
     deps_.pool->Submit([this, job, study = std::move(study)] { RunStudyJob(*job, study); });
   } else if (spec.has_maps()) {
     std::shared_ptr<const Problem> problem =

@@ -18,7 +18,8 @@ add_custom_command(
 # The CLI pieces the pages share with `microdex` (flags, object setup, the study's
 # flags), so that a form means what the same flags mean to the CLI.
 set(cli ${PROJECT_SOURCE_DIR}/client)
-add_executable(microdex-dashboard main.cc event_topic.cc http_api.cc requests.cc upstreams.cc
+add_executable(microdex-dashboard main.cc event_topic.cc http_api.cc live_execution.cc requests.cc
+  upstreams.cc
   ${generated} ${cli}/object_setup.cc ${cli}/server_flags.cc
   ${cli}/experiment_command.cc ${cli}/progress_bar.cc)
 target_include_directories(microdex-dashboard PRIVATE ${PROJECT_SOURCE_DIR})

@@ -176,6 +176,11 @@ void HttpApi::Install(httplib::Server& http) {
   http.Get("/api/device/events", [this](const httplib::Request&, httplib::Response& response) {
     ServeEvents(upstreams_.Device(), response);
   });
+  http.Get("/api/device/execution.svg", [this](const httplib::Request&, httplib::Response& response) {
+    const std::optional<std::string> svg = upstreams_.execution().Svg();
+    if (!svg) return SendError(response, 404, "no execution has reported progress yet");
+    response.set_content(*svg, "image/svg+xml");
+  });
   http.Post("/api/device/execute", [this](const httplib::Request& request, httplib::Response& response) {
     Execute(request, response);
   });

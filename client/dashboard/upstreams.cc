@@ -97,7 +97,10 @@ void Upstreams::WatchDevice(const std::shared_ptr<EventTopic>& topic) {
     }
     auto reader = server_.device_stub().Watch(&context, v1::WatchRequest());
     v1::WatchEvent event;
-    while (reader->Read(&event)) topic->Publish(Envelope("watch", ToJson(event)));
+    while (reader->Read(&event)) {
+      if (event.has_execution()) execution_.Add(event.execution());
+      topic->Publish(Envelope("watch", ToJson(event)));
+    }
     const grpc::Status status = reader->Finish();
     {
       std::lock_guard lock(mutex_);

@@ -11,6 +11,7 @@
 #include <grpcpp/grpcpp.h>
 
 #include "client/dashboard/event_topic.h"
+#include "client/dashboard/live_execution.h"
 #include "client/lib/remote_client.h"
 
 namespace microdex::dashboard {
@@ -33,6 +34,8 @@ class Upstreams {
   std::shared_ptr<EventTopic> Job(const std::string& id);
   /// The topic of the device (tracked poses, goals, executions, emergency stops).
   std::shared_ptr<EventTopic> Device();
+  /// The latest execution's figure, from the device topic's progress events.
+  const LiveExecution& execution() const { return execution_; }
   /// Cancels every upstream stream, joins its thread and closes every topic.
   void Shutdown();
 
@@ -54,6 +57,7 @@ class Upstreams {
   std::map<std::string, std::shared_ptr<EventTopic>> jobs_;
   std::vector<std::string> job_order_;  // oldest first
   std::shared_ptr<EventTopic> device_;
+  LiveExecution execution_;
   std::vector<std::unique_ptr<Stream>> streams_;
   grpc::ClientContext* device_context_ = nullptr;
 };

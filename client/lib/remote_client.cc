@@ -166,6 +166,7 @@ RemoteExperiment RemoteClient::RunExperiment(const ExperimentSpec& spec,
     if (event.has_result()) result.results.push_back(event.result());
     if (event.has_figure()) result.figures.push_back(event.figure());
     if (event.has_report_json()) result.report_json = event.report_json();
+    if (event.has_warning()) result.warnings.push_back(event.warning());
   }
   ThrowIfFailed(reader->Finish());
   return result;

@@ -40,6 +40,7 @@ struct RemoteExperiment {
   std::vector<v1::ExperimentResult> results;
   std::vector<v1::StudyFigure> figures;
   std::string report_json;  ///< the Experiment JSON (docs/formats.md)
+  std::vector<std::string> warnings;  ///< the objects' warnings, as PlanReply's
 };
 
 /// A small C++ client of microdex.v1.Planner: one channel, the token on every call, and

@@ -1,8 +1,10 @@
 #include "planner/figures/execution_figure.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <functional>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
 
 #include "planner/figures/plot_axes.h"
@@ -57,6 +59,26 @@ PlotArea Area(double top_px, double t_max, std::pair<double, double> range) {
 }
 
 }  // namespace
+
+std::vector<TimedPose> PlannedPoses(std::span<const TrajectoryFrame> frames) {
+  std::vector<TimedPose> poses;
+  if (frames.empty()) return poses;
+  poses.reserve(frames.size());
+  for (const TrajectoryFrame& frame : frames) {
+    poses.push_back({frame.time_s - frames.front().time_s,
+                     (frame.theta_rad - frames.front().theta_rad) * 180.0 / std::numbers::pi,
+                     {0, 0}});
+  }
+  return poses;
+}
+
+std::string ExecutionTitle(const std::string& object, double requested_deg, const std::string& mode,
+                           double planned_reached_deg, double tracked_final_deg) {
+  char text[300];
+  std::snprintf(text, sizeof(text), "%s %.0f deg, %s: planned %.2f deg, tracked %.2f deg",
+                object.c_str(), requested_deg, mode.c_str(), planned_reached_deg, tracked_final_deg);
+  return text;
+}
 
 Figure ExecutionFigure(const ExecutionTrace& trace, const std::string& title) {
   if (trace.planned.empty() || trace.tracked.empty()) {

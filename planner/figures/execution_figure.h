@@ -1,10 +1,12 @@
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
 #include "planner/geometry/vec.h"
 #include "planner/figures/canvas.h"
+#include "planner/trajectory/finger_trajectory.h"
 
 namespace microdex {
 
@@ -22,6 +24,16 @@ struct ExecutionTrace {
   std::vector<TimedPose> planned;
   std::vector<TimedPose> tracked;
 };
+
+/// The planned series of an execution of `frames` (BuildTrajectory at the execution's
+/// finger speed): each frame's time and its rotation from the first frame; the plan
+/// holds the object in place, so the displacement stays 0.
+std::vector<TimedPose> PlannedPoses(std::span<const TrajectoryFrame> frames);
+
+/// The title of an execution's figure: "arbitrary 132 deg, open loop: planned 131.97
+/// deg, tracked 129.64 deg".
+std::string ExecutionTitle(const std::string& object, double requested_deg, const std::string& mode,
+                           double planned_reached_deg, double tracked_final_deg);
 
 /// The figure of `trace`: above, the rotation against time, planned (grey, thick) and
 /// tracked (blue); below, the displacement's x and y against time, planned and

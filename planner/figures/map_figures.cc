@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <utility>
 
 #include "planner/figures/figure_colours.h"
+#include "planner/figures/parameters_text.h"
 #include "planner/figures/plot_axes.h"
 #include "planner/maps/combinatorics.h"
 
@@ -129,6 +131,22 @@ CategoryGrid D3SliceGrid(const FullMaps& first, const FullMaps* second, int remo
     }
   }
   return grid;
+}
+
+std::string M2Title(const std::string& name, const ModelParams& params) {
+  char condition[64];
+  if (params.pull_off_uN > 0) {
+    std::snprintf(condition, sizeof(condition), "sticky, pull-off %g uN", params.pull_off_uN);
+  } else {
+    std::snprintf(condition, sizeof(condition), "non-sticky");
+  }
+  return "M_2 of " + name + " (" + condition + "); " + ParametersText(params);
+}
+
+std::string D3SliceTitle(const std::string& name, double removed_s_um, const ModelParams& params) {
+  char removed[64];
+  std::snprintf(removed, sizeof(removed), "%.1f", removed_s_um);
+  return "D_3 of " + name + ", removed s = " + removed + " um; " + ParametersText(params);
 }
 
 Figure M2Figure(const FullMaps& maps, const std::string& title) {

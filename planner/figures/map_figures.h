@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/contact/params.h"
 #include "planner/geometry/sampling.h"
 #include "planner/figures/canvas.h"
 #include "planner/maps/full_maps.h"
@@ -27,6 +28,16 @@ CategoryGrid M2Grid(const FullMaps& first, const FullMaps* second);
 /// @throws std::invalid_argument when a map lacks D_3, the sample counts differ or
 /// `removed` is not a sample index, naming it.
 CategoryGrid D3SliceGrid(const FullMaps& first, const FullMaps* second, int removed);
+
+/// The title of the M_2 figure of object `name` under `params`, as `maps` and the
+/// server's map images give it: "M_2 of NAME (sticky, pull-off 0.6 uN); " followed by
+/// ParametersText.
+std::string M2Title(const std::string& name, const ModelParams& params);
+
+/// The title of the D_3 slice figure of object `name` for the removed contact at
+/// abscissa `removed_s_um`: "D_3 of NAME, removed s = 12.5 um; " followed by
+/// ParametersText.
+std::string D3SliceTitle(const std::string& name, double removed_s_um, const ModelParams& params);
 
 /// The figure of M_2 of `maps` alone (Fig. 4), axes in um.
 Figure M2Figure(const FullMaps& maps, const std::string& title);

@@ -8,14 +8,18 @@ CLI gives the numbers they must show. Screenshots of every page go to SHOTS_DIR.
     dashboard_browser_test.py REPO BUILD_DIR SHOTS_DIR
 """
 
+import json
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
 import tempfile
 import time
 import unittest
+import urllib.error
+import urllib.request
 
 from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
@@ -279,6 +283,55 @@ class DashboardTest(unittest.TestCase):
         self.shot(driver, "stage-stopped")
         driver.find_element(By.ID, "estop-release").click()
         wait(driver, lambda d: "released" in d.find_element(By.ID, "stage-state").text)
+
+
+    def test_6_stage_figure_fills_in_during_a_cli_execution(self):
+        # The execution figure follows any client's execution through the dashboard's
+        # one device watch: here `microdex execute` runs it. The scene first goes back to
+        # its start (fingers home, the object at its placement): test 5 stopped mid-roll.
+        for command in ("home", "reset"):
+            self.cli("device", command, "--server", self.server, "--token-file", self.tokens)
+        viewers = [self.open("stage"), self.open("stage")]
+        for driver in viewers:
+            wait(driver, lambda d: d.find_element(By.ID, "stage-state").get_attribute("data-theta"))
+        # The dashboard's figure of the execution before (test 5's), named in its title.
+        try:
+            direct = urllib.request.build_opener(urllib.request.ProxyHandler({}))  # loopback only
+            with direct.open(self.url + "api/device/execution.svg", timeout=60) as reply:
+                before = re.search(r"execution (\S+) ended", reply.read().decode()).group(1)
+        except urllib.error.HTTPError:
+            before = None  # no execution yet
+        out = os.path.join(self.tmp.name, "execution")
+        command = [CLI, "execute", "--server", self.server, "--token-file", self.tokens,
+                   "--speed-um-s", "20", "--json", "--out", out]
+        execute = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                   cwd=self.tmp.name)
+        # While it runs, its figure shows (not yet final) and fills in.
+        figure = lambda d: d.find_element(By.ID, "stage-execution")
+        wait(viewers[0], lambda d: figure(d).get_attribute("data-execution-id") not in (None, "", before) and
+             not figure(d).get_attribute("data-final"))
+        first = float(figure(viewers[0]).get_attribute("data-tracked"))
+        wait(viewers[0], lambda d: abs(float(figure(d).get_attribute("data-tracked")) - first) > 5 or
+             figure(d).get_attribute("data-final"))
+        viewers[0].execute_script("arguments[0].scrollIntoView()", figure(viewers[0]))
+        self.shot(viewers[0], "stage-execution-live")
+        stdout, stderr = execute.communicate(timeout=LONG)
+        self.assertEqual(execute.returncode, 0, stdout + stderr)
+        result = json.loads(stdout)
+        # Every viewer ends at the numbers the CLI got from its own Execute stream.
+        for driver in viewers:
+            wait(driver, lambda d: figure(d).get_attribute("data-final") == "yes")
+            self.assertEqual(figure(driver).get_attribute("data-tracked"), "%.2f" % result["tracked_final_deg"])
+            self.assertEqual(figure(driver).get_attribute("data-planned"), "%.2f" % result["planned_reached_deg"])
+            title = figure(driver).find_element(By.TAG_NAME, "svg").text
+            self.assertIn("ended", title)
+            self.assertIn("tracked %.2f deg" % result["tracked_final_deg"], title)
+        viewers[1].execute_script("arguments[0].scrollIntoView()", figure(viewers[1]))
+        self.shot(viewers[1], "stage-execution-final")
+        # The CLI wrote its own figure of the same execution.
+        for path in result["files"]:
+            self.assertTrue(os.path.getsize(path) > 0, path)
+        shutil.copy(result["files"][1], os.path.join(SHOTS, "cli-" + os.path.basename(result["files"][1])))
 
 
 if __name__ == "__main__":

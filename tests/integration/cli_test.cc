@@ -161,6 +161,14 @@ TEST_F(CliRemoteTest, ServerReturnsTheObjectWarnings) {
                             "--max-expansions", "20", "--no-files", "--server", server_.address()});
   EXPECT_NE(plan.err.find(expected), std::string::npos) << plan.err;
   EXPECT_EQ(plan.err.find(expected), plan.err.rfind(expected)) << "printed twice: " << plan.err;
+  const CliRun experiment =
+      RunCli(remote_dir(), {"experiment", "--object", "part.svg", "--step-um", "400", "--rotations", "10",
+                            "--trials", "1", "--conditions", "non-sticky", "--max-expansions", "20",
+                            "--no-images", "--out", "study", "--server", server_.address()});
+  EXPECT_EQ(experiment.exit_code, 0) << experiment.err;
+  EXPECT_NE(experiment.err.find(expected), std::string::npos) << experiment.err;
+  EXPECT_EQ(experiment.err.find(expected), experiment.err.rfind(expected))
+      << "printed twice: " << experiment.err;
 }
 
 TEST(CliRemoteLimitTest, RequestOverTheServersLimitFailsWithTheLimitNamed) {

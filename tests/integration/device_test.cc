@@ -173,6 +173,63 @@ TEST_F(DeviceTest, ExecutesPlanAndReportsTheTrackedRotationWithoutErrorSources) 
   EXPECT_NEAR(result["tracked_final_deg"].get<double>(), planned, 1.0) << output << device.Log();
 }
 
+// Verifies the execution's progress events, on the Execute stream and on a Watch
+// stream of another client: both get the same events of one execution, in time order,
+// while the plan runs; the last one (`final`) carries the rotation that the result
+// reports as tracked, and the planned rotation at the trajectory's end is the plan's
+// reached rotation (goal index times the rotation step, computed by the planner, not
+// by the trajectory that the events sample).
+TEST_F(DeviceTest, ExecutionProgressReachesTheCallerAndEveryWatcher) {
+  DeviceProcess device(dir_.path(), domain_, {"--no-errors"});
+  ServerProcess server(dir_.path() / "cache", ServerArgs());
+  const client::RemoteClient watcher(server.connect());
+  std::vector<v1::ExecutionProgress> watched;
+  std::atomic<bool> watching{false};
+  auto watch = std::async(std::launch::async, [&] {
+    watcher.Watch([&](const v1::WatchEvent& event) {
+      watching = true;
+      if (event.has_execution()) watched.push_back(event.execution());
+      return !(event.has_execution() && event.execution().final());
+    }, 300s);
+  });
+  ASSERT_TRUE(testing::WaitUntil([&] { return watching.load(); }, 60s)) << server.Log();
+
+  const client::RemoteClient remote(server.connect());
+  std::vector<v1::ExecutionProgress> executed;
+  int plan_steps = 0;
+  const v1::ExecuteResult result =
+      remote.Execute(Request(v1::EXECUTION_MODE_OPEN_LOOP, 150), [&](const v1::ExecuteEvent& event) {
+        if (event.has_plan()) plan_steps = event.plan().plan().steps_size();
+        if (event.has_execution()) executed.push_back(event.execution());
+      });
+  ASSERT_TRUE(result.completed()) << result.reason() << server.Log() << device.Log();
+  ASSERT_EQ(watch.wait_for(testing::Scaled(60s)), std::future_status::ready) << server.Log();
+  watch.get();
+
+  ASSERT_GE(executed.size(), 5u);
+  const v1::ExecutionProgress& last = executed.back();
+  EXPECT_TRUE(last.final());
+  EXPECT_EQ(last.tracked_deg(), result.tracked_final_deg());
+  EXPECT_NEAR(last.planned_deg(), result.planned_reached_deg(), 1e-6);
+  double most_tracked = 0;
+  for (size_t i = 0; i < executed.size(); ++i) {
+    const v1::ExecutionProgress& e = executed[i];
+    EXPECT_EQ(e.execution_id(), last.execution_id());
+    EXPECT_EQ(e.steps(), plan_steps);
+    EXPECT_TRUE(e.step() >= 0 && e.step() < plan_steps) << e.step();
+    EXPECT_GE(e.t_s(), 0.0);
+    if (i > 0) EXPECT_GE(e.t_s(), executed[i - 1].t_s());
+    EXPECT_EQ(e.final(), i + 1 == executed.size());
+    most_tracked = std::max(most_tracked, std::abs(e.tracked_deg()));
+  }
+  EXPECT_GT(most_tracked, 0.5 * std::abs(result.planned_reached_deg()));
+  // The watcher got the same events (the Watch stream queues each, none replaced).
+  ASSERT_EQ(watched.size(), executed.size());
+  for (size_t i = 0; i < executed.size(); ++i) {
+    EXPECT_EQ(watched[i].SerializeAsString(), executed[i].SerializeAsString()) << "event " << i;
+  }
+}
+
 // Verifies open loop with the default error sources (true radius 2 % off, calibration
 // scale 0.5 % and 0.2 degrees, repeatability 0.3 % of r): the execution completes
 // and drifts from the plan by a few percent at most (the paper's 1.79 % for the same

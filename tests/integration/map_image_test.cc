@@ -1,6 +1,7 @@
 // GetMapImage against a real microdex-server: the PNG it returns is the figure drawn
 // in this process from maps computed in this process (independent of the server, its
-// cache and its transport), and a valid PNG of the size it states.
+// cache and its transport), with the title `microdex maps` gives the same figure
+// offline (the object, condition and parameters), and a valid PNG of the size it states.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -69,7 +70,7 @@ class MapImageTest : public ::testing::Test {
 };
 
 TEST_F(MapImageTest, M2ImageIsTheOfflineFigure) {
-  const Figure figure = M2Figure(maps_, "M_2 of polygon");
+  const Figure figure = M2Figure(maps_, M2Title("polygon", DefaultParamsFor("builtin:polygon")));
   const v1::MapImage image = Fetch(v1::MAP_IMAGE_KIND_M2, 0);
   EXPECT_EQ(image.width(), figure.width);
   EXPECT_EQ(image.height(), figure.height);
@@ -80,8 +81,9 @@ TEST_F(MapImageTest, M2ImageIsTheOfflineFigure) {
 TEST_F(MapImageTest, D3SliceImageIsTheOfflineFigure) {
   const int removed = DefaultD3RemovedSample(ComputeD3Share(maps_), *sampled_);
   ASSERT_GE(removed, 0);
-  const Figure figure = D3SliceFigure(maps_, nullptr, removed,
-                                      "D_3 of polygon, removed sample " + std::to_string(removed));
+  const Figure figure =
+      D3SliceFigure(maps_, nullptr, removed,
+                    D3SliceTitle("polygon", sampled_->sample(removed).s_um, DefaultParamsFor("builtin:polygon")));
   const v1::MapImage image = Fetch(v1::MAP_IMAGE_KIND_D3_SLICE, removed);
   ExpectPngOfSize(image.png(), figure.width, figure.height);
   EXPECT_TRUE(image.png() == FigurePng(figure)) << "the server's PNG differs from the offline one";

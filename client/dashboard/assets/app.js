@@ -442,7 +442,7 @@ $('maps-form').addEventListener('submit', async (e) => {
 // ---- stage ----
 
 let deviceSource = null;
-const stage = { pose: null, poses: 0, outline: null, plan: null, goal: null, result: null, track: [], start: null, planned: null };
+const stage = { pose: null, poses: 0, outline: null, plan: null, goal: null, result: null, start: null, execution: null, progressEvents: 0 };
 window.microdexStage = stage;
 
 function followDevice() {
@@ -453,12 +453,14 @@ function followDevice() {
     const d = envelope.data;
     if (envelope.kind === 'watch' || envelope.kind === 'execute') {
       if (d.pose) addPose(d.pose);
+      // Any client's execution, through the dashboard's one device watch (the execute
+      // stream of the page's own execution carries the same events).
+      if (d.execution && envelope.kind === 'watch') addProgress(d.execution);
       if (d.goal) stage.goal = d.goal;
-      if (d.plan && d.plan.plan) { stage.plan = d.plan.plan; stage.planned = d.plan.plan.rotation_deg_reached; }
+      if (d.plan && d.plan.plan) stage.plan = d.plan.plan;
       if (d.result) stage.result = d.result;
     } else if (envelope.kind === 'execution_start') {
       stage.outline = d.outline;
-      stage.track = [];
       stage.start = null;
       stage.result = null;
     } else if (envelope.kind === 'execution_end') {
@@ -476,8 +478,33 @@ function addPose(pose) {
   stage.pose = pose;
   stage.poses += 1;
   if (stage.start === null) stage.start = pose.theta_deg;
-  stage.track.push([Date.now(), pose.theta_deg - stage.start]);
-  if (stage.track.length > 2000) stage.track.shift();
+}
+
+// An execution's progress: the figure (drawn by the dashboard, the library's execution
+// figure) is fetched again, at most one fetch at a time; the last event's numbers go
+// on the figure's element for tests.
+let figureFetch = null, figureStale = false;
+function addProgress(progress) {
+  stage.execution = progress;
+  stage.progressEvents += 1;
+  refreshExecutionFigure();
+}
+
+async function refreshExecutionFigure() {
+  if (figureFetch) { figureStale = true; return; }
+  const shown = stage.execution;
+  figureFetch = fetch('/api/device/execution.svg').then((r) => (r.ok ? r.text() : ''));
+  const text = await figureFetch.catch(() => '');
+  figureFetch = null;
+  const box = $('stage-execution');
+  if (text) {
+    box.innerHTML = text.replace(/^<\?xml[^>]*>\s*/, '');
+    box.dataset.executionId = shown.execution_id;
+    box.dataset.tracked = fixed(shown.tracked_deg, 2);
+    box.dataset.planned = fixed(shown.planned_deg, 2);
+    box.dataset.final = shown.final ? 'yes' : '';
+  }
+  if (figureStale) { figureStale = false; refreshExecutionFigure(); }
 }
 
 // The plan step whose rotation is nearest the tracked rotation (its finger positions).
@@ -527,28 +554,6 @@ function drawStage() {
       svg('text', { x: fx + 7, y: fy - 7, 'font-size': 10 }, view).textContent = 'F' + i;
     });
   }
-  drawRotation();
-}
-
-function drawRotation() {
-  const width = 420, height = 200;
-  const root = svg('svg', { width, height, viewBox: `0 0 ${width} ${height}` });
-  const track = stage.track;
-  if (track.length > 1) {
-    const t0 = track[0][0], t1 = track[track.length - 1][0];
-    const values = track.map((q) => q[1]).concat(stage.planned !== null ? [stage.planned] : []);
-    const lo = Math.min(0, ...values), hi = Math.max(1, ...values);
-    const x = (t) => 40 + ((t - t0) / Math.max(1, t1 - t0)) * (width - 50);
-    const y = (v) => height - 20 - ((v - lo) / (hi - lo)) * (height - 30);
-    svg('polyline', { points: track.map((q) => `${x(q[0])},${y(q[1])}`).join(' '), fill: 'none', stroke: '#1c7ed6', 'stroke-width': 2 }, root);
-    if (stage.planned !== null) {
-      svg('line', { x1: 40, x2: width - 10, y1: y(stage.planned), y2: y(stage.planned), stroke: '#d9480f', 'stroke-dasharray': '4 3' }, root);
-      svg('text', { x: 44, y: y(stage.planned) - 4, 'font-size': 10 }, root).textContent = 'planned ' + fixed(stage.planned, 1);
-    }
-    svg('text', { x: 4, y: y(hi) + 10, 'font-size': 10 }, root).textContent = fixed(hi, 0);
-    svg('text', { x: 4, y: y(lo), 'font-size': 10 }, root).textContent = fixed(lo, 0);
-  }
-  $('stage-rotation').replaceChildren(root);
 }
 
 $('estop').addEventListener('click', async () => {

@@ -13,6 +13,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "planner/io/config_file.h"
 #include "planner/maps/combinatorics.h"
 
 namespace microdex {
@@ -140,6 +141,21 @@ TEST(D3SliceGridTest, RejectsRemovedSampleOutOfRange) {
 
 // Verifies ComputeD3Share against the definition, evaluated by brute force over every
 // (pair {a, b}, third sample i) of random maps.
+// The titles name the object, the condition and every parameter of the figure.
+TEST(MapTitlesTest, NameTheObjectConditionAndParameters) {
+  ModelParams params = ApplyConfigJson(
+      R"({"fingers": 3, "radius_um": 5, "mu": 0.3, "pull_off_uN": 0.6, "step_um": 1,
+          "hand": "rectangular"})",
+      ModelParams{});
+  const std::string parameters =
+      "3 fingers r 5 um, mu 0.3, pull-off 0.6 uN (sticky), step 1 um, rectangular hand";
+  EXPECT_EQ(M2Title("polygon", params), "M_2 of polygon (sticky, pull-off 0.6 uN); " + parameters);
+  EXPECT_EQ(D3SliceTitle("polygon", 12.34, params),
+            "D_3 of polygon, removed s = 12.3 um; " + parameters);
+  params.pull_off_uN = 0;
+  EXPECT_THAT(M2Title("gear", params), testing::StartsWith("M_2 of gear (non-sticky); 3 fingers"));
+}
+
 TEST(ComputeD3ShareTest, MatchesBruteForceOnRandomMaps) {
   std::mt19937 random(7);
   for (int trial = 0; trial < 20; ++trial) {
