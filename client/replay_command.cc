@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fmt/format.h>
+
 #include "client/cli_options.h"
 #include "client/commands.h"
 #include "device/recording/recording_reader.h"
@@ -66,20 +68,20 @@ void PrintSummary(const std::string& path, const RecordingSummary& s) {
             << "\n"
             << "object     " << h.object_name << " (id " << h.object_id << ")\n"
             << "hand       " << h.hand_digest << " (" << h.fingers << " fingers, radius "
-            << Format("%g", h.finger_radius_um) << " um)\n"
-            << "rotation   requested " << Format("%.2f", h.requested_deg) << " deg, planned "
-            << Format("%.2f", h.planned_deg) << " deg, tracked " << Format("%.2f", s.tracked_final_deg)
-            << " deg (" << Format("%.2f", PercentOff(s.tracked_final_deg, h.planned_deg)) << " % off the plan, "
-            << Format("%.2f", PercentOff(s.tracked_final_deg, h.requested_deg)) << " % off the request)\n"
+            << fmt::format("{:g}", h.finger_radius_um) << " um)\n"
+            << "rotation   requested " << fmt::format("{:.2f}", h.requested_deg) << " deg, planned "
+            << fmt::format("{:.2f}", h.planned_deg) << " deg, tracked " << fmt::format("{:.2f}", s.tracked_final_deg)
+            << " deg (" << fmt::format("{:.2f}", PercentOff(s.tracked_final_deg, h.planned_deg)) << " % off the plan, "
+            << fmt::format("{:.2f}", PercentOff(s.tracked_final_deg, h.requested_deg)) << " % off the request)\n"
             << "ended      " << s.end.state << (s.end.reason.empty() ? "" : ": " + s.end.reason) << " (" << s.goals
-            << " goals, " << Format("%.2f", s.duration_s) << " s)\n"
+            << " goals, " << fmt::format("{:.2f}", s.duration_s) << " s)\n"
             << "frames     " << s.frames << " tracked, " << s.frames_lost << " lost, " << s.frames_missing
             << " missing\n"
-            << "following  largest error " << Format("%.3f", s.max_following_error_um) << " um\n";
+            << "following  largest error " << fmt::format("{:.3f}", s.max_following_error_um) << " um\n";
   if (s.steps.empty()) return;
   std::cout << "\nstep  goal                      t_s  planned_deg  tracked_deg  error_deg\n";
   for (const StepError& e : s.steps) {
-    std::cout << Format("%4d  %-20s %8.2f %12.2f %12.2f %10.2f\n", e.step, e.goal_id.c_str(), e.t_s,
+    std::cout << fmt::format("{:4d}  {:<20} {:8.2f} {:12.2f} {:12.2f} {:10.2f}\n", e.step, e.goal_id.c_str(), e.t_s,
                         e.planned_deg, e.tracked_deg, e.error_deg);
   }
 }
@@ -118,8 +120,8 @@ int RunReplayCommand(std::span<const std::string> args) {
   }();
   if (figure) {
     const std::string title = (summary.header.scenario.empty() ? summary.header.object_name : summary.header.scenario) +
-                              ": planned " + Format("%.2f", summary.header.planned_deg) + " deg, tracked " +
-                              Format("%.2f", summary.tracked_final_deg) + " deg";
+                              ": planned " + fmt::format("{:.2f}", summary.header.planned_deg) + " deg, tracked " +
+                              fmt::format("{:.2f}", summary.tracked_final_deg) + " deg";
     WriteFigure(ExecutionFigure(summary.trace, title), *figure);
   }
   if (json) {

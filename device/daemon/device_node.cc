@@ -377,10 +377,10 @@ void DeviceNode::RestartMotionModel() {
     Log(found.reason);
     return;
   }
-  Log("object localised at (" + Format("%.3f", found.pose_stage.position_um.x) + ", " +
-      Format("%.3f", found.pose_stage.position_um.y) + ") um, " +
-      Format("%.3f", found.pose_stage.theta_rad * 180 / std::numbers::pi) + " deg (outline symmetry: " +
-      found.symmetry.Describe() + "), confidence " + Format("%.3f", found.confidence));
+  Log("object localised at (" + fmt::format("{:.3f}", found.pose_stage.position_um.x) + ", " +
+      fmt::format("{:.3f}", found.pose_stage.position_um.y) + ") um, " +
+      fmt::format("{:.3f}", found.pose_stage.theta_rad * 180 / std::numbers::pi) + " deg (outline symmetry: " +
+      found.symmetry.Describe() + "), confidence " + fmt::format("{:.3f}", found.confidence));
 }
 
 void DeviceNode::Handle(const dds::CancelGoal& cancel) {
