@@ -9,12 +9,10 @@
 #include <string>
 #include <vector>
 
-#include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "client/cli_options.h"
 #include "client/commands.h"
-#include "planner/io/file_problem.h"
+#include "client/image_file.h"
 #include "planner/io/object_file.h"
 #include "vision/contour_extraction.h"
 
@@ -88,16 +86,7 @@ int RunContourCommand(std::span<const std::string> args) {
   }
   if (!options.um_per_px) throw UsageError("contour needs --um-per-px (the image scale)");
   const std::string& path = positional[0];
-  if (!std::filesystem::is_regular_file(path)) {
-    throw std::invalid_argument(UnreadableFileMessage("image", path));
-  }
-  // OpenCV's own warning lines ("[ WARN:0@...] imread_(...)") would repeat our message.
-  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
-  const cv::Mat image = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
-  if (image.empty()) {
-    throw std::invalid_argument("cannot read an image from '" + path +
-                                "': not an image format OpenCV reads (PNG, JPEG, TIFF, BMP, ...)");
-  }
+  const cv::Mat image = ReadObjectImage(path);
 
   vision::ExtractionOptions extraction;
   extraction.dark_object = options.dark_object;

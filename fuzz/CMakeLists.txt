@@ -19,8 +19,12 @@ microdex_fuzzer(proto_model ${PROJECT_SOURCE_DIR}/server/problem.cc
                 ${PROJECT_SOURCE_DIR}/server/map_key.cc ${PROJECT_SOURCE_DIR}/server/map_store.cc)
 target_link_libraries(proto_model_fuzzer PRIVATE microdex::proto_convert microdex::identity)
 microdex_fuzzer(dashboard_form ${PROJECT_SOURCE_DIR}/client/dashboard/requests.cc
+                ${PROJECT_SOURCE_DIR}/client/dashboard/image_upload.cc
+                ${PROJECT_SOURCE_DIR}/client/image_file.cc
+                ${PROJECT_SOURCE_DIR}/client/compare_sides.cc
                 ${PROJECT_SOURCE_DIR}/client/object_setup.cc)
-target_link_libraries(dashboard_form_fuzzer PRIVATE microdex::client microdex::flags)
+target_link_libraries(dashboard_form_fuzzer PRIVATE microdex::client microdex::flags
+                      microdex::vision opencv_imgcodecs)
 
 # What scripts/fuzz.sh builds and CI replays. proto_model and dashboard_form are not in
 # it yet: they need the gRPC-generated code, the server and the client built under the

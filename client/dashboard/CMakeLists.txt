@@ -18,12 +18,15 @@ add_custom_command(
 # The CLI pieces the pages share with `microdex` (flags, object setup, the study's
 # flags), so that a form means what the same flags mean to the CLI.
 set(cli ${PROJECT_SOURCE_DIR}/client)
-add_executable(microdex-dashboard main.cc event_topic.cc http_api.cc requests.cc upstreams.cc
-  ${generated} ${cli}/object_setup.cc ${cli}/server_flags.cc
-  ${cli}/experiment_command.cc ${cli}/progress_bar.cc)
+add_executable(microdex-dashboard main.cc event_topic.cc http_api.cc image_upload.cc
+  plan_answer.cc requests.cc upstreams.cc
+  ${generated} ${cli}/object_setup.cc ${cli}/server_flags.cc ${cli}/compare_sides.cc
+  ${cli}/experiment_command.cc ${cli}/progress_bar.cc ${cli}/image_file.cc)
 target_include_directories(microdex-dashboard PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(microdex-dashboard PRIVATE microdex::flags microdex::planner microdex::client
   PkgConfig::HTTPLIB OpenSSL::SSL OpenSSL::Crypto Threads::Threads)
 # Its viewers' tokens and the loopback check of --http, as the server's.
 target_link_libraries(microdex-dashboard PRIVATE microdex::server_access)
+# An uploaded image becomes an object as `microdex contour` makes it.
+target_link_libraries(microdex-dashboard PRIVATE microdex::vision opencv_imgcodecs)
 target_compile_options(microdex-dashboard PRIVATE -Wall -Wextra)

@@ -3,10 +3,11 @@
 namespace microdex::dashboard {
 
 void EventTopic::Publish(std::string json) {
+  auto event = std::make_shared<const std::string>(std::move(json));
   {
     std::lock_guard lock(mutex_);
     if (closed_) return;
-    kept_.push_back(std::move(json));
+    kept_.push_back(std::move(event));
     if (kept_.size() > max_kept_) {
       kept_.pop_front();
       ++first_;
@@ -29,13 +30,18 @@ bool EventTopic::closed() const {
 }
 
 EventTopic::Batch EventTopic::Read(std::uint64_t& next, std::chrono::milliseconds timeout) const {
-  std::unique_lock lock(mutex_);
-  const auto end_of_kept = [this] { return first_ + kept_.size(); };
-  changed_.wait_for(lock, timeout, [&] { return closed_ || next < end_of_kept(); });
+  std::vector<std::shared_ptr<const std::string>> events;
   Batch batch;
-  if (next < first_) next = first_;
-  for (; next < end_of_kept(); ++next) batch.events.push_back(kept_[next - first_]);
-  batch.ended = closed_;
+  {
+    std::unique_lock lock(mutex_);
+    const auto end_of_kept = [this] { return first_ + kept_.size(); };
+    changed_.wait_for(lock, timeout, [&] { return closed_ || next < end_of_kept(); });
+    if (next < first_) next = first_;
+    for (; next < end_of_kept(); ++next) events.push_back(kept_[next - first_]);
+    batch.ended = closed_;
+  }
+  batch.events.reserve(events.size());
+  for (const auto& event : events) batch.events.push_back(*event);
   return batch;
 }
 

@@ -4,6 +4,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -12,7 +13,10 @@ namespace microdex::dashboard {
 
 /// The events of one upstream stream (a job, the device), fanned out to any number of
 /// browsers: kept in order (the newest `max_kept`), so that a browser arriving late
-/// first gets what is kept, then live events. Thread-safe.
+/// first gets what is kept, then live events. Thread-safe; its lock is held only to
+/// take or hand out references to the events, never while one is copied, so that a
+/// reader preempted on a loaded machine does not hold up the others (a lock convoy of
+/// one thread per browser).
 class EventTopic {
  public:
   explicit EventTopic(std::size_t max_kept) : max_kept_(max_kept) {}
@@ -36,7 +40,7 @@ class EventTopic {
   const std::size_t max_kept_;
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
-  std::deque<std::string> kept_;
+  std::deque<std::shared_ptr<const std::string>> kept_;
   std::uint64_t first_ = 0;  // sequence number of kept_.front()
   bool closed_ = false;
 };

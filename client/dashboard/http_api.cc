@@ -2,21 +2,15 @@
 
 #include <chrono>
 #include <regex>
-#include <sstream>
 #include <thread>
 
 #include "client/cli_options.h"
 #include "client/commands.h"
 #include "client/dashboard/assets.h"
+#include "client/dashboard/plan_answer.h"
 #include "client/dashboard/requests.h"
-#include "planner/contact/grasp_model.h"
 #include "planner/experiment/experiment_csv.h"
 #include "planner/experiment/experiment_report.h"
-#include "planner/figures/animation_html.h"
-#include "planner/io/plan_json.h"
-#include "planner/figures/storyboard.h"
-#include "planner/trajectory/finger_trajectory.h"
-#include "planner/trajectory/plan_geometry.h"
 #include "proto/convert.h"
 
 namespace microdex::dashboard {
@@ -112,6 +106,23 @@ HttpApi::HttpApi(const client::RemoteClient& server, Upstreams& upstreams, serve
       upload_root_(std::move(upload_root)) {}
 
 void HttpApi::Install(httplib::Server& http) {
+  // Events leave at once: without TCP_NODELAY, Nagle's algorithm holds an event back
+  // while the viewer's acknowledgement of the previous one is delayed (up to 40 ms and
+  // more on Linux). Accepted sockets inherit the option from the listening one.
+  http.set_tcp_nodelay(true);
+  http.set_payload_max_length(kMaxRequestBytes);
+  // httplib's own refusals (an unknown path, a body over the bound) come without a
+  // body: give them a message the page can show.
+  http.set_error_handler(httplib::Server::HandlerWithResponse(
+      [](const httplib::Request& request, httplib::Response& response) {
+    if (!response.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+    SendError(response, response.status,
+              response.status == 413
+                  ? "the request has more than " + std::to_string(kMaxRequestBytes) +
+                        " bytes (an upload may have at most " + std::to_string(kMaxUploadBytes) + ")"
+                  : "HTTP " + std::to_string(response.status) + " for " + request.path);
+    return httplib::Server::HandlerResponse::Handled;
+  }));
   const auto asset = [&http](const std::string& path, std::string_view body, const char* type) {
     http.Get(path, [body, type](const httplib::Request&, httplib::Response& response) {
       response.set_content(std::string(body), type);
@@ -276,35 +287,9 @@ void HttpApi::Report(const httplib::Request& request, httplib::Response& respons
 void HttpApi::PlanPage(const httplib::Request& request, httplib::Response& response) {
   try {
     const Form form(BodyOf(request), upload_root_);
-    const PlanCall call = PlanCallFromArgs(form.args());
-    const ModelParams& params = call.setup.params;
-    grpc::ClientContext context;
-    server_.Prepare(context, kCallTimeout);
-    v1::PlanReply reply;
-    client::ThrowIfFailed(server_.stub().Plan(
-        &context, client::PlanRequestMessage(call.object, params, call.request), &reply));
-    Plan plan = PlanFromProto(reply.plan());
-    json out;
-    out["object"] = call.setup.name;
-    out["spec"] = call.setup.spec;
-    out["cache_tier"] = reply.cache_tier();
-    if (plan.status == PlanStatus::kFound) {
-      const SampledContour sampled(Contour::Make(call.setup.shape), params);
-      const HandModel hand(params.hand, params.fingers, sampled.contour(), params.radius_um,
-                           params.object_position_um);
-      FillPlanGeometry(plan, sampled, hand);
-      StoryboardOptions board;
-      board.mu = params.mu;
-      out["storyboard_svg"] = FigureSvg(StoryboardFigure(plan, sampled, hand, board));
-      AnimationOptions animation;
-      animation.title = call.setup.name + ": " + cli::Format("%.1f", plan.rotation_deg_reached) + " deg";
-      out["animation_html"] = AnimationHtml(plan, sampled, hand, animation);
-      std::ostringstream csv;
-      WriteTrajectoryCsv(BuildTrajectory(plan, sampled, hand, animation.trajectory), csv);
-      out["trajectory_csv"] = csv.str();
-    }
-    out["plan"] = PlanToJson(plan);
-    SendJson(response, out.dump());
+    json answer = PlanAnswer(server_, PlanCallFromArgs(form.args()), kCallTimeout);
+    answer["spec"] = WithoutUploadDirs(answer["spec"], upload_root_);
+    SendJson(response, answer.dump());
   } catch (...) {
     SendCurrentError(response, upload_root_);
   }

@@ -5,6 +5,7 @@
 // `--check-config[=secrets-later]` checks the flags and the files they name and starts
 // nothing, as the server's and the device's do.
 #include <signal.h>
+#include <sys/socket.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -137,8 +138,17 @@ int Run(std::vector<std::string> args) {
   HttpApi api(*remote, upstreams, viewers, uploads);
   api.Install(*http);
 
+  // httplib 0.11 listens with a backlog of 5: twenty browsers opening a page at once
+  // overflow it, and each dropped connection waits a second for its SYN's retry. The
+  // listening socket is listened on again with the system's largest backlog.
+  socket_t listening = INVALID_SOCKET;
+  http->set_socket_options([&listening](socket_t sock) {
+    httplib::default_socket_options(sock);
+    listening = sock;
+  });
   const int bound = port == 0 ? http->bind_to_any_port(host) : (http->bind_to_port(host, port) ? port : -1);
   if (bound <= 0) throw std::runtime_error("cannot listen on " + options.http);
+  if (::listen(listening, SOMAXCONN) != 0) throw std::runtime_error("cannot listen on " + options.http);
   std::thread serving([&http] { http->listen_after_bind(); });
   if (options.ready_file) WriteReadyFile(*options.ready_file, bound);
   std::cout << "microdex-dashboard: serving " << (options.tls_cert ? "https" : "http") << "://"

@@ -1,12 +1,16 @@
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "client/compare_sides.h"
 #include "client/object_setup.h"
 #include "microdex/v1/microdex.pb.h"
 #include "planner/search/planner.h"
@@ -19,11 +23,18 @@ namespace microdex::dashboard {
 /// deeper than 64 levels".
 nlohmann::json ParseRequestBody(std::string_view body);
 
+/// The largest upload accepted (an object file, an image or a configuration), decoded.
+inline constexpr std::size_t kMaxUploadBytes = std::size_t{8} << 20;
+/// The largest request body accepted: one upload of kMaxUploadBytes in base64, and a
+/// MiB for the flags and small uploads beside it.
+inline constexpr std::size_t kMaxRequestBytes = kMaxUploadBytes / 3 * 4 + (std::size_t{1} << 20);
+
 /// A form of the page as the dashboard receives it: the command-line flags of the CLI
-/// command it stands for ("args"), where "@object" and "@config" name the files the
-/// viewer uploaded ("files": {"object": {"name", "text"}, "config": {...}}). The
-/// uploads are written under a fresh directory, deleted with this value, so that the
-/// CLI's own readers check them (and name them in their errors).
+/// command it stands for ("args"), where "@object", "@config" and "@config2" (alone or
+/// as a comma-separated piece of a flag's value) name the files the viewer uploaded
+/// ("files": {"object": {"name", "text"}, "config": {"name", "base64"}, ...}: text or,
+/// for an image, base64). The uploads are written under a fresh directory, deleted with
+/// this value, so that the CLI's own readers check them (and name them in their errors).
 class Form {
  public:
   /// @throws std::invalid_argument for a malformed form (not the CLI's flags).
@@ -45,10 +56,15 @@ struct PlanCall {
   cli::ObjectSetup setup;
   v1::ObjectRef object;
   PlanRequest request;
+  /// With --compare A,B: the two sides, each planned instead of `setup.params`.
+  std::optional<std::array<cli::CompareSide, 2>> compare;
 };
 
 /// The plan of `microdex plan` for the flags it shares with the page (--object,
-/// --config, --step-um, --rotate, --start, --max-expansions), checked as the CLI does.
+/// --um-per-unit, --chord-um, --config, --step-um, --rotate, --start,
+/// --max-expansions, --compare), checked as the CLI does. An image object (.png, .jpg)
+/// becomes the object of `microdex contour IMAGE` with that command's --um-per-px and
+/// --dark-object (ImageToObjectFile).
 /// @throws std::invalid_argument naming the bad flag, object, key or value.
 PlanCall PlanCallFromArgs(const std::vector<std::string>& args);
 

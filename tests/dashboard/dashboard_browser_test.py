@@ -10,6 +10,8 @@ CLI gives the numbers they must show. Screenshots of every page go to SHOTS_DIR.
 
 import os
 import re
+import struct
+import zlib
 import signal
 import subprocess
 import sys
@@ -58,6 +60,18 @@ def open_job_from_list(driver, job_id):
     except StaleElementReferenceException:
         return False
     return driver.find_element(By.ID, "job-id").text == job_id
+
+
+def write_png(path, width, height, inside):
+    """A gray PNG (8 bits, no filter): white where inside(x, y), black elsewhere."""
+    rows = b"".join(b"\x00" + bytes(255 if inside(x, y) else 0 for x in range(width)) for y in range(height))
+
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
+    with open(path, "wb") as f:
+        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)) +
+                chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
 
 
 def squeeze(text):
@@ -236,7 +250,76 @@ class DashboardTest(unittest.TestCase):
         self.assertEqual(strip_path(page_error), strip_path(cli_error))
         self.shot(driver, "plan-upload-error")
 
-    def test_4_maps_and_server_pages(self):
+    def plan_form(self, driver, **fields):
+        """Sets the plan form's text fields (id suffix -> value), the other shown ones emptied."""
+        for suffix in ("rotate", "compare", "um-per-px", "step"):
+            element = driver.find_element(By.ID, "plan-" + suffix)
+            if not element.is_displayed():
+                continue
+            element.clear()
+            if fields.get(suffix):
+                element.send_keys(fields[suffix])
+
+    def test_4_plan_page_shows_two_plans_side_by_side_as_the_cli_compares_them(self):
+        driver = self.open("plan")
+        Select(driver.find_element(By.ID, "plan-object")).select_by_value("builtin:polygon")
+        # At 270 deg the non-sticky hand must re-grasp (a gaiting step) where the sticky
+        # one rolls through: two different plans.
+        self.plan_form(driver, rotate="270", compare="sticky,non-sticky")
+        driver.find_element(By.ID, "plan-go").click()
+        wait(driver, lambda d: d.find_element(By.ID, "plan-side-1-title").get_attribute("data-cost"))
+        cli = self.cli("plan", "--server", self.server, "--token-file", self.tokens, "--object",
+                       "builtin:polygon", "--rotate", "270", "--compare", "sticky,non-sticky", "--no-files")
+        # The CLI's table (after its object line), row by row, as the page shows it.
+        cli_rows = [squeeze(line) for line in cli.stdout.splitlines()[2:] if line.strip()]
+        page = [squeeze("".join(c.text for c in row.find_elements(By.CSS_SELECTOR, "td")))
+                for row in driver.find_elements(By.CSS_SELECTOR, "#plan-compare-table tr")[1:]]
+        self.assertEqual(page, cli_rows[:len(page)], cli.stdout)
+        self.assertEqual(len(page), 10)
+        cost_row = next(line.split() for line in cli.stdout.splitlines() if line.startswith("cost"))
+        sides = [driver.find_element(By.ID, "plan-side-%d-title" % i).get_attribute("data-cost") for i in (0, 1)]
+        self.assertEqual(sides, cost_row[2:4])
+        self.assertNotEqual(sides[0], sides[1])
+        # The CLI's comparison figure, and each side's animation.
+        self.assertIn("non-sticky", driver.find_element(By.CSS_SELECTOR, "#plan-comparison svg").get_attribute("outerHTML"))
+        for i in (0, 1):
+            self.assertIn("<svg", driver.find_element(By.ID, "plan-side-%d-animation" % i).get_attribute("srcdoc"))
+        self.shot(driver, "plan-compare")
+        driver.execute_script("document.querySelector('#plan-compared .sides').scrollIntoView()")
+        self.shot(driver, "plan-compare-animations")
+
+    def test_5_plan_page_plans_an_uploaded_image_as_the_cli_does(self):
+        good = os.path.join(self.tmp.name, "triangle.png")
+        write_png(good, 120, 100, lambda x, y: x >= 20 and 20 <= y <= 80 and (x - 20) * 60 <= (80 - y) * 80)
+        bad = os.path.join(self.tmp.name, "blank.png")
+        write_png(bad, 40, 40, lambda x, y: False)
+        driver = self.open("plan")
+        Select(driver.find_element(By.ID, "plan-object")).select_by_value("upload")
+        driver.find_element(By.ID, "plan-upload").send_keys(good)
+        self.plan_form(driver, rotate="90", **{"um-per-px": "0.5"})
+        driver.find_element(By.ID, "plan-go").click()
+        cost = wait(driver, lambda d: d.find_element(By.ID, "plan-summary").get_attribute("data-cost"))
+        # The CLI's way: the contour of the image as an object file, then its plan.
+        object_file = os.path.join(self.tmp.name, "triangle.json")
+        self.cli("contour", good, "--um-per-px", "0.5", "--out", object_file)
+        cli = self.cli("plan", "--server", self.server, "--token-file", self.tokens,
+                       "--object", object_file, "--rotate", "90", "--no-files")
+        self.assertIn("cost      %s um" % cost, cli.stdout)
+        self.assertIn("triangle", driver.find_element(By.ID, "plan-summary").text)
+        wait(driver, lambda d: d.find_element(By.CSS_SELECTOR, "#plan-storyboard svg"))
+        self.shot(driver, "plan-image")
+
+        cli = self.cli("contour", bad, "--um-per-px", "0.5", check=False)
+        self.assertEqual(cli.returncode, 2, cli.stderr)
+        driver.find_element(By.ID, "plan-upload").send_keys(bad)
+        driver.find_element(By.ID, "plan-go").click()
+        page_error = wait(driver, lambda d: d.find_element(By.ID, "plan-error").text)
+        self.assertEqual(page_error, cli.stderr.strip().removeprefix("microdex: error: "))
+        self.assertIn("uniform", page_error)
+        self.assertEqual(driver.find_element(By.ID, "plan-summary").get_attribute("data-cost"), "")
+        self.shot(driver, "plan-image-error")
+
+    def test_6_maps_and_server_pages(self):
         driver = self.open("maps")
         Select(driver.find_element(By.ID, "maps-object")).select_by_value("builtin:polygon")
         driver.find_element(By.ID, "maps-go").click()
@@ -250,7 +333,7 @@ class DashboardTest(unittest.TestCase):
         self.assertIn("bearer tokens required", driver.find_element(By.ID, "server-info").text)
         self.shot(driver, "server")
 
-    def test_5_stage_shows_the_pose_and_its_emergency_stop_halts_the_stage(self):
+    def test_7_stage_shows_the_pose_and_its_emergency_stop_halts_the_stage(self):
         driver = self.open("stage")
         self.set_token(driver)
         wait(driver, lambda d: d.find_element(By.ID, "stage-state").get_attribute("data-theta"))

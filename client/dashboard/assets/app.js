@@ -61,10 +61,18 @@ function table(id, header, rows) {
   $(id).innerHTML = head + rows.map((r) => '<tr>' + r.map((c) => '<td>' + escapeHtml(c) + '</td>').join('') + '</tr>').join('');
 }
 
+// An uploaded file as the form carries it: its text, or for an image (which JSON
+// cannot hold as text) its bytes in base64.
 function readFile(input) {
   const file = input.files[0];
   if (!file) return Promise.resolve(null);
-  return file.text().then((text) => ({ name: file.name, text }));
+  if (!/\.(png|jpe?g)$/i.test(file.name)) return file.text().then((text) => ({ name: file.name, text }));
+  return new Promise((resolve, reject) => {
+    const reader = new FileReader();
+    reader.onload = () => resolve({ name: file.name, base64: reader.result.slice(reader.result.indexOf(',') + 1) });
+    reader.onerror = () => reject(reader.error);
+    reader.readAsDataURL(file);
+  });
 }
 
 // The form of an object picker: its "--object" flag and any uploads.
@@ -379,39 +387,89 @@ $('jobs-refresh').addEventListener('click', refreshJobs);
 
 // ---- plan ----
 
+// The summary rows of one plan, as `microdex plan` prints it.
+function planRows(answer, p) {
+  const rows = [['object', `${answer.object} (${answer.spec})`], ['status', p.status],
+    ['rotation', `requested ${fixed(p.rotation_deg_requested, 2)} deg, reached ${fixed(p.rotation_deg_reached, 2)} deg`]];
+  if (p.status === 'found') {
+    rows.push(['cost', fixed(p.cost_um, 3) + ' um'],
+      ['steps', `${p.roll_steps} rolls, ${p.add_steps} adds, ${p.readd_steps} re-adds, ${p.remove_steps} removes (${p.gaiting_steps} gaiting steps)`],
+      ['margin', Number(p.min_margin).toPrecision(4)]);
+  }
+  if (p.reason) rows.push(['reason', p.reason]);
+  rows.push(['search', `${p.expansions} expansions, ${Number(p.seconds).toPrecision(3)} s`], ['maps', answer.cache_tier]);
+  return rows;
+}
+
+function showPlan(answer) {
+  const p = answer.plan;
+  table('plan-summary', null, planRows(answer, p));
+  $('plan-summary').dataset.cost = p.status === 'found' ? fixed(p.cost_um, 3) : '';
+  $('plan-storyboard').innerHTML = answer.storyboard_svg || '';
+  $('plan-animation').srcdoc = answer.animation_html || '';
+  $('plan-downloads').hidden = false;
+  download($('plan-dl-json'), 'plan.json', JSON.stringify(p, null, 2), 'application/json');
+  download($('plan-dl-csv'), 'trajectory.csv', answer.trajectory_csv || '', 'text/csv');
+}
+
+// Two plans side by side: the table and the figure of `microdex plan --compare` (drawn
+// by the dashboard as the CLI draws it), and each side's animation.
+function showComparison(answer) {
+  $('plan-compare-object').textContent = `${answer.object} (${answer.spec})`;
+  const [header, ...rows] = answer.comparison_rows;
+  table('plan-compare-table', header, rows);
+  $('plan-comparison').innerHTML = answer.comparison_svg;
+  answer.sides.forEach((side, i) => {
+    const p = side.plan;
+    $(`plan-side-${i}-title`).textContent = `${side.label}: ` +
+      (p.status === 'found' ? `cost ${fixed(p.cost_um, 3)} um` : p.status) + ` (maps: ${side.cache_tier})`;
+    $(`plan-side-${i}-title`).dataset.cost = p.status === 'found' ? fixed(p.cost_um, 3) : '';
+    $(`plan-side-${i}-animation`).srcdoc = side.animation_html || '';
+    download($(`plan-side-${i}-json`), `plan_${side.label}.json`, JSON.stringify(p, null, 2), 'application/json');
+    download($(`plan-side-${i}-csv`), `trajectory_${side.label}.csv`, side.trajectory_csv || '', 'text/csv');
+  });
+}
+
+function clearPlan() {
+  $('plan-summary').innerHTML = '';
+  $('plan-summary').dataset.cost = '';
+  $('plan-storyboard').innerHTML = '';
+  $('plan-animation').srcdoc = '';
+  $('plan-downloads').hidden = true;
+  $('plan-compare-table').innerHTML = '';
+  $('plan-comparison').innerHTML = '';
+  for (const i of [0, 1]) {
+    $(`plan-side-${i}-title`).textContent = '';
+    $(`plan-side-${i}-title`).dataset.cost = '';
+    $(`plan-side-${i}-animation`).srcdoc = '';
+  }
+}
+
 $('plan-form').addEventListener('submit', async (e) => {
   e.preventDefault();
   showError('plan-error', null);
+  clearPlan();
+  const comparing = $('plan-compare').value.trim() !== '';
+  $('plan-single').hidden = comparing;
+  $('plan-compared').hidden = !comparing;
   $('plan-summary').innerHTML = '<tr><td>planning…</td></tr>';
   try {
     const form = await objectForm('plan-object', 'plan-upload', 'plan-config');
+    if ($('plan-object').value === 'upload') {
+      flag(form.args, 'um-per-unit', $('plan-um-per-unit').value);
+      flag(form.args, 'um-per-px', $('plan-um-per-px').value);
+      if ($('plan-dark').checked) form.args.push('--dark-object');
+    }
     flag(form.args, 'step-um', $('plan-step').value);
     flag(form.args, 'rotate', $('plan-rotate').value);
     flag(form.args, 'start', $('plan-start').value);
+    flag(form.args, 'compare', $('plan-compare').value);
+    const config2 = await readFile($('plan-config2'));
+    if (config2) form.files.config2 = config2;
     const answer = await post('/api/plan', form, false);
-    const p = answer.plan;
-    const rows = [['object', `${answer.object} (${answer.spec})`], ['status', p.status],
-      ['rotation', `requested ${fixed(p.rotation_deg_requested, 2)} deg, reached ${fixed(p.rotation_deg_reached, 2)} deg`]];
-    if (p.status === 'found') {
-      rows.push(['cost', fixed(p.cost_um, 3) + ' um'],
-        ['steps', `${p.roll_steps} rolls, ${p.add_steps} adds, ${p.readd_steps} re-adds, ${p.remove_steps} removes (${p.gaiting_steps} gaiting steps)`],
-        ['margin', Number(p.min_margin).toPrecision(4)]);
-    }
-    if (p.reason) rows.push(['reason', p.reason]);
-    rows.push(['search', `${p.expansions} expansions, ${Number(p.seconds).toPrecision(3)} s`], ['maps', answer.cache_tier]);
-    table('plan-summary', null, rows);
-    $('plan-summary').dataset.cost = p.status === 'found' ? fixed(p.cost_um, 3) : '';
-    $('plan-storyboard').innerHTML = answer.storyboard_svg || '';
-    $('plan-animation').srcdoc = answer.animation_html || '';
-    $('plan-downloads').hidden = false;
-    download($('plan-dl-json'), 'plan.json', JSON.stringify(p, null, 2), 'application/json');
-    download($('plan-dl-csv'), 'trajectory.csv', answer.trajectory_csv || '', 'text/csv');
+    if (answer.sides) showComparison(answer); else showPlan(answer);
   } catch (error) {
-    $('plan-summary').innerHTML = '';
-    $('plan-summary').dataset.cost = '';
-    $('plan-storyboard').innerHTML = '';
-    $('plan-animation').srcdoc = '';
-    $('plan-downloads').hidden = true;
+    clearPlan();
     showError('plan-error', error);
   }
 });
