@@ -91,7 +91,7 @@ std::string ImageToObjectFile(const std::string& path, double um_per_px, bool da
   const ObjectShape shape =
       vision::ExtractObject(cli::ReadObjectImage(path), um_per_px,
                             std::filesystem::path(path).stem().string(), extraction);
-  const std::string object_path = path + ".json";
+  std::string object_path = path + ".json";
   internal::WriteFileText(object_path, ObjectToJson(shape));
   return object_path;
 }
