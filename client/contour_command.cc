@@ -8,14 +8,12 @@
 #include <string>
 #include <vector>
 
-#include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include <fmt/format.h>
 
 #include "client/cli_options.h"
 #include "client/commands.h"
-#include "planner/base/file_io.h"
+#include "client/image_file.h"
 #include "planner/io/object_file.h"
 #include "vision/contour_extraction.h"
 
@@ -89,15 +87,7 @@ int RunContourCommand(std::span<const std::string> args) {
   }
   if (!options.um_per_px) throw UsageError("contour needs --um-per-px (the image scale)");
   const std::string& path = positional[0];
-  const std::string bytes = ReadFile(path, "image");
-  // OpenCV's own warning lines ("[ WARN:0@...] imdecode_(...)") would repeat our message.
-  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
-  const cv::Mat image = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
-                                     cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
-  if (image.empty()) {
-    throw std::invalid_argument("cannot read an image from '" + path +
-                                "': not an image format OpenCV reads (PNG, JPEG, TIFF, BMP, ...)");
-  }
+  const cv::Mat image = ReadObjectImage(path);
 
   vision::ExtractionOptions extraction;
   extraction.dark_object = options.dark_object;
