@@ -14,6 +14,7 @@
 #include "client/cli_options.h"
 #include "client/commands.h"
 #include "client/image_file.h"
+#include "planner/base/file_io.h"
 #include "planner/io/object_file.h"
 #include "vision/contour_extraction.h"
 

@@ -52,8 +52,8 @@ std::string EventLine(const v1::WatchEvent& event) {
     const v1::ExecutionProgress& e = event.execution();
     return "exec  " + e.execution_id() + (e.final() ? " final" : "") + ": step " +
            std::to_string(e.step()) + " of " + std::to_string(e.steps()) + ", t " +
-           Format("%.3f", e.t_s()) + " s, planned " + Format("%.2f", e.planned_deg()) +
-           " deg, tracked " + Format("%.2f", e.tracked_deg()) + " deg";
+           fmt::format("{:.3f}", e.t_s()) + " s, planned " + fmt::format("{:.2f}", e.planned_deg()) +
+           " deg, tracked " + fmt::format("{:.2f}", e.tracked_deg()) + " deg";
   }
   const v1::GoalUpdate& g = event.goal();
   return "goal  " + g.goal_id() + ": " + GoalStateName(g.state()) +

@@ -2,11 +2,11 @@
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
 
+#include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
@@ -19,11 +19,6 @@ namespace {
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr int kShift = 4;  // subpixel bits of the rasterised outline
 
-std::string Format(const char* format, double a, double b = 0, double c = 0) {
-  char text[160];
-  std::snprintf(text, sizeof(text), format, a, b, c);
-  return text;
-}
 
 void CheckInput(const cv::Mat& frame, const cv::Matx33d& image_to_stage, const LocalisationOptions& o) {
   if (frame.empty() || frame.type() != CV_8UC1) {
@@ -32,19 +27,19 @@ void CheckInput(const cv::Mat& frame, const cv::Matx33d& image_to_stage, const L
   const double det = cv::determinant(image_to_stage);
   if (!std::isfinite(det) || std::abs(det) < 1e-300) {
     throw std::invalid_argument("image_to_stage must be a finite invertible homography, its determinant is " +
-                                Format("%g", det));
+                                fmt::format("{:g}", det));
   }
   if (!(o.sweep_step_deg > 0 && o.sweep_step_deg <= 45)) {
-    throw std::invalid_argument("sweep_step_deg must be in (0, 45], got " + Format("%g", o.sweep_step_deg));
+    throw std::invalid_argument("sweep_step_deg must be in (0, 45], got " + fmt::format("{:g}", o.sweep_step_deg));
   }
   if (!(o.area_tolerance > 0 && o.area_tolerance < 1)) {
-    throw std::invalid_argument("area_tolerance must be in (0, 1), got " + Format("%g", o.area_tolerance));
+    throw std::invalid_argument("area_tolerance must be in (0, 1), got " + fmt::format("{:g}", o.area_tolerance));
   }
   if (!(o.min_confidence > 0 && o.min_confidence < 1)) {
-    throw std::invalid_argument("min_confidence must be in (0, 1), got " + Format("%g", o.min_confidence));
+    throw std::invalid_argument("min_confidence must be in (0, 1), got " + fmt::format("{:g}", o.min_confidence));
   }
   if (!(o.min_contrast_sigmas > 0)) {
-    throw std::invalid_argument("min_contrast_sigmas must be positive, got " + Format("%g", o.min_contrast_sigmas));
+    throw std::invalid_argument("min_contrast_sigmas must be positive, got " + fmt::format("{:g}", o.min_contrast_sigmas));
   }
 }
 
@@ -147,8 +142,8 @@ Localisation LocaliseObject(const cv::Mat& frame, const cv::Matx33d& image_to_st
   const Split split = OtsuSplit(frame, valid);
   const double contrast = split.object_mean - split.background_mean;
   if (!(contrast >= options.min_contrast_sigmas * std::max(split.background_sd, 1.0))) {
-    return NotFound(out, Format("the frame is uniform (its brightest pixels stand %.1f gray levels above the "
-                                "rest, noise %.1f): the object lies outside the field of view",
+    return NotFound(out, fmt::format("the frame is uniform (its brightest pixels stand {:.1f} gray levels above the "
+                                "rest, noise {:.1f}): the object lies outside the field of view",
                                 contrast, split.background_sd));
   }
 
@@ -166,14 +161,14 @@ Localisation LocaliseObject(const cv::Mat& frame, const cv::Matx33d& image_to_st
   const cv::Point2d centre_px(centroids.at<double>(largest, 0), centroids.at<double>(largest, 1));
   const Vec2 rough_um = ToStage(image_to_stage, centre_px);
   if (box.x == 0 || box.y == 0 || box.x + box.width == frame.cols || box.y + box.height == frame.rows) {
-    return NotFound(out, Format("the largest bright region, around stage (%.1f, %.1f) um, is cut by the image "
+    return NotFound(out, fmt::format("the largest bright region, around stage ({:.1f}, {:.1f}) um, is cut by the image "
                                 "border: the object lies partly outside the field of view",
                                 rough_um.x, rough_um.y));
   }
   const double um_per_px = UmPerPx(image_to_stage, centre_px);
   const double area_um2 = stats.at<int>(largest, cv::CC_STAT_AREA) * um_per_px * um_per_px;
   if (std::abs(area_um2 / object.area_um2() - 1) > options.area_tolerance) {
-    return NotFound(out, Format("the largest bright region covers %.0f um^2, the object %.0f um^2 (at most %.0f %% "
+    return NotFound(out, fmt::format("the largest bright region covers {:.0f} um^2, the object {:.0f} um^2 (at most {:.0f} % "
                                 "apart)",
                                 area_um2, object.area_um2(), 100 * options.area_tolerance));
   }
@@ -217,14 +212,14 @@ Localisation LocaliseObject(const cv::Mat& frame, const cv::Matx33d& image_to_st
     aligned = internal::AlignToTemplate(templates, masks, frame, stage_to_image, {centre_um, theta_rad},
                                         fingers_stage_um, tracker, motion);
   } catch (const cv::Exception&) {
-    return NotFound(out, Format("the outline does not align with the region around (%.1f, %.1f) um", centre_um.x,
+    return NotFound(out, fmt::format("the outline does not align with the region around ({:.1f}, {:.1f}) um", centre_um.x,
                                 centre_um.y));
   }
   out.confidence = aligned.score;
   if (!(aligned.score >= options.min_confidence)) {
-    return NotFound(out, Format("the outline matches the region around (%.1f, %.1f) um with correlation %.3f only",
+    return NotFound(out, fmt::format("the outline matches the region around ({:.1f}, {:.1f}) um with correlation {:.3f} only",
                                 centre_um.x, centre_um.y, aligned.score) +
-                             Format(" (at least %.3f)", options.min_confidence));
+                             fmt::format(" (at least {:.3f})", options.min_confidence));
   }
   out.found = true;
   out.pose_stage = {aligned.pose_stage.position_um, out.symmetry.Reduce(aligned.pose_stage.theta_rad)};

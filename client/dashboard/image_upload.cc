@@ -93,7 +93,7 @@ std::string ImageToObjectFile(const std::string& path, double um_per_px, bool da
       vision::ExtractObject(cli::ReadObjectImage(path), um_per_px,
                             std::filesystem::path(path).stem().string(), extraction);
   std::string object_path = path + ".json";
-  internal::WriteFileText(object_path, ObjectToJson(shape));
+  WriteFile(object_path, ObjectToJson(shape));
   return object_path;
 }
 

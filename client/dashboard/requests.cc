@@ -83,7 +83,7 @@ Form::Form(const nlohmann::json& body, const fs::path& upload_root) {
       const std::string bytes = UploadBytes(slot, file);
       const fs::path path = dir_ / slot / SafeFileName(file.at("name").get<std::string>());
       fs::create_directories(path.parent_path());
-      internal::WriteFileText(path.string(), bytes);
+      WriteFile(path.string(), bytes);
       paths["@" + slot] = path.string();
     }
   }

@@ -87,7 +87,7 @@ void SimulatedStage::Stop() {
 
 void SimulatedStage::Follow(std::span<const Vec2> measured_um) {
   if (measured_um.size() != positions_.size()) {
-    throw std::invalid_argument(FormatText("%zu measured positions for a stage of %zu fingers",
+    throw std::invalid_argument(fmt::format("{} measured positions for a stage of {} fingers",
                                            measured_um.size(), positions_.size()));
   }
   for (std::size_t f = 0; f < positions_.size(); ++f) {

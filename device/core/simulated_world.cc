@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "device/core/format_text.h"
+#include <fmt/format.h>
 
 namespace microdex::device {
 
@@ -40,8 +40,8 @@ std::optional<std::string> SimulatedWorld::Fault() const {
 void SimulatedWorld::AttachController(std::unique_ptr<StageDriver> controller) {
   const std::size_t fingers = controller->Limits().travel.size();
   if (fingers != static_cast<std::size_t>(stage_.fingers())) {
-    throw std::invalid_argument(internal::FormatText(
-        "the stage controller has %zu fingers, the hand %d", fingers, stage_.fingers()));
+    throw std::invalid_argument(fmt::format(
+        "the stage controller has {} fingers, the hand {}", fingers, stage_.fingers()));
   }
   controller_ = std::move(controller);
   stage_.Follow(controller_->Read());

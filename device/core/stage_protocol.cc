@@ -4,13 +4,13 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "device/core/format_text.h"
+#include <fmt/format.h>
 
 namespace microdex::device::stage_protocol {
 
 std::string Ok(const std::vector<double>& values) {
   std::string line = "OK";
-  for (double v : values) line += internal::FormatText(" %.6f", v);
+  for (double v : values) line += fmt::format(" {:.6f}", v);
   return line;
 }
 
@@ -53,7 +53,7 @@ std::vector<double> ParseOk(std::string_view request, std::string_view reply, in
     values.push_back(*v);
   }
   if (expected >= 0 && static_cast<int>(values.size()) != expected) {
-    throw fail(internal::FormatText("%zu values, expected %d", values.size(), expected));
+    throw fail(fmt::format("{} values, expected {}", values.size(), expected));
   }
   return values;
 }

@@ -2,13 +2,12 @@
 
 #include <stdexcept>
 
-#include "device/core/format_text.h"
+#include <fmt/format.h>
+
 #include "device/core/stage_protocol.h"
 
 namespace microdex::device {
 namespace {
-
-using internal::FormatText;
 
 // How long a faulted stage waits before it reconnects.
 constexpr std::chrono::seconds kRetryPeriod{1};
@@ -41,23 +40,23 @@ void TcpStage::Connect() {
   const std::vector<double> axes = Ask("AXES?", 1);
   const int count = static_cast<int>(axes[0]);
   if (count <= 0 || count % 2 != 0 || count != axes[0]) {
-    throw std::runtime_error(FormatText("%g axes: a stage of 2-DOF fingers needs an even number", axes[0]));
+    throw std::runtime_error(fmt::format("{:g} axes: a stage of 2-DOF fingers needs an even number", axes[0]));
   }
   StageLimits limits;
   for (int axis = 1; axis <= count; axis += 2) {
     const std::vector<double> x = Ask("LIM? " + std::to_string(axis), 2);
     const std::vector<double> y = Ask("LIM? " + std::to_string(axis + 1), 2);
     if (!(x[0] <= x[1]) || !(y[0] <= y[1])) {
-      throw std::runtime_error(FormatText("axes %d, %d: travel min exceeds max", axis, axis + 1));
+      throw std::runtime_error(fmt::format("axes {}, {}: travel min exceeds max", axis, axis + 1));
     }
     limits.travel.push_back({{x[0], y[0]}, {x[1], y[1]}});
   }
   limits.max_speed_um_per_s = Ask("VEL?", 1)[0];
   if (!(limits.max_speed_um_per_s > 0)) {
-    throw std::runtime_error(FormatText("speed limit %g um/s is not positive", limits.max_speed_um_per_s));
+    throw std::runtime_error(fmt::format("speed limit {:g} um/s is not positive", limits.max_speed_um_per_s));
   }
   if (!limits_.travel.empty() && limits.travel.size() != limits_.travel.size()) {
-    throw std::runtime_error(FormatText("%zu fingers now, %zu before", limits.travel.size(), limits_.travel.size()));
+    throw std::runtime_error(fmt::format("{} fingers now, {} before", limits.travel.size(), limits_.travel.size()));
   }
   limits_ = std::move(limits);
   ReadPositions(Ask("POS?", count));
@@ -97,14 +96,14 @@ void TcpStage::ReadPositions(const std::vector<double>& values) {
 
 void TcpStage::Command(std::span<const FingerTarget> setpoints) {
   if (setpoints.size() != limits_.travel.size()) {
-    throw std::invalid_argument(FormatText("%zu setpoints for a stage of %zu fingers", setpoints.size(),
+    throw std::invalid_argument(fmt::format("{} setpoints for a stage of {} fingers", setpoints.size(),
                                            limits_.travel.size()));
   }
   std::string request = "MOV";
   for (std::size_t f = 0; f < setpoints.size(); ++f) {
     const Vec2 p = setpoints[f].position_um;
     if (f < sent_targets_.size() && sent_targets_[f] == p) continue;
-    request += FormatText(" %zu %.6f %zu %.6f", 2 * f + 1, p.x, 2 * f + 2, p.y);
+    request += fmt::format(" {} {:.6f} {} {:.6f}", 2 * f + 1, p.x, 2 * f + 2, p.y);
   }
   if (request == "MOV") return;  // nothing changed
   if (AskOrFault(request, 0)) {

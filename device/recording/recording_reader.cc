@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "device/recording/recording_lines.h"
+#include "planner/base/file_io.h"
 #include "planner/io/json_values.h"
 
 namespace microdex::device {
@@ -20,17 +21,16 @@ std::string TypeOf(const nlohmann::json& entry) {
 }  // namespace
 
 Recording ReadRecording(const std::string& path) {
-  const std::optional<std::string> text = internal::ReadFileText(path);
-  if (!text) throw std::invalid_argument(path + ": cannot read the file");
+  const std::string text = ReadFile(path, "recording");
   Recording recording;
   bool ended = false;
   int number = 0;
   std::size_t start = 0;
-  while (start < text->size()) {
-    std::size_t newline = text->find('\n', start);
+  while (start < text.size()) {
+    std::size_t newline = text.find('\n', start);
     const bool complete = newline != std::string::npos;
-    if (!complete) newline = text->size();
-    const std::string_view line(text->data() + start, newline - start);
+    if (!complete) newline = text.size();
+    const std::string_view line(text.data() + start, newline - start);
     start = newline + 1;
     ++number;
     const std::string where = path + ":" + std::to_string(number) + ": ";

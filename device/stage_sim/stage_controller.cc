@@ -1,12 +1,12 @@
 #include "device/stage_sim/stage_controller.h"
 
-#include "device/core/format_text.h"
+#include <fmt/format.h>
+
 #include "device/core/stage_protocol.h"
 
 namespace microdex::device {
 namespace {
 
-using internal::FormatText;
 using stage_protocol::Err;
 using stage_protocol::Ok;
 using stage_protocol::StageError;
@@ -49,7 +49,7 @@ std::string StageController::Limits(const std::vector<std::string>& words) const
   const std::optional<double> axis = words.size() == 2 ? stage_protocol::Number(words[1]) : std::nullopt;
   const int axes = 2 * stage_.fingers();
   if (!axis || *axis != static_cast<int>(*axis) || *axis < 1 || *axis > axes) {
-    return Err(StageError::kBadArgument, FormatText("LIM? takes one axis, 1..%d", axes));
+    return Err(StageError::kBadArgument, fmt::format("LIM? takes one axis, 1..{}", axes));
   }
   const int a = static_cast<int>(*axis) - 1;
   const FingerTravel& box = stage_.Limits().travel[a / 2];
@@ -66,7 +66,7 @@ std::string StageController::Move(const std::vector<std::string>& words) {
     const std::optional<double> axis = stage_protocol::Number(words[i]);
     const std::optional<double> position = stage_protocol::Number(words[i + 1]);
     if (!axis || *axis != static_cast<int>(*axis) || *axis < 1 || *axis > axes) {
-      return Err(StageError::kBadArgument, FormatText("no axis '%s' (1..%d)", words[i].c_str(), axes));
+      return Err(StageError::kBadArgument, fmt::format("no axis '{}' (1..{})", words[i], axes));
     }
     if (!position) return Err(StageError::kBadArgument, "position '" + words[i + 1] + "' is not a number");
     const int a = static_cast<int>(*axis) - 1;
@@ -75,7 +75,7 @@ std::string StageController::Move(const std::vector<std::string>& words) {
     const double max = a % 2 == 0 ? box.max_um.x : box.max_um.y;
     if (*position < min || *position > max) {
       return Err(StageError::kOutOfTravel,
-                 FormatText("axis %d: %.3f um is outside its travel [%.3f, %.3f] um", a + 1, *position, min, max));
+                 fmt::format("axis {}: {:.3f} um is outside its travel [{:.3f}, {:.3f}] um", a + 1, *position, min, max));
     }
     (a % 2 == 0 ? targets[a / 2].position_um.x : targets[a / 2].position_um.y) = *position;
   }
