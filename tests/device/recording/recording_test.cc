@@ -186,7 +186,7 @@ TEST_F(RecordingTest, ReaderRefusesBadFilesNamingTheFileAndLine) {
   Write("missing.jsonl", missing);
   EXPECT_NE(ReadError(dir_ / "missing.jsonl").find("missing.jsonl:2: missing field 'ok'"), std::string::npos)
       << ReadError(dir_ / "missing.jsonl");
-  EXPECT_NE(ReadError(dir_ / "none.jsonl").find("none.jsonl: cannot read the file"), std::string::npos);
+  EXPECT_NE(ReadError(dir_ / "none.jsonl").find("cannot read recording '" + (dir_ / "none.jsonl").string() + "': it does not exist"), std::string::npos);
 }
 
 }  // namespace
