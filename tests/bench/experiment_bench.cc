@@ -21,22 +21,12 @@
 #include "planner/experiment/experiment_report.h"
 #include "planner/experiment/run_experiment.h"
 #include "planner/io/builtin_objects.h"
+#include "tests/bench/bench_clock.h"
 
 namespace microdex::test {
 namespace {
 
-double CpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
-std::string LoadAverage() {
-  std::ifstream file("/proc/loadavg");
-  std::string one, five, fifteen;
-  file >> one >> five >> fifteen;
-  return one + " " + five + " " + fifteen;
-}
 
 ExperimentSpec PaperStudy(std::uint64_t max_expansions) {
   ExperimentSpec spec;
@@ -100,11 +90,11 @@ int main(int argc, char** argv) {
               threads, static_cast<unsigned long long>(budget), test::LoadAverage().c_str());
   ExperimentOptions options;
   options.threads = threads;
-  const double cpu_start = test::CpuSeconds();
+  const double cpu_start = test::ProcessCpuSeconds();
   const auto start = std::chrono::steady_clock::now();
   const ExperimentRun run = RunExperiment(spec, options);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double cpu = test::CpuSeconds() - cpu_start;
+  const double cpu = test::ProcessCpuSeconds() - cpu_start;
   std::printf("load average after:  %s\n", test::LoadAverage().c_str());
   std::printf("wall %.2f s (maps %.2f s), process CPU %.2f s (CPU / threads %.2f s)\n", wall,
               run.timing.maps_seconds, cpu, cpu / threads);

@@ -22,6 +22,7 @@
 #include "planner/maps/full_maps.h"
 #include "planner/maps/map_sizes.h"
 #include "planner/maps/pair_tests.h"
+#include "tests/bench/bench_clock.h"
 #include "tests/support/glpk_reference.h"
 #include "tests/support/random_contacts.h"
 
@@ -61,12 +62,6 @@ double NanosecondsPerCall(const std::function<void(int)>& op, double min_seconds
   return best;
 }
 
-std::string LoadAverage() {
-  std::ifstream in("/proc/loadavg");
-  std::string one, five;
-  in >> one >> five;
-  return one + " (1 min), " + five + " (5 min)";
-}
 
 // A fixed pool of admissible triples {a, b, c} with what the map passes precompute per
 // pair {a, b}: the cone cut by G(a) and G(b), and the cone cut by their edges.

@@ -33,6 +33,7 @@
 #include "planner/maps/lazy_maps.h"
 #include "planner/search/planner.h"
 #include "tests/bench/baseline/previous_graph_search.h"
+#include "tests/bench/bench_clock.h"
 
 namespace microdex::test {
 namespace {
@@ -42,18 +43,7 @@ using Clock = std::chrono::steady_clock;
 constexpr double kWarmTargetMs = 2.0;
 constexpr double kColdTargetMs = 1000.0;
 
-double ThreadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
-std::string LoadAverage() {
-  std::ifstream in("/proc/loadavg");
-  std::string one, five;
-  in >> one >> five;
-  return one + " (1 min), " + five + " (5 min)";
-}
 
 double Percentile(std::vector<double> values, double q) {
   std::sort(values.begin(), values.end());

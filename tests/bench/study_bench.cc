@@ -33,22 +33,12 @@
 #include "planner/io/config_file.h"
 #include "planner/io/object_file.h"
 #include "planner/search/planner.h"
+#include "tests/bench/bench_clock.h"
 
 namespace microdex::test {
 namespace {
 
-double ThreadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
-std::string LoadAverage() {
-  std::ifstream file("/proc/loadavg");
-  std::string one, five, fifteen;
-  file >> one >> five >> fifteen;
-  return one + " " + five + " " + fifteen;
-}
 
 ExperimentObject LoadObject(const std::string& source, const std::string& config, double step_um) {
   ExperimentObject object;

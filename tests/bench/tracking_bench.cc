@@ -34,6 +34,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/video/tracking.hpp>
 
+#include "tests/bench/bench_clock.h"
 #include "tests/vision/scene.h"
 #include "vision/camera_model.h"
 #include "vision/object_localisation.h"
@@ -43,16 +44,13 @@
 namespace microdex::vision {
 namespace {
 
+using test::ProcessCpuSeconds;
+
 constexpr double kFingerRadiusUm = 5.0;
 constexpr int kHalfCycleFrames = 60;
 constexpr double kTrackingTargetFps = 30.0;
 
 // Process CPU time: OpenCV may run parts of a call on its worker threads.
-double ProcessCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 struct Frame {
   Pose2 pose;
