@@ -73,6 +73,20 @@ Contour Contour::Make(const ObjectShape& shape, const ContourLimits& limits) {
                                 "' needs at least 3 distinct points, got " +
                                 std::to_string(points.size()));
   }
+  // The perimeter limit first: it also bounds the coordinates, so that the area and the
+  // self-intersection test below never meet an overflow (a finite but huge point).
+  double perimeter_um = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    perimeter_um += Norm(points[(i + 1) % points.size()] - points[i]);
+  }
+  if (!std::isfinite(perimeter_um)) {  // also under an infinite limit, as the server sets
+    throw std::invalid_argument("object '" + shape.name +
+                                "' has coordinates so large that its perimeter is not a finite number");
+  }
+  if (!(perimeter_um <= limits.max_perimeter_um)) {
+    throw std::invalid_argument(fmt::format("object '{}' has a perimeter of {:g} um, more than the limit of {:g} um",
+                                            shape.name, perimeter_um, limits.max_perimeter_um));
+  }
   const double area = SignedArea(points);
   if (area == 0.0) {
     throw std::invalid_argument("object '" + shape.name + "' has zero area");
@@ -96,10 +110,6 @@ Contour Contour::Make(const ObjectShape& shape, const ContourLimits& limits) {
   for (std::size_t i = 0; i < points.size(); ++i) {
     c.perimeter_um_ += Norm(points[(i + 1) % points.size()] - points[i]);
     c.cumulative_um_.push_back(c.perimeter_um_);
-  }
-  if (!(c.perimeter_um_ <= limits.max_perimeter_um)) {
-    throw std::invalid_argument(fmt::format("object '{}' has a perimeter of {:g} um, more than the limit of {:g} um",
-                                            shape.name, c.perimeter_um_, limits.max_perimeter_um));
   }
   for (const Vec2& p : c.points_) {
     c.characteristic_length_um_ = std::max(c.characteristic_length_um_, Norm(p));

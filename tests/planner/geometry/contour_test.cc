@@ -212,6 +212,18 @@ TEST(ContourTest, RejectsTooManyPointsOrTooLongAPerimeter) {
               HasSubstr("perimeter"));
 }
 
+// Regression (fuzzing, proto_model): finite but huge coordinates overflowed the
+// self-intersection test's grid (a NaN cast to an integer) before the perimeter limit
+// was checked; now the limit refuses them first, naming the perimeter.
+TEST(ContourTest, RefusesFiniteButHugeCoordinatesByTheirPerimeter) {
+  const ObjectShape huge = Polygon({{10, 2}, {20, 5}, {5, -1.68e308}, {-3.15e231, 2}});
+  EXPECT_THAT(MakeError(huge), HasSubstr("perimeter is not a finite number"));
+  ContourLimits unlimited;  // as the server makes contours, checking its own limits after
+  unlimited.max_perimeter_um = std::numeric_limits<double>::infinity();
+  EXPECT_THAT(MakeError(huge, unlimited), HasSubstr("perimeter is not a finite number"));
+  EXPECT_THAT(MakeError(Polygon({{0, 0}, {1e200, 0}, {0, 1e200}})), HasSubstr("perimeter of 3.41421e+200 um"));
+}
+
 // Verifies ContourLimits::max_points counts the points after normalization, so that an
 // exported outline that repeats its first point at the end still fits the limit.
 TEST(ContourTest, PointLimitCountsPointsAfterNormalization) {
