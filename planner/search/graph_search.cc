@@ -923,6 +923,9 @@ class Search {
     const Node node = nodes_[index];
     const GraphState& s = node.state;
     const int k = s.Engaged(fingers_);
+    // A blocked node's roll children share one gaiting term (their set stops where the
+    // node's does; a roll resets last_removed): asked once, when a child needs it.
+    std::optional<Gaiting> rolled_gait;
     for (int dir : {1, -1}) {
       const int t = s.t + dir;
       if (t < problem_.grid.t_min || t > problem_.grid.t_max) continue;
@@ -935,9 +938,10 @@ class Search {
       // the node is (and its last_removed is reset).
       e.flags = kExactKey;
       if (node.blocked) {
-        // The child's set stops where the node's does.
-        const Gaiting extra =
-            Later(Gaiting{Cheapest(k, false), 1}, CoverageCost(s, -1, BlockedReach(s)));
+        if (!rolled_gait) {
+          rolled_gait = Later(Gaiting{Cheapest(k, false), 1}, CoverageCost(s, -1, BlockedReach(s)));
+        }
+        const Gaiting extra = *rolled_gait;
         if (extra.cost_um == kInfinity) continue;
         e.f += extra.cost_um;
         e.gait += extra.steps;
