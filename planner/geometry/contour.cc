@@ -73,12 +73,19 @@ Contour Contour::Make(const ObjectShape& shape, const ContourLimits& limits) {
                                 "' needs at least 3 distinct points, got " +
                                 std::to_string(points.size()));
   }
-  // The perimeter limit first: it also bounds the coordinates, so that the area and the
-  // self-intersection test below never meet an overflow (a finite but huge point).
-  double perimeter_um = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    perimeter_um += Norm(points[(i + 1) % points.size()] - points[i]);
+  const double area = SignedArea(points);
+  if (area == 0.0) {
+    throw std::invalid_argument("object '" + shape.name + "' has zero area");
   }
+  if (area < 0) std::reverse(points.begin() + 1, points.end());  // keep v0 first
+  // The perimeter before the self-intersection test: its limit also bounds the
+  // coordinates, so that the test's grid never meets an overflow (a finite but huge
+  // point).
+  std::vector<double> cumulative_um(1, 0.0);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    cumulative_um.push_back(cumulative_um.back() + Norm(points[(i + 1) % points.size()] - points[i]));
+  }
+  const double perimeter_um = cumulative_um.back();
   if (!std::isfinite(perimeter_um)) {  // also under an infinite limit, as the server sets
     throw std::invalid_argument("object '" + shape.name +
                                 "' has coordinates so large that its perimeter is not a finite number");
@@ -87,11 +94,6 @@ Contour Contour::Make(const ObjectShape& shape, const ContourLimits& limits) {
     throw std::invalid_argument(fmt::format("object '{}' has a perimeter of {:g} um, more than the limit of {:g} um",
                                             shape.name, perimeter_um, limits.max_perimeter_um));
   }
-  const double area = SignedArea(points);
-  if (area == 0.0) {
-    throw std::invalid_argument("object '" + shape.name + "' has zero area");
-  }
-  if (area < 0) std::reverse(points.begin() + 1, points.end());  // keep v0 first
   if (const auto crossing = internal::FindSelfIntersection(points)) {
     throw std::invalid_argument("object '" + shape.name + "' intersects itself: edge " +
                                 std::to_string(crossing->first) + " crosses edge " +
@@ -106,11 +108,8 @@ Contour Contour::Make(const ObjectShape& shape, const ContourLimits& limits) {
   c.centroid_input_ = AreaCentroid(points, c.area_um2_);
   c.points_.reserve(points.size());
   for (const Vec2& p : points) c.points_.push_back(p - c.centroid_input_);
-  c.cumulative_um_.assign(1, 0.0);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    c.perimeter_um_ += Norm(points[(i + 1) % points.size()] - points[i]);
-    c.cumulative_um_.push_back(c.perimeter_um_);
-  }
+  c.cumulative_um_ = std::move(cumulative_um);
+  c.perimeter_um_ = perimeter_um;
   for (const Vec2& p : c.points_) {
     c.characteristic_length_um_ = std::max(c.characteristic_length_um_, Norm(p));
   }
