@@ -13,6 +13,19 @@ std::string ExecutorName() {
   return "microdex-server-" + std::to_string(::getpid()) + "-" + std::to_string(random() % 100000);
 }
 
+// A reliable write fails when a matched reader's history stays full: after a daemon
+// is killed, its readers stay matched until its DDS lease ends (about 10 s) and take
+// nothing. Said as an unavailable device, which it is, not as a server fault.
+template <typename Message>
+void WriteToDevice(const dds::Writer<Message>& writer, const Message& message, const char* what) {
+  try {
+    writer.Write(message);
+  } catch (const std::runtime_error& e) {
+    throw DeviceUnavailable(std::string("the device takes no ") + what + " (" + e.what() +
+                            "): a daemon that stopped stays known until its DDS lease ends, about 10 s; try again");
+  }
+}
+
 }  // namespace
 
 DeviceBridge::DeviceBridge(int domain_id)
@@ -95,12 +108,12 @@ bool DeviceBridge::WaitForDevice(std::chrono::milliseconds timeout) const {
 
 void DeviceBridge::SendGoal(dds::TrajectoryGoal goal) const {
   goal.executor = executor_;
-  goals_.Write(goal);
+  WriteToDevice(goals_, goal, "goal");
 }
 
 void DeviceBridge::SendCommand(dds::DeviceCommand command) const {
   command.executor = executor_;
-  commands_.Write(command);
+  WriteToDevice(commands_, command, "command");
 }
 
 void DeviceBridge::Cancel(const std::string& goal_id) const { cancels_.Write({goal_id}); }

@@ -8,6 +8,7 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <variant>
@@ -21,6 +22,12 @@ namespace microdex::server {
 /// server's own executions (Announce).
 using DeviceEvent =
     std::variant<dds::GoalStatus, dds::GoalFeedback, dds::ObjectPose, v1::ExecutionProgress>;
+
+/// No device answers in the bridge's domain, or it takes no goal (UNAVAILABLE).
+class DeviceUnavailable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// How long a tracked pose stays current without a newer one (the device publishes
 /// one per camera frame, many a second).
@@ -65,8 +72,10 @@ class DeviceBridge {
   bool WaitForDevice(std::chrono::milliseconds timeout) const;
 
   /// Sends `goal` (its executor set to this bridge's).
+  /// @throws DeviceUnavailable when the device takes no goal (the write times out).
   void SendGoal(dds::TrajectoryGoal goal) const;
   /// Sends a command goal (its executor set to this bridge's).
+  /// @throws DeviceUnavailable when the device takes no command (the write times out).
   void SendCommand(dds::DeviceCommand command) const;
   void Cancel(const std::string& goal_id) const;
   void EmergencyStop(const dds::EmergencyStop& stop) const;

@@ -51,8 +51,15 @@ class RotationTracker {
         plan_offset_rad_(start_rad_ - plan_start_rad), last_(start) {}
 
   // Frames where the tracker lost the object carry a stale pose: noted, not used.
+  // A daemon numbers its frames from 0, so a newer pose with a frame number not above
+  // the last one is a restarted daemon's: its scene is not the one this execution
+  // moved, and its pose is not used either.
   void Add(const dds::ObjectPose& pose) {
     if (pose.stamp_ns <= last_.stamp_ns) return;
+    if (pose.frame <= last_.frame) {
+      device_restarted_ = true;
+      return;
+    }
     if (!pose.tracking_ok) {
       lost_ = true;
       return;
@@ -72,6 +79,9 @@ class RotationTracker {
   Vec2 DisplacementUm() const { return last_.pose_stage.position_um - start_um_; }
   std::int64_t stamp_ns() const { return last_.stamp_ns; }
   bool lost() const { return lost_; }
+  /// A restarted daemon published a pose: the tracked rotation stops at the last pose
+  /// of the daemon that executed.
+  bool device_restarted() const { return device_restarted_; }
 
  private:
   double start_rad_;
@@ -81,6 +91,7 @@ class RotationTracker {
   double plan_offset_rad_;
   dds::ObjectPose last_;
   bool lost_ = false;
+  bool device_restarted_ = false;
 };
 
 v1::GoalState ToProto(dds::GoalState state) {
@@ -192,6 +203,9 @@ class Execution {
       if (!event) continue;
       if (const auto* pose = std::get_if<dds::ObjectPose>(&*event)) {
         rotation.Add(*pose);
+        if (rotation.device_restarted()) {
+          return {dds::GoalState::kAborted, "the device restarted during the goal", dds::NowNs()};
+        }
         v1::ExecuteEvent out;
         *out.mutable_pose() = PoseToProto(*pose);
         sink_.latest(std::move(out));
@@ -228,10 +242,13 @@ class Execution {
   // Waits for a frame taken after `after_ns` (the end of a goal) and adds it.
   void WaitFreshPose(std::int64_t after_ns, RotationTracker& rotation) {
     const Clock::time_point end = Clock::now() + kFreshWait;
-    while (rotation.stamp_ns() <= after_ns && Clock::now() < end) {
+    while (rotation.stamp_ns() <= after_ns && !rotation.device_restarted() && Clock::now() < end) {
       const std::optional<DeviceEvent> event = events_.Next(milliseconds(50));
       if (event == std::nullopt) continue;
       if (const auto* pose = std::get_if<dds::ObjectPose>(&*event)) rotation.Add(*pose);
+    }
+    if (rotation.device_restarted()) {
+      throw DeviceUnavailable("the device restarted before it tracked the object after the goal");
     }
     if (rotation.stamp_ns() <= after_ns) throw DeviceUnavailable("the device published no tracked pose");
   }

@@ -13,12 +13,6 @@
 
 namespace microdex::server {
 
-/// No device answers in the bridge's domain (UNAVAILABLE).
-class DeviceUnavailable : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 /// The device holds another object or hand than the plan's (FAILED_PRECONDITION).
 class DeviceMismatch : public std::runtime_error {
  public:

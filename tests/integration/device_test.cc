@@ -538,6 +538,33 @@ TEST_F(DeviceTest, RestartedDaemonDoesNotReplayOldGoals) {
   EXPECT_EQ(MaxDistance(probe.FreshPositions(), home), 0.0);  // the same seed: exactly home
 }
 
+// Verifies that a daemon killed mid-roll and restarted ends the execution as not
+// completed, with the rotation tracked before the kill: the successor's poses (its
+// own fresh scene, at the start rotation) are not taken for the executed object's.
+TEST_F(DeviceTest, DaemonRestartedDuringAnExecutionEndsItWithTheRotationTrackedBefore) {
+  auto device = std::make_unique<DeviceProcess>(dir_.path(), domain_, std::vector<std::string>{"--no-errors"});
+  ServerProcess server(dir_.path() / "cache", ServerArgs());
+  const client::RemoteClient remote(server.connect());
+  std::atomic<double> tracked_deg{0};
+  auto execution = std::async(std::launch::async, [&] {
+    return remote.Execute(Request(v1::EXECUTION_MODE_OPEN_LOOP, 20), [&](const v1::ExecuteEvent& event) {
+      if (event.has_execution()) tracked_deg = event.execution().tracked_deg();
+    });
+  });
+  ASSERT_TRUE(testing::WaitUntil([&] { return std::abs(tracked_deg.load()) > 10.0; }, 120s))
+      << server.Log() << device->Log();
+  device->Stop(SIGKILL);
+  const double before_kill_deg = tracked_deg.load();
+  device = std::make_unique<DeviceProcess>(dir_.path(), domain_, std::vector<std::string>{"--no-errors"});
+  ASSERT_EQ(execution.wait_for(testing::Scaled(60s)), std::future_status::ready) << server.Log();
+  const v1::ExecuteResult result = execution.get();
+  EXPECT_FALSE(result.completed());
+  EXPECT_NE(result.reason().find("the device restarted during the goal"), std::string::npos) << result.reason();
+  // The last progress event and the last pose before the kill are a few frames apart
+  // (at 20 um/s, well under a degree); the successor's scene lies at 0 degrees.
+  EXPECT_NEAR(result.tracked_final_deg(), before_kill_deg, 5.0) << result.reason();
+}
+
 // Verifies that a late joiner gets the latest pose at once, both through the Watch
 // RPC and as a raw DDS reader of the latest-pose topic: with the camera at one frame
 // per 20 s, a pose that arrives within 2 s can only be the latest one kept.
