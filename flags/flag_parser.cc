@@ -104,14 +104,14 @@ void CheckRule(const std::string& flag, const std::string& text, const Rule& rul
 
 void FlagParser::AddString(std::string name, std::string* out, std::string value_name,
                            std::string help) {
-  flags_.push_back({name, std::move(value_name), std::move(help),
-                    [out, name](const std::string& value) { *out = RequireUtf8(name, value); }});
+  auto set = [out, name](const std::string& value) { *out = RequireUtf8(name, value); };
+  flags_.push_back({std::move(name), std::move(value_name), std::move(help), std::move(set)});
 }
 
 void FlagParser::AddString(std::string name, std::optional<std::string>* out,
                            std::string value_name, std::string help) {
-  flags_.push_back({name, std::move(value_name), std::move(help),
-                    [out, name](const std::string& value) { *out = RequireUtf8(name, value); }});
+  auto set = [out, name](const std::string& value) { *out = RequireUtf8(name, value); };
+  flags_.push_back({std::move(name), std::move(value_name), std::move(help), std::move(set)});
 }
 
 void FlagParser::AddBool(std::string name, bool* out, std::string help) {

@@ -24,7 +24,8 @@ for step in "${steps[@]}"; do
         exit 2
       fi
       # Only the tree's own sources and headers: not the generated ones under build/.
-      mapfile -t sources < <(git ls-files '*.cc' | sed "s|^|$PWD/|")
+      # Not tests/bench/baseline/: the previous search, frozen as the benchmarks' baseline.
+      mapfile -t sources < <(git ls-files '*.cc' ':!tests/bench/baseline/*' | sed "s|^|$PWD/|")
       root=$(printf '%s' "$PWD" | sed 's/[].[^$*+?(){}|\\]/\\&/g')
       run-clang-tidy-14 -p build -j "${MICRODEX_LINT_JOBS:-2}" -quiet \
         -header-filter "^$root/(planner|server|client|device|vision|identity|proto|tests|tools|flags|common)/" \

@@ -45,7 +45,7 @@ JobRegistry::JobRegistry(std::filesystem::path dir, JobRetention retention,
     ++loaded_;
   }
   Prune();
-  if (shared_) threads_.emplace_back([this](std::stop_token stop) { ServeCancelRequests(stop); });
+  if (shared_) threads_.emplace_back([this](const std::stop_token& stop) { ServeCancelRequests(stop); });
 }
 
 std::shared_ptr<Job> JobRegistry::Adopt(v1::StoredJob stored,
@@ -138,7 +138,7 @@ std::shared_ptr<Job> JobRegistry::Mirror(const std::string& id) const {
   std::lock_guard lock(mutex_);
   const auto [it, added] = mirrors_.emplace(id, mirror);
   if (!added) return it->second;
-  threads_.emplace_back([this, id, mirror](std::stop_token stop) {
+  threads_.emplace_back([this, id, mirror](const std::stop_token& stop) {
     while (!mirror->IsFinal() && Pause(stop)) {
       try {
         const std::optional<v1::StoredJob> newer = shared_->Load(id);
@@ -167,7 +167,7 @@ v1::JobInfo JobRegistry::Cancel(const std::string& id, const std::string& why) {
   return job->Info();
 }
 
-void JobRegistry::ServeCancelRequests(std::stop_token stop) {
+void JobRegistry::ServeCancelRequests(const std::stop_token& stop) {
   while (Pause(stop)) {
     const std::string self = replica();
     if (self.empty()) continue;
@@ -182,7 +182,7 @@ void JobRegistry::ServeCancelRequests(std::stop_token stop) {
   }
 }
 
-bool JobRegistry::Pause(std::stop_token stop) const {
+bool JobRegistry::Pause(const std::stop_token& stop) const {
   std::unique_lock lock(pause_mutex_);
   pause_.wait_for(lock, stop, kSharedPollInterval, [] { return false; });
   return !stop.stop_requested();

@@ -80,9 +80,9 @@ class JobRegistry {
   // The jobs of this replica only, newest first.
   std::vector<v1::JobInfo> ListLocal() const;
   // Cancels this replica's jobs that other replicas asked to cancel, until `stop`.
-  void ServeCancelRequests(std::stop_token stop);
+  void ServeCancelRequests(const std::stop_token& stop);
   // Waits one poll interval; false when `stop` was requested.
-  bool Pause(std::stop_token stop) const;
+  bool Pause(const std::stop_token& stop) const;
   // Deletes the finished jobs past the retention, oldest first.
   void Prune();
 

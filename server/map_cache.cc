@@ -46,7 +46,7 @@ struct MapCache::Flight {
 };
 
 MapCache::MapCache(Options options, std::shared_ptr<const MapStore> store)
-    : options_(options), store_(std::move(store)) {}
+    : options_(std::move(options)), store_(std::move(store)) {}
 
 MapCache::~MapCache() { Shutdown(); }
 
@@ -125,7 +125,7 @@ void MapCache::Compute(const std::string& key, const EntryInfo& info, const Comp
   while (true) {
     MapOutcome outcome = ComputeOnce(compute, stop, progress, start);
     if (outcome.maps != nullptr) {
-      Complete(key, info, flight, std::move(outcome));
+      Complete(key, info, flight, outcome);
       // After the waiters are answered: they need not wait for the store's write.
       WriteToStore(key);
       return;
@@ -134,7 +134,7 @@ void MapCache::Compute(const std::string& key, const EntryInfo& info, const Comp
       case Stopped::kForget: return;
       case Stopped::kRetry: continue;
       case Stopped::kReport:
-        Complete(key, info, flight, std::move(outcome));
+        Complete(key, info, flight, outcome);
         return;
     }
   }
@@ -237,7 +237,7 @@ void MapCache::WriteToStore(const std::string& key) {
 }
 
 void MapCache::Complete(const std::string& key, const EntryInfo& info,
-                        const std::shared_ptr<Flight>& flight, MapOutcome outcome) {
+                        const std::shared_ptr<Flight>& flight, const MapOutcome& outcome) {
   std::vector<Ticket> waiters;
   {
     std::lock_guard lock(mutex_);

@@ -168,7 +168,7 @@ class MapCache {
   // Writes the maps of `key` held in memory to the store; failures are counted.
   void WriteToStore(const std::string& key);
   void Complete(const std::string& key, const EntryInfo& info,
-                const std::shared_ptr<Flight>& flight, MapOutcome outcome);
+                const std::shared_ptr<Flight>& flight, const MapOutcome& outcome);
   void Broadcast(const std::shared_ptr<Flight>& flight, double fraction);
 
   const Options options_;

@@ -160,7 +160,7 @@ void PlannerService::FetchMaps(const std::shared_ptr<const Problem>& problem,
                                const std::shared_ptr<CallControl>& control,
                                std::function<void(double)> progress, MapsDone done) {
   MapCache::Ticket ticket = MapCache::MakeTicket(
-      problem->map_key(), std::move(progress), [done = std::move(done)](MapOutcome outcome) {
+      problem->map_key(), std::move(progress), [done = std::move(done)](const MapOutcome& outcome) {
         done(outcome.maps != nullptr ? Status::OK : MissingMapsStatus(outcome), outcome);
       });
   // When the client goes, its ticket is withdrawn: `done` is not called, and a
@@ -212,7 +212,7 @@ v1::PlanReply PlannerService::Search(const v1::PlanRequest& request, const Probl
 void PlannerService::StartPlan(const v1::PlanRequest& request,
                                const std::shared_ptr<CallControl>& control,
                                std::function<void(double)> progress,
-                               std::function<void(const Status&, const v1::PlanReply&)> done) {
+                               const std::function<void(const Status&, const v1::PlanReply&)>& done) {
   // Every failure goes to `done`, which answers the call (Plan, PlanStream, Execute).
   std::shared_ptr<const Problem> problem;
   try {

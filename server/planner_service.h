@@ -78,7 +78,7 @@ class PlannerService final : public v1::Planner::CallbackService {
   /// status that says why there is none. For other services that plan (Execute).
   void StartPlan(const v1::PlanRequest& request, const std::shared_ptr<CallControl>& control,
                  std::function<void(double)> progress,
-                 std::function<void(const grpc::Status&, const v1::PlanReply&)> done);
+                 const std::function<void(const grpc::Status&, const v1::PlanReply&)>& done);
   /// How this service starts its calls (the token check, the worker pool), for the
   /// other services on the same pool and tokens (Device).
   const CallRunner& calls() const { return runner_; }

@@ -175,6 +175,7 @@ std::vector<cv::Point2f> CurveBoundary(const std::vector<cv::Point2f>& boundary,
 std::vector<Vec2> ToMicrometres(const std::vector<cv::Point2f>& points_px, double um_per_px) {
   const auto round = [](double um) { return std::round(um * 1000.0) / 1000.0; };
   std::vector<Vec2> points;
+  points.reserve(points_px.size());
   for (const cv::Point2f& p : points_px) points.push_back({round(p.x * um_per_px), round(-p.y * um_per_px)});
   double twice_area = 0;
   for (std::size_t i = 0; i < points.size(); ++i) twice_area += Cross(points[i], points[(i + 1) % points.size()]);

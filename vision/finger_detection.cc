@@ -106,6 +106,7 @@ std::vector<cv::Point2d> DetectFingerCentres(const cv::Mat& frame, int count, do
   }
   std::sort(blobs.begin(), blobs.end(), [](const Blob& a, const Blob& b) { return a.area_error < b.area_error; });
   std::vector<cv::Point2d> centres;
+  centres.reserve(count);
   for (int i = 0; i < count; ++i) centres.push_back(WeightedCentre(frame, blobs[i].centre, radius_px, background));
   std::sort(centres.begin(), centres.end(),
             [](const cv::Point2d& a, const cv::Point2d& b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });

@@ -22,6 +22,7 @@ std::vector<std::size_t> SimplifiedIndices(const std::vector<cv::Point2f>& bound
   std::vector<cv::Point2f> simplified;
   cv::approxPolyDP(boundary, simplified, tolerance_px, true);
   std::vector<std::size_t> indices;
+  indices.reserve(simplified.size());
   for (const cv::Point2f& v : simplified) {
     indices.push_back(std::find(boundary.begin(), boundary.end(), v) - boundary.begin());
   }

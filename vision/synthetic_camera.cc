@@ -98,7 +98,7 @@ void CheckCamera(const CameraModel& camera, double finger_radius_um) {
 }  // namespace
 
 SyntheticCamera::SyntheticCamera(CameraModel camera, Contour object, double finger_radius_um)
-    : camera_(std::move(camera)), object_(std::move(object)), finger_radius_um_(finger_radius_um) {
+    : camera_(camera), object_(std::move(object)), finger_radius_um_(finger_radius_um) {
   CheckCamera(camera_, finger_radius_um_);
   double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
   for (Vec2 p : object_.points()) {

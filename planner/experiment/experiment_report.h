@@ -21,7 +21,7 @@ inline constexpr int kExperimentJsonVersion = 1;
 /// statistics recomputed from the records, and timing. Everything but `timing` depends
 /// only on the spec, so that two runs, or a merge of shards and the whole run, write
 /// identical JSON once "timing" is left out.
-struct ExperimentReport {
+struct ExperimentReport {  // NOLINT(bugprone-exception-escape): clang-tidy 14 flags its implicit members
   nlohmann::json study;
   std::optional<Shard> shard;  ///< none for a whole study (a shard 0/1 is whole)
   StudyLayout layout;

@@ -25,9 +25,10 @@ struct Item {
   double width() const { return symbol_px + 6 + TextWidthPx(label, kTextScale); }
 };
 
+// Fingers in a neutral grey: each finger has its own colour in the panels.
+constexpr Rgb kFingerGrey{110, 110, 110};
+
 std::vector<Item> Items(const StoryboardLegend& legend) {
-  // Fingers in a neutral grey: each finger has its own colour in the panels.
-  constexpr Rgb finger{110, 110, 110};
   std::vector<Item> items;
   const double bar_px = legend.bar_um * legend.px_per_um;
   items.push_back(
@@ -41,11 +42,11 @@ std::vector<Item> Items(const StoryboardLegend& legend) {
                      c.Polygon(box, Rgb{225, 225, 225}, Rgb{60, 60, 60}, 1.5);
                    },
                    "object"});
-  items.push_back({kSymbolPx, [finger](Canvas& c, Vec2 m) { c.FillCircle(m, 8, finger); },
+  items.push_back({kSymbolPx, [](Canvas& c, Vec2 m) { c.FillCircle(m, 8, kFingerGrey); },
                    "engaged finger (in its colour)"});
   items.push_back({kSymbolPx,
-                   [finger](Canvas& c, Vec2 m) {
-                     c.FillCircle(m, 8, finger);
+                   [](Canvas& c, Vec2 m) {
+                     c.FillCircle(m, 8, kFingerGrey);
                      c.FillCircle(m, 6, kWhite);
                    },
                    "free finger (at its home)"});
@@ -61,14 +62,14 @@ std::vector<Item> Items(const StoryboardLegend& legend) {
                      "friction-cone edges"});
   }
   items.push_back({kSymbolPx,
-                   [finger](Canvas& c, Vec2 m) {
-                     c.Line(m + Vec2{-12, 6}, m + Vec2{0, -6}, 2.0, finger);
-                     c.Line(m + Vec2{0, -6}, m + Vec2{12, 2}, 2.0, finger);
+                   [](Canvas& c, Vec2 m) {
+                     c.Line(m + Vec2{-12, 6}, m + Vec2{0, -6}, 2.0, kFingerGrey);
+                     c.Line(m + Vec2{0, -6}, m + Vec2{12, 2}, 2.0, kFingerGrey);
                    },
                    "gaiting path (add, remove)"});
   if (legend.travel_regions) {
     items.push_back({kSymbolPx,
-                     [finger](Canvas& c, Vec2 m) {
+                     [](Canvas& c, Vec2 m) {
                        const std::vector<Vec2> box{m + Vec2{-11, -9}, m + Vec2{11, -9},
                                                    m + Vec2{11, 9}, m + Vec2{-11, 9}};
                        c.Polygon(box, std::nullopt, Rgb{150, 150, 150}, 1.0);

@@ -106,7 +106,8 @@ bool CoverageBound::Addable(int finger, int sample, int t) const {
 // keeps the answer for every contact of the run.
 bool CoverageBound::Stuck(int finger, int sample, int t) {
   if (!may_gait_) return false;
-  const std::size_t range = static_cast<std::size_t>(t_max_ - t_min_ + 1);
+  const int rotations = t_max_ - t_min_ + 1;
+  const auto range = static_cast<std::size_t>(rotations);
   if (stuck_.empty()) {
     stuck_.assign(static_cast<std::size_t>(fingers_) * range * samples_, kStuckUnknown);
     bytes_ += stuck_.capacity();

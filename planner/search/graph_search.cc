@@ -272,6 +272,12 @@ class Search {
     return best;
   }
 
+  // A sample index or finger, -1 for none, as a key field: itself plus 1 (0 for none).
+  static std::uint64_t FieldOf(int index) {
+    const int field = index + 1;
+    return static_cast<std::uint64_t>(field);
+  }
+
   // Layout: lo = four 16-bit fields (sample + 1, 0 when empty); hi = the fifth field,
   // the last-removed field (8 bits) and a 32-bit t field. Canonical: sorted engaged
   // samples, last_removed set or not, and the side of T (0 at T, 1 below, 2 above).
@@ -289,9 +295,9 @@ class Search {
       for (int i = 1; i < k; ++i) {  // insertion sort of at most five samples
         for (int j = i; j > 0 && set[j - 1] > set[j]; --j) std::swap(set[j - 1], set[j]);
       }
-      for (int i = 0; i < k; ++i) fields[i] = static_cast<std::uint64_t>(set[i] + 1);
+      for (int i = 0; i < k; ++i) fields[i] = FieldOf(set[i]);
     } else {
-      for (int f = 0; f < fingers_; ++f) fields[f] = static_cast<std::uint64_t>(s.sample[f] + 1);
+      for (int f = 0; f < fingers_; ++f) fields[f] = FieldOf(s.sample[f]);
     }
     return fields;
   }
@@ -301,7 +307,7 @@ class Search {
       const std::uint32_t side = s.t == goal_ ? 0 : (s.t < goal_ ? 1 : 2);
       return Pack(Fields(s), s.last_removed >= 0 ? 1 : 0, side);
     }
-    return Pack(Fields(s), static_cast<std::uint64_t>(s.last_removed + 1),
+    return Pack(Fields(s), FieldOf(s.last_removed),
                 static_cast<std::uint32_t>(s.t));
   }
 

@@ -27,6 +27,7 @@ FingerBase Box(Vec2 home_um, Vec2 centre_um, Vec2 half_um) {
 
 std::vector<FingerBase> DefaultBases(int fingers, double lc_um, double radius_um, Vec2 o) {
   std::vector<FingerBase> bases;
+  bases.reserve(fingers);
   const Vec2 lo{-kInfinity, -kInfinity}, hi{kInfinity, kInfinity};
   for (int f = 0; f < fingers; ++f) {
     bases.push_back(

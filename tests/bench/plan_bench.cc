@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -47,7 +48,7 @@ constexpr double kColdTargetMs = 1000.0;
 
 double Percentile(std::vector<double> values, double q) {
   std::sort(values.begin(), values.end());
-  const std::size_t i = static_cast<std::size_t>(q * (values.size() - 1) + 0.5);
+  const auto i = static_cast<std::size_t>(std::llround(q * static_cast<double>(values.size() - 1)));
   return values[std::min(i, values.size() - 1)];
 }
 

@@ -28,7 +28,7 @@ std::string WriteRenderedObject(const std::filesystem::path& dir, const std::str
   const Contour object = Contour::Make(BuiltinObject(name));
   const cv::Mat image =
       vision::SyntheticCamera(vision::OrthographicCameraModel(kPxPerUm), object, 5.0).Render({}, {}, 9);
-  const std::string path = (dir / (name + ".png")).string();
+  std::string path = (dir / (name + ".png")).string();
   EXPECT_TRUE(cv::imwrite(path, image));
   return path;
 }

@@ -208,7 +208,7 @@ class SquareMapsTest : public ::testing::Test {
     delete dir_;
   }
   static std::filesystem::path TestDirFor(const std::string& name) {
-    const auto dir = std::filesystem::path(::testing::TempDir()) / "microdex_cli" / name;
+    auto dir = std::filesystem::path(::testing::TempDir()) / "microdex_cli" / name;
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;

@@ -20,7 +20,7 @@ using ::testing::Not;
 /// A test directory in which examples/ is the repository's, so that the documented
 /// commands run as written.
 std::filesystem::path DirWithExamples() {
-  const std::filesystem::path dir = TestDir();
+  std::filesystem::path dir = TestDir();
   const std::filesystem::path source =
       std::filesystem::path(MICRODEX_TEST_DATA_DIR).parent_path().parent_path();
   std::filesystem::create_directory_symlink(source / "examples", dir / "examples");

@@ -24,7 +24,7 @@ struct CliResult {
 /// A fresh directory for the current test, under the GoogleTest temp directory.
 inline std::filesystem::path TestDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "microdex_cli" /
+  std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "microdex_cli" /
                                     (std::string(info->test_suite_name()) + "." + info->name());
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);

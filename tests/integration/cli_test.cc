@@ -42,7 +42,7 @@ class CliRemoteTest : public ::testing::Test {
   // Runs `args` offline and through the server; expects both to succeed with the same
   // stdout and files (timing lines masked), and returns the offline run.
   CliRun ExpectSameOutput(std::vector<std::string> args) {
-    const CliRun offline = RunCli(offline_dir(), args);
+    CliRun offline = RunCli(offline_dir(), args);
     args.insert(args.end(), {"--server", server_.address()});
     const CliRun remote = RunCli(remote_dir(), args);
     EXPECT_EQ(offline.exit_code, 0) << offline.err;

@@ -42,7 +42,7 @@ constexpr double kInterruptedSpeedUmPerS = 20;
 // of Student's t with their 9 degrees of freedom: the prediction interval of one more
 // run is mean +- t s sqrt(1 + 1/n), for roughly normal run-to-run noise.
 constexpr int kFreshRuns = 10;
-constexpr double kT9Quantile99_99 = 6.594;
+constexpr double kT9Quantile9999 = 6.594;
 
 v1::ExecuteRequest Request(const std::string& object, v1::ExecutionMode mode,
                            double speed_um_per_s = kSpeedUmPerS) {
@@ -71,7 +71,7 @@ Spread PredictionInterval(const std::vector<double>& runs) {
   double squares = 0;
   for (double r : runs) squares += (r - spread.mean) * (r - spread.mean);
   const double sd = std::sqrt(squares / (n - 1));
-  spread.half_width = kT9Quantile99_99 * sd * std::sqrt(1 + 1 / n);
+  spread.half_width = kT9Quantile9999 * sd * std::sqrt(1 + 1 / n);
   spread.min = *std::min_element(runs.begin(), runs.end());
   spread.max = *std::max_element(runs.begin(), runs.end());
   return spread;

@@ -145,7 +145,7 @@ device::Trajectory Move(const std::vector<Vec2>& from, Vec2 offset, double secon
 std::vector<Vec2> StartLongMove(Probe& probe) {
   probe.WaitForDevice();
   probe.StartBeating();
-  const std::vector<Vec2> start = probe.FreshPositions();
+  std::vector<Vec2> start = probe.FreshPositions();
   probe.Send("long", Move(start, {0.0, 20.0}, 4.0));
   EXPECT_TRUE(probe.WaitStatus("long", dds::GoalState::kExecuting, 5s).has_value());
   return start;

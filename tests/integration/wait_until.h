@@ -12,7 +12,7 @@ namespace microdex::testing {
 /// `timeout` times the factor in MICRODEX_TIMEOUT_SCALE (1 when unset, at least 1): the
 /// sanitized builds run the same processes several times slower (scripts/sanitize.sh).
 inline std::chrono::milliseconds Scaled(std::chrono::milliseconds timeout) {
-  static const double scale = [] {
+  static const double kScale = [] {
     const char* text = std::getenv("MICRODEX_TIMEOUT_SCALE");
     if (text == nullptr) return 1.0;
     char* end = nullptr;
@@ -23,7 +23,7 @@ inline std::chrono::milliseconds Scaled(std::chrono::milliseconds timeout) {
     }
     return value;
   }();
-  return std::chrono::milliseconds(static_cast<long long>(timeout.count() * scale));
+  return std::chrono::milliseconds(static_cast<long long>(timeout.count() * kScale));
 }
 
 /// Polls `condition` every 20 ms until it holds or `timeout` (Scaled) passes; its last value.

@@ -63,7 +63,7 @@ struct Received {
 MapCache::Ticket Request(MapCache& cache, const std::string& key, const MapCache::ComputeFn& compute,
                          Received& received, int samples = 64) {
   MapCache::Ticket ticket = MapCache::MakeTicket(
-      key, nullptr, [&received](MapOutcome outcome) { received.promise.set_value(outcome); });
+      key, nullptr, [&received](const MapOutcome& outcome) { received.promise.set_value(outcome); });
   cache.Get(ticket, {"object", samples}, compute);
   return ticket;
 }
@@ -114,8 +114,8 @@ TEST(MapCacheTest, ComputationStopsWhenEveryWaiterHasCancelled) {
   std::atomic<bool> release{false}, stopped{false};
   std::atomic<int> calls{0};
   std::atomic<bool> delivered{false};
-  MapCache::Ticket owner = MapCache::MakeTicket(kKey, nullptr, [&](MapOutcome) { delivered = true; });
-  MapCache::Ticket joiner = MapCache::MakeTicket(kKey, nullptr, [&](MapOutcome) { delivered = true; });
+  MapCache::Ticket owner = MapCache::MakeTicket(kKey, nullptr, [&](const MapOutcome&) { delivered = true; });
+  MapCache::Ticket joiner = MapCache::MakeTicket(kKey, nullptr, [&](const MapOutcome&) { delivered = true; });
   std::thread computing([&] { cache.Get(owner, {"object", 64}, Blocking(&release, &calls, &stopped)); });
   while (calls == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   cache.Get(joiner, {"object", 64}, Blocking(&release, &calls, &stopped));

@@ -35,13 +35,13 @@ double ClosedLoopEndDeg(const Plan& plan) {
 }
 
 const Scenario& Polygon() {
-  static const Scenario scenario = PlanScenario("polygon");
-  return scenario;
+  static const Scenario kScenario = PlanScenario("polygon");
+  return kScenario;
 }
 
 const Scenario& Arbitrary() {
-  static const Scenario scenario = PlanScenario("arbitrary");
-  return scenario;
+  static const Scenario kScenario = PlanScenario("arbitrary");
+  return kScenario;
 }
 
 // Verifies that without error sources a polygon (contacts on edges, where the plan's

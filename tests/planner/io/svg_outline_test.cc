@@ -103,7 +103,9 @@ TEST(SvgOutlineTest, BezierCurvesGiveTheAnalyticArea) {
       // Two halves: Q to the curve's midpoint (75, 75) with control (100, 50), then T,
       // whose reflected control is (50, 100).
       "M0,0 L100,0 Q100,50 75,75 T0,100 Z",
-      // Two cubic halves (de Casteljau at t = 1/2), the second with S.
+      // Two cubic halves (de Casteljau at t = 1/2), the second with S: one path in
+      // two literals.
+      // NOLINTNEXTLINE(bugprone-suspicious-missing-comma)
       "M0,0 L100,0 C100,33.333333333333336 91.66666666666667,58.333333333333336 75,75 "
       "S33.333333333333336,100 0,100 Z"};
   for (const std::string& d : paths) {

@@ -32,7 +32,7 @@ ModelParams Params(double mu, double pull_off_uN) {
   return params;
 }
 
-std::shared_ptr<const GraspModel> Model(const std::string& builtin, ModelParams params,
+std::shared_ptr<const GraspModel> Model(const std::string& builtin, const ModelParams& params,
                                         int samples) {
   return test::ModelWithSamples(BuiltinObject(builtin), params, samples);
 }

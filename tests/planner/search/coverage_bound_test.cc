@@ -15,7 +15,7 @@ namespace {
 struct Scene {
   static constexpr int kSamples = 24, kFingers = 3, kTMin = -20, kTMax = 30, kGoal = 10;
   static bool Hash(int a, int b, int c, int modulo) {
-    std::uint64_t h = static_cast<std::uint64_t>(a * 7919 + b * 104729 + (c + 1000) * 1299709);
+    std::uint64_t h = std::uint64_t{7919} * a + std::uint64_t{104729} * b + std::uint64_t{1299709} * (c + 1000);
     h ^= h >> 13;
     h *= 0x9E3779B97F4A7C15ull;
     return (h >> 40) % modulo == 0;

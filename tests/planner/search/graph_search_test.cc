@@ -329,8 +329,9 @@ struct SyntheticGaiting {
   int samples;
   bool Alone(int finger, int sample, int t) const {
     const int line = ((sample + t) % samples + samples) % samples;
-    return !Quarter(static_cast<std::uint64_t>(finger * 7919 + line * 104729)) &&
-           !Quarter(static_cast<std::uint64_t>(finger * 7919 + sample * 104729 + (t + 1000) * 1299709));
+    return !Quarter(std::uint64_t{7919} * finger + std::uint64_t{104729} * line) &&
+           !Quarter(std::uint64_t{7919} * finger + std::uint64_t{104729} * sample +
+                    std::uint64_t{1299709} * (t + 1000));
   }
   static bool WithOthers(int sample, const std::vector<int>& others, int samples) {
     for (int o : others) {

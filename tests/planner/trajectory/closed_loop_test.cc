@@ -29,7 +29,7 @@ HandModel Hand(const SampledContour& sampled) {
 }
 
 PlanStep Step(const SampledContour& sampled, StepAction action, int finger, int t,
-              std::vector<std::pair<int, int>> contacts) {
+              const std::vector<std::pair<int, int>>& contacts) {
   PlanStep step;
   step.action = action;
   step.finger = finger;
