@@ -13,6 +13,7 @@
 #include "planner/base/number_text.h"
 #include "planner/search/bucket_pairs.h"
 #include "planner/search/coverage_bound.h"
+#include "planner/search/huge_page_allocator.h"
 #include "planner/search/state_table.h"
 
 // docs/model.md section 6: A* over (t, finger samples, last_removed) with costs d, C_a,
@@ -1015,11 +1016,12 @@ class Search {
     return -1;
   }
 
-  // The memory the search holds now (as allocated; the map entries of gaiting_known_
-  // counted with a red-black tree node's overhead).
+  // The memory the search holds now (as allocated, huge-page buffers rounded up; the
+  // map entries of gaiting_known_ counted with a red-black tree node's overhead).
   std::uint64_t Bytes() const {
     constexpr std::size_t kTreeNodeBytes = 32 + sizeof(std::pair<std::array<std::uint64_t, 3>, bool>);
-    std::size_t bytes = nodes_.capacity() * sizeof(Node) + heap_.capacity() * sizeof(Entry) +
+    std::size_t bytes = internal::HugePageAllocatedBytes(nodes_.capacity() * sizeof(Node)) +
+                        internal::HugePageAllocatedBytes(heap_.capacity() * sizeof(Entry)) +
                         closed_.bytes() + reach_memo_.bytes() +
                         gaiting_known_.size() * kTreeNodeBytes +
                         walk_.capacity() * sizeof(StateKey) +
@@ -1062,8 +1064,8 @@ class Search {
   std::array<internal::BucketPairs, 2> source_pairs_;  // phase one, phase two
   std::vector<std::int8_t> source_in_region_;          // -1 unknown, else 0 or 1
 
-  std::vector<Entry> heap_;
-  std::vector<Node> nodes_;
+  internal::HugePageVector<Entry> heap_;
+  internal::HugePageVector<Node> nodes_;
   StateTable closed_;      // key -> smallest |T - t| expanded
   StateTable reach_memo_;  // reach key -> encoded reach
   std::vector<StateKey> walk_;
