@@ -6,7 +6,8 @@
 #   scripts/lab.sh [--build DIR] [--dir DIR] [--http-port N] [--tokens-file FILE] [--domain N]
 #
 # --build   the build tree with the binaries (default build/; scripts/build.sh makes it)
-# --dir     state: logs, the map cache and the jobs (default out/lab)
+# --dir     state: logs, the map cache, the jobs and the device's execution recordings
+#           (DIR/recordings; default out/lab)
 # --http-port  the dashboard's port on 127.0.0.1 (default 8080; 0 picks a free one)
 # --tokens-file  require these bearer tokens at the server; the dashboard reads with
 #           the first one, viewers enter theirs for control actions
@@ -22,7 +23,7 @@ while (($#)); do
     --http-port) http_port="$2"; shift 2 ;;
     --tokens-file) tokens="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
-    -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "lab.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -51,7 +52,7 @@ wait_ready() {
 }
 
 "$build/device/daemon/microdex-device" --domain "$domain" --stage sim \
-  --ready-file "$dir/device.ready" > "$dir/device.log" 2>&1 &
+  --recordings "$dir/recordings" --ready-file "$dir/device.ready" > "$dir/device.log" 2>&1 &
 pids+=($!)
 server_args=(--listen 127.0.0.1:0 --metrics off --cache-dir "$dir/cache" --device-domain "$domain"
              --ready-file "$dir/server.ready")

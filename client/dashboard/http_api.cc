@@ -11,8 +11,10 @@
 #include "client/dashboard/assets.h"
 #include "client/dashboard/plan_answer.h"
 #include "client/dashboard/requests.h"
+#include "client/replay_summary.h"
 #include "planner/experiment/experiment_csv.h"
 #include "planner/experiment/experiment_report.h"
+#include "planner/figures/canvas.h"
 #include "proto/convert.h"
 
 namespace microdex::dashboard {
@@ -38,20 +40,27 @@ void SendError(httplib::Response& response, int status, const std::string& messa
 // The HTTP status for a failed gRPC call.
 int HttpStatusOf(grpc::StatusCode code) {
   switch (code) {
-    case grpc::StatusCode::INVALID_ARGUMENT: return 400;
-    case grpc::StatusCode::UNAUTHENTICATED: return 401;
-    case grpc::StatusCode::PERMISSION_DENIED: return 403;
-    case grpc::StatusCode::NOT_FOUND: return 404;
-    case grpc::StatusCode::RESOURCE_EXHAUSTED: return 429;
-    case grpc::StatusCode::UNIMPLEMENTED: return 501;
-    default: return 502;
+    case grpc::StatusCode::INVALID_ARGUMENT:
+      return 400;
+    case grpc::StatusCode::UNAUTHENTICATED:
+      return 401;
+    case grpc::StatusCode::PERMISSION_DENIED:
+      return 403;
+    case grpc::StatusCode::NOT_FOUND:
+      return 404;
+    case grpc::StatusCode::RESOURCE_EXHAUSTED:
+      return 429;
+    case grpc::StatusCode::UNIMPLEMENTED:
+      return 501;
+    default:
+      return 502;
   }
 }
 
 // `message` with the dashboard's upload directories taken out of file paths, so that an
 // upload is named as the viewer named it.
 std::string WithoutUploadDirs(std::string message, const std::filesystem::path& upload_root) {
-  static const std::regex kUploadDir("form-[0-9]+/(object|config)/");
+  static const std::regex kUploadDir("form-[0-9]+/(object|config2?|recording)/");
   const std::string root = upload_root.string() + "/";
   for (size_t at; (at = message.find(root)) != std::string::npos;) message.erase(at, root.size());
   return std::regex_replace(message, kUploadDir, "");
@@ -102,9 +111,11 @@ void ServeEvents(const std::shared_ptr<EventTopic>& topic, httplib::Response& re
 
 }  // namespace
 
-HttpApi::HttpApi(const client::RemoteClient& server, Upstreams& upstreams, server::TokenAuth viewers,
-                 std::filesystem::path upload_root)
-    : server_(server), upstreams_(upstreams), viewers_(std::move(viewers)),
+HttpApi::HttpApi(const client::RemoteClient& server, Upstreams& upstreams,
+                 server::TokenAuth viewers, std::filesystem::path upload_root)
+    : server_(server),
+      upstreams_(upstreams),
+      viewers_(std::move(viewers)),
       upload_root_(std::move(upload_root)) {}
 
 void HttpApi::Install(httplib::Server& http) {
@@ -117,14 +128,15 @@ void HttpApi::Install(httplib::Server& http) {
   // body: give them a message the page can show.
   http.set_error_handler(httplib::Server::HandlerWithResponse(
       [](const httplib::Request& request, httplib::Response& response) {
-    if (!response.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
-    SendError(response, response.status,
-              response.status == 413
-                  ? "the request has more than " + std::to_string(kMaxRequestBytes) +
-                        " bytes (an upload may have at most " + std::to_string(kMaxUploadBytes) + ")"
-                  : "HTTP " + std::to_string(response.status) + " for " + request.path);
-    return httplib::Server::HandlerResponse::Handled;
-  }));
+        if (!response.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+        SendError(response, response.status,
+                  response.status == 413
+                      ? "the request has more than " + std::to_string(kMaxRequestBytes) +
+                            " bytes (an upload may have at most " +
+                            std::to_string(kMaxUploadBytes) + ")"
+                      : "HTTP " + std::to_string(response.status) + " for " + request.path);
+        return httplib::Server::HandlerResponse::Handled;
+      }));
   const auto asset = [&http](const std::string& path, std::string_view body, const char* type) {
     http.Get(path, [body, type](const httplib::Request&, httplib::Response& response) {
       response.set_content(std::string(body), type);
@@ -136,85 +148,96 @@ void HttpApi::Install(httplib::Server& http) {
 
   // With a viewers' tokens file every API request needs one of its tokens (SSE,
   // which cannot send headers, as ?access_token=).
-  http.set_pre_routing_handler([this](const httplib::Request& request, httplib::Response& response) {
-    if (!viewers_.required() || !request.path.starts_with("/api/")) {
-      return httplib::Server::HandlerResponse::Unhandled;
-    }
-    std::string authorization = request.get_header_value("Authorization");
-    if (authorization.empty() && request.has_param("access_token")) {
-      authorization = "Bearer " + request.get_param_value("access_token");
-    }
-    if (viewers_.Allows(authorization)) return httplib::Server::HandlerResponse::Unhandled;
-    SendError(response, 401, "this dashboard needs a viewer's bearer token");
-    return httplib::Server::HandlerResponse::Handled;
-  });
+  http.set_pre_routing_handler(
+      [this](const httplib::Request& request, httplib::Response& response) {
+        if (!viewers_.required() || !request.path.starts_with("/api/")) {
+          return httplib::Server::HandlerResponse::Unhandled;
+        }
+        std::string authorization = request.get_header_value("Authorization");
+        if (authorization.empty() && request.has_param("access_token")) {
+          authorization = "Bearer " + request.get_param_value("access_token");
+        }
+        if (viewers_.Allows(authorization)) return httplib::Server::HandlerResponse::Unhandled;
+        SendError(response, 401, "this dashboard needs a viewer's bearer token");
+        return httplib::Server::HandlerResponse::Handled;
+      });
 
-  http.Get("/api/overview", [this](const httplib::Request&, httplib::Response& response) {
-    Overview(response);
-  });
+  http.Get("/api/overview",
+           [this](const httplib::Request&, httplib::Response& response) { Overview(response); });
   http.Get("/api/jobs", [this](const httplib::Request&, httplib::Response& response) {
     grpc::ClientContext context;
     server_.Prepare(context, kCallTimeout);
     v1::ListJobsReply reply;
     const grpc::Status status = server_.stub().ListJobs(&context, {}, &reply);
-    if (!status.ok()) return SendError(response, HttpStatusOf(status.error_code()), status.error_message());
+    if (!status.ok())
+      return SendError(response, HttpStatusOf(status.error_code()), status.error_message());
     SendJson(response, ToJson(reply));
   });
-  http.Get("/api/jobs/events", [this](const httplib::Request& request, httplib::Response& response) {
-    if (!request.has_param("id")) return SendError(response, 400, "missing ?id=JOB");
-    ServeEvents(upstreams_.Job(request.get_param_value("id")), response);
-  });
-  http.Get("/api/jobs/report", [this](const httplib::Request& request, httplib::Response& response) {
-    Report(request, response);
-  });
-  http.Post("/api/jobs/start", [this](const httplib::Request& request, httplib::Response& response) {
-    StartStudy(request, response);
-  });
-  http.Post("/api/jobs/cancel", [this](const httplib::Request& request, httplib::Response& response) {
-    grpc::ClientContext context;
-    PrepareAsViewer(context, request);
-    v1::JobRequest cancel;
-    cancel.set_job_id(request.get_param_value("id"));
-    v1::JobInfo info;
-    const grpc::Status status = server_.stub().CancelJob(&context, cancel, &info);
-    if (!status.ok()) return SendError(response, HttpStatusOf(status.error_code()), status.error_message());
-    SendJson(response, ToJson(info));
-  });
+  http.Get("/api/jobs/events",
+           [this](const httplib::Request& request, httplib::Response& response) {
+             if (!request.has_param("id")) return SendError(response, 400, "missing ?id=JOB");
+             ServeEvents(upstreams_.Job(request.get_param_value("id")), response);
+           });
+  http.Get("/api/jobs/report", [this](const httplib::Request& request,
+                                      httplib::Response& response) { Report(request, response); });
+  http.Post("/api/jobs/start",
+            [this](const httplib::Request& request, httplib::Response& response) {
+              StartStudy(request, response);
+            });
+  http.Post(
+      "/api/jobs/cancel", [this](const httplib::Request& request, httplib::Response& response) {
+        grpc::ClientContext context;
+        PrepareAsViewer(context, request);
+        v1::JobRequest cancel;
+        cancel.set_job_id(request.get_param_value("id"));
+        v1::JobInfo info;
+        const grpc::Status status = server_.stub().CancelJob(&context, cancel, &info);
+        if (!status.ok())
+          return SendError(response, HttpStatusOf(status.error_code()), status.error_message());
+        SendJson(response, ToJson(info));
+      });
   http.Post("/api/plan", [this](const httplib::Request& request, httplib::Response& response) {
     PlanPage(request, response);
   });
   http.Post("/api/maps", [this](const httplib::Request& request, httplib::Response& response) {
     Maps(request, response);
   });
+  http.Post("/api/recording", [this](const httplib::Request& request, httplib::Response& response) {
+    Recording(request, response);
+  });
   http.Get("/api/device/events", [this](const httplib::Request&, httplib::Response& response) {
     ServeEvents(upstreams_.Device(), response);
   });
-  http.Get("/api/device/execution.svg", [this](const httplib::Request&, httplib::Response& response) {
-    const std::optional<std::string> svg = upstreams_.execution().Svg();
-    if (!svg) return SendError(response, 404, "no execution has reported progress yet");
-    response.set_content(*svg, "image/svg+xml");
-  });
-  http.Post("/api/device/execute", [this](const httplib::Request& request, httplib::Response& response) {
-    Execute(request, response);
-  });
+  http.Get("/api/device/execution.svg",
+           [this](const httplib::Request&, httplib::Response& response) {
+             const std::optional<std::string> svg = upstreams_.execution().Svg();
+             if (!svg) return SendError(response, 404, "no execution has reported progress yet");
+             response.set_content(*svg, "image/svg+xml");
+           });
+  http.Post("/api/device/execute",
+            [this](const httplib::Request& request, httplib::Response& response) {
+              Execute(request, response);
+            });
   // The emergency stop needs no viewer token: a stop never harms. Its release does.
-  http.Post("/api/device/estop", [this](const httplib::Request& request, httplib::Response& response) {
-    const bool release = request.has_param("release");
-    grpc::ClientContext context;
-    if (release) {
-      PrepareAsViewer(context, request);
-    } else {
-      server_.Prepare(context, kCallTimeout);
-    }
-    v1::EmergencyStopRequest stop;
-    stop.set_reason(release ? "" : "emergency stop from the dashboard");
-    stop.set_release(release);
-    v1::EmergencyStopReply reply;
-    const grpc::Status status = server_.device_stub().EmergencyStop(&context, stop, &reply);
-    if (!status.ok()) return SendError(response, HttpStatusOf(status.error_code()), status.error_message());
-    upstreams_.Device()->Publish(Envelope("estop", json{{"released", release}}.dump()));
-    SendJson(response, json{{"ok", true}, {"released", release}}.dump());
-  });
+  http.Post(
+      "/api/device/estop", [this](const httplib::Request& request, httplib::Response& response) {
+        const bool release = request.has_param("release");
+        grpc::ClientContext context;
+        if (release) {
+          PrepareAsViewer(context, request);
+        } else {
+          server_.Prepare(context, kCallTimeout);
+        }
+        v1::EmergencyStopRequest stop;
+        stop.set_reason(release ? "" : "emergency stop from the dashboard");
+        stop.set_release(release);
+        v1::EmergencyStopReply reply;
+        const grpc::Status status = server_.device_stub().EmergencyStop(&context, stop, &reply);
+        if (!status.ok())
+          return SendError(response, HttpStatusOf(status.error_code()), status.error_message());
+        upstreams_.Device()->Publish(Envelope("estop", json{{"released", release}}.dump()));
+        SendJson(response, json{{"ok", true}, {"released", release}}.dump());
+      });
 }
 
 void HttpApi::Overview(httplib::Response& response) {
@@ -235,7 +258,10 @@ void HttpApi::Overview(httplib::Response& response) {
 void HttpApi::StartStudy(const httplib::Request& request, httplib::Response& response) {
   try {
     const Form form(BodyOf(request), upload_root_);
-    const ExperimentSpec spec = cli::ExperimentSpecFromArgs(form.args());
+    ExperimentSpec spec = cli::ExperimentSpecFromArgs(form.args());
+    // An upload is named as the viewer named it (in the list of jobs and the report).
+    for (ExperimentObject& object : spec.objects)
+      object.source = WithoutUploadDirs(object.source, upload_root_);
     v1::StartJobRequest start;
     *start.mutable_spec()->mutable_study() = client::ExperimentRequestMessage(spec);
     grpc::ClientContext context;
@@ -281,8 +307,9 @@ void HttpApi::Report(const httplib::Request& request, httplib::Response& respons
     } else if (format == "paired.csv") {
       csv = PairedCsv(report);
     } else {
-      return SendError(response, 400, "format must be json, results.csv, trials.csv or paired.csv, got '" +
-                                          format + "'");
+      return SendError(
+          response, 400,
+          "format must be json, results.csv, trials.csv or paired.csv, got '" + format + "'");
     }
     response.set_header("Content-Disposition", "attachment; filename=\"" + format + "\"");
     response.set_content(csv, "text/csv");
@@ -308,7 +335,8 @@ void HttpApi::Maps(const httplib::Request& request, httplib::Response& response)
     const Form form(body, upload_root_);
     const PlanCall call = PlanCallFromArgs(form.args());
     const int slice = body.value("slice_sample", 0);
-    const client::RemoteMaps maps = server_.ComputeMaps(call.object, call.setup.params, false, nullptr);
+    const client::RemoteMaps maps =
+        server_.ComputeMaps(call.object, call.setup.params, false, nullptr);
     json out = json::parse(ToJson(maps.summary));
     out["object"] = call.setup.name;
     for (const auto& [key, kind] : {std::pair{"m2_png", v1::MAP_IMAGE_KIND_M2},
@@ -330,13 +358,31 @@ void HttpApi::Maps(const httplib::Request& request, httplib::Response& response)
   }
 }
 
+void HttpApi::Recording(const httplib::Request& request, httplib::Response& response) {
+  try {
+    const Form form(BodyOf(request), upload_root_);
+    if (form.args().size() != 1)
+      throw std::invalid_argument("the form must name one recording (\"args\": [\"@recording\"])");
+    const std::string& path = form.args()[0];
+    const device::RecordingSummary summary = cli::ReadRecordingSummary(path);
+    const std::string name = WithoutUploadDirs(path, upload_root_);
+    json out;
+    out["summary"] = cli::ReplayJson(name, summary);
+    out["figure_svg"] = FigureSvg(ExecutionFigure(summary.trace, cli::ReplayFigureTitle(summary)));
+    SendJson(response, out.dump());
+  } catch (...) {
+    SendCurrentError(response, upload_root_);
+  }
+}
+
 void HttpApi::Execute(const httplib::Request& request, httplib::Response& response) {
   try {
     const json body = BodyOf(request);
     const Form form(body, upload_root_);
     const PlanCall call = PlanCallFromArgs(form.args());
     v1::ExecuteRequest execute;
-    *execute.mutable_plan() = client::PlanRequestMessage(call.object, call.setup.params, call.request);
+    *execute.mutable_plan() =
+        client::PlanRequestMessage(call.object, call.setup.params, call.request);
     execute.set_mode(body.value("mode", "open") == "closed" ? v1::EXECUTION_MODE_CLOSED_LOOP
                                                             : v1::EXECUTION_MODE_OPEN_LOOP);
     if (body.contains("speed_um_s")) {
@@ -351,7 +397,8 @@ void HttpApi::Execute(const httplib::Request& request, httplib::Response& respon
     json outline = json::array();
     for (const Vec2& p : contour.points()) outline.push_back({p.x, p.y});
     const std::shared_ptr<EventTopic> topic = upstreams_.Device();
-    topic->Publish(Envelope("execution_start", json{{"object", call.setup.name}, {"outline", outline}}.dump()));
+    topic->Publish(Envelope("execution_start",
+                            json{{"object", call.setup.name}, {"outline", outline}}.dump()));
     // The execution outlives this request: its events reach every viewer through the
     // device topic.
     auto context = std::make_shared<grpc::ClientContext>();
@@ -362,8 +409,9 @@ void HttpApi::Execute(const httplib::Request& request, httplib::Response& respon
       v1::ExecuteEvent event;
       while (reader->Read(&event)) topic->Publish(Envelope("execute", ToJson(event)));
       const grpc::Status status = reader->Finish();
-      topic->Publish(Envelope("execution_end", json{{"code", status.error_code()},
-                                                    {"message", status.error_message()}}.dump()));
+      topic->Publish(Envelope(
+          "execution_end",
+          json{{"code", status.error_code()}, {"message", status.error_message()}}.dump()));
     }).detach();
     SendJson(response, json{{"started", true}}.dump());
   } catch (...) {

@@ -32,6 +32,9 @@ class HttpApi {
   void Report(const httplib::Request& request, httplib::Response& response);
   void PlanPage(const httplib::Request& request, httplib::Response& response);
   void Maps(const httplib::Request& request, httplib::Response& response);
+  /// An uploaded execution recording as `microdex replay --json` summarises it, and its
+  /// figure (`microdex replay --figure`).
+  void Recording(const httplib::Request& request, httplib::Response& response);
   void Execute(const httplib::Request& request, httplib::Response& response);
   void Overview(httplib::Response& response);
 

@@ -30,16 +30,19 @@ inline constexpr std::size_t kMaxUploadBytes = std::size_t{8} << 20;
 inline constexpr std::size_t kMaxRequestBytes = kMaxUploadBytes / 3 * 4 + (std::size_t{1} << 20);
 
 /// A form of the page as the dashboard receives it: the command-line flags of the CLI
-/// command it stands for ("args"), where "@object", "@config" and "@config2" (alone or
-/// as a comma-separated piece of a flag's value) name the files the viewer uploaded
-/// ("files": {"object": {"name", "text"}, "config": {"name", "base64"}, ...}: text or,
-/// for an image, base64). The uploads are written under a fresh directory, deleted with
-/// this value, so that the CLI's own readers check them (and name them in their errors).
+/// command it stands for ("args"), where "@object", "@config", "@config2" and
+/// "@recording" (alone or as a comma-separated piece of a flag's value) name the files
+/// the viewer uploaded ("files": {"object": {"name", "text"}, "config": {"name",
+/// "base64"}, ...}: text or, for an image, base64). The uploads are written under a
+/// fresh directory, deleted with this value, so that the CLI's own readers check them
+/// (and name them in their errors). An image object (.png, .jpg, .jpeg) carries its
+/// scale ("um_per_px", the --um-per-px of `microdex contour`, and "dark_object") and
+/// "@object" names the object file `microdex contour` makes of it (ImageToObjectFile),
+/// so that every page takes images the same way.
 class Form {
  public:
   /// @throws std::invalid_argument for a malformed form (not the CLI's flags).
   Form(const nlohmann::json& body, const std::filesystem::path& upload_root);
-  ~Form();
   Form(const Form&) = delete;
   Form& operator=(const Form&) = delete;
 
@@ -47,7 +50,14 @@ class Form {
   const std::vector<std::string>& args() const { return args_; }
 
  private:
-  std::filesystem::path dir_;
+  /// The uploads' directory, deleted with the form, also when its constructor throws
+  /// (a member constructed before the throw is destroyed).
+  struct UploadDir {
+    std::filesystem::path path;
+    ~UploadDir();
+  };
+
+  UploadDir dir_;
   std::vector<std::string> args_;
 };
 
@@ -62,9 +72,7 @@ struct PlanCall {
 
 /// The plan of `microdex plan` for the flags it shares with the page (--object,
 /// --um-per-unit, --chord-um, --config, --step-um, --rotate, --start,
-/// --max-expansions, --compare), checked as the CLI does. An image object (.png, .jpg)
-/// becomes the object of `microdex contour IMAGE` with that command's --um-per-px and
-/// --dark-object (ImageToObjectFile).
+/// --max-expansions, --compare), checked as the CLI does.
 /// @throws std::invalid_argument naming the bad flag, object, key or value.
 PlanCall PlanCallFromArgs(const std::vector<std::string>& args);
 

@@ -5,7 +5,7 @@ microdex-server (requiring a bearer token) and the real microdex-dashboard; head
 Chromium sessions (Selenium, chromium-driver) use the pages, and the real `microdex`
 CLI gives the numbers they must show. Screenshots of every page go to SHOTS_DIR.
 
-    dashboard_browser_test.py REPO BUILD_DIR SHOTS_DIR
+    dashboard_browser_test.py REPO BUILD_DIR SHOTS_DIR [UNITTEST ARGS]
 """
 
 import json
@@ -76,6 +76,22 @@ def write_png(path, width, height, inside):
     with open(path, "wb") as f:
         f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)) +
                 chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
+
+
+def triangle_png(path):
+    """A 120 x 100 image of a white right triangle on black (at 0.5 um per pixel, 40 x 30 um)."""
+    write_png(path, 120, 100, lambda x, y: x >= 20 and 20 <= y <= 80 and (x - 20) * 60 <= (80 - y) * 80)
+
+
+def bad_object_json(path):
+    """An object file cut off in the middle of its points."""
+    with open(path, "w") as f:
+        f.write('{"name": "bad", "points_um": [[0, 0], [1')
+
+
+def fmt_g(x):
+    """A number as JavaScript's String() writes it (an integral double without ".0")."""
+    return "%d" % x if float(x).is_integer() else repr(float(x))
 
 
 def squeeze(text):
@@ -224,6 +240,37 @@ class DashboardTest(unittest.TestCase):
         self.assertEqual(page_rows(third, "results-table"), results)
         self.assertEqual(page_rows(third, "paired-table"), paired)
 
+    def test_2b_studies_page_runs_a_study_over_an_uploaded_object_as_the_cli_does(self):
+        # An object file and a configuration (its hand) of the examples, both uploaded.
+        object_file = os.path.join(REPO, "examples", "objects", "l_shape.json")
+        config = os.path.join(REPO, "examples", "custom-hand.json")
+        driver = self.open("studies")
+        self.set_token(driver)
+        Select(driver.find_element(By.ID, "study-object")).select_by_value("upload")
+        driver.find_element(By.ID, "study-upload").send_keys(object_file)
+        driver.find_element(By.ID, "study-config").send_keys(config)
+        for field, value in (("study-rotations", "90"), ("study-trials", "3"), ("study-seed", "5")):
+            element = driver.find_element(By.ID, field)
+            element.clear()
+            element.send_keys(value)
+        driver.find_element(By.ID, "study-start").click()
+        job_id = wait(driver, lambda d: d.find_element(By.ID, "job-id").text)
+        wait(driver, lambda d: d.execute_script("return document.body.dataset.jobEnded") == job_id)
+        self.assertEqual(driver.find_element(By.ID, "job-state").text, "succeeded",
+                         driver.find_element(By.ID, "job-error").text)
+        # The list of jobs names the upload as the viewer named it.
+        wait(driver, lambda d: "l_shape.json" in d.find_element(By.ID, "jobs-table").text)
+        cli = self.cli("experiment", "--server", self.server, "--token-file", self.tokens,
+                       "--object", object_file, "--config", config, "--rotations", "90", "--trials", "3",
+                       "--seed", "5", "--no-images", "--out", os.path.join(self.tmp.name, "cli-upload-study"))
+        results, paired = cli_tables(cli.stdout)
+        self.assertEqual(len(results), 2, cli.stdout)
+        self.assertEqual(page_rows(driver, "results-table"), results)
+        self.assertEqual(page_rows(driver, "paired-table"), paired)
+        self.shot(driver, "studies-upload")
+        self.assert_upload_error_as_the_cli(driver, "study", "experiment")
+        self.shot(driver, "studies-upload-error")
+
     def test_3_plan_page_shows_the_clis_cost_and_an_upload_error(self):
         driver = self.open("plan")
         Select(driver.find_element(By.ID, "plan-object")).select_by_value("builtin:polygon")
@@ -236,23 +283,29 @@ class DashboardTest(unittest.TestCase):
         wait(driver, lambda d: d.find_element(By.CSS_SELECTOR, "#plan-storyboard svg"))
         self.shot(driver, "plan")
 
+        self.assert_upload_error_as_the_cli(driver, "plan", "plan")
+        self.assertEqual(driver.find_element(By.ID, "plan-summary").get_attribute("data-cost"), "")
+        self.shot(driver, "plan-upload-error")
+
+    def assert_upload_error_as_the_cli(self, driver, prefix, command):
+        """Uploads a malformed object file on the page of picker `prefix` (and submits its
+        form): the page shows the error that `microdex COMMAND --object FILE` prints."""
         bad = os.path.join(self.tmp.name, "bad-object.json")
-        with open(bad, "w") as f:
-            f.write('{"name": "bad", "points_um": [[0, 0], [1')
-        cli = self.cli("plan", "--object", bad, "--no-files", check=False)
+        bad_object_json(bad)
+        driver.find_element(By.ID, prefix + "-um-per-px").clear()  # an image's scale only
+        cli = self.cli(*([command, "--object", bad] + (["--no-files"] if command == "plan" else [])),
+                       check=False)
         self.assertEqual(cli.returncode, 2, cli.stderr)
         cli_error = cli.stderr.strip().removeprefix("microdex: error: ")
-        Select(driver.find_element(By.ID, "plan-object")).select_by_value("upload")
-        driver.find_element(By.ID, "plan-upload").send_keys(bad)
-        driver.find_element(By.ID, "plan-go").click()
-        page_error = wait(driver, lambda d: d.find_element(By.ID, "plan-error").text)
+        Select(driver.find_element(By.ID, prefix + "-object")).select_by_value("upload")
+        driver.find_element(By.ID, prefix + "-upload").send_keys(bad)
+        driver.find_element(By.CSS_SELECTOR, "#%s-form button[type=submit]" % prefix).click()
+        page_error = wait(driver, lambda d: d.find_element(By.ID, prefix + "-error").text)
         # The same message, but for where each process had the file; the page names
         # the upload as the viewer named it.
         self.assertIn("'bad-object.json'", page_error)
-        self.assertEqual(driver.find_element(By.ID, "plan-summary").get_attribute("data-cost"), "")
         strip_path = lambda text: re.sub(r"'[^']*bad-object\.json'", "'bad-object.json'", text)
         self.assertEqual(strip_path(page_error), strip_path(cli_error))
-        self.shot(driver, "plan-upload-error")
 
     def plan_form(self, driver, **fields):
         """Sets the plan form's text fields (id suffix -> value), the other shown ones emptied."""
@@ -294,7 +347,7 @@ class DashboardTest(unittest.TestCase):
 
     def test_5_plan_page_plans_an_uploaded_image_as_the_cli_does(self):
         good = os.path.join(self.tmp.name, "triangle.png")
-        write_png(good, 120, 100, lambda x, y: x >= 20 and 20 <= y <= 80 and (x - 20) * 60 <= (80 - y) * 80)
+        triangle_png(good)
         bad = os.path.join(self.tmp.name, "blank.png")
         write_png(bad, 40, 40, lambda x, y: False)
         driver = self.open("plan")
@@ -336,6 +389,27 @@ class DashboardTest(unittest.TestCase):
         wait(driver, lambda d: "workers busy" in d.find_element(By.ID, "server-load").text)
         self.assertIn("bearer tokens required", driver.find_element(By.ID, "server-info").text)
         self.shot(driver, "server")
+
+    def test_6b_maps_page_shows_the_maps_of_an_uploaded_image(self):
+        image = os.path.join(self.tmp.name, "triangle.png")
+        triangle_png(image)
+        driver = self.open("maps")
+        Select(driver.find_element(By.ID, "maps-object")).select_by_value("upload")
+        driver.find_element(By.ID, "maps-upload").send_keys(image)
+        driver.find_element(By.ID, "maps-um-per-px").send_keys("0.5")
+        driver.find_element(By.ID, "maps-go").click()
+        wait(driver, lambda d: d.find_element(By.ID, "maps-m2").get_attribute("naturalWidth") not in (None, "0"))
+        # The CLI's maps of the image's contour: the same object, sampled alike.
+        object_file = os.path.join(self.tmp.name, "triangle-maps.json")
+        self.cli("contour", image, "--um-per-px", "0.5", "--out", object_file)
+        cli = json.loads(self.cli("maps", "--server", self.server, "--token-file", self.tokens,
+                                  "--object", object_file, "--json", "--no-images").stdout)
+        summary = page_rows(driver, "maps-summary")
+        self.assertEqual(summary[0], "objecttriangle")
+        self.assertEqual(summary[1], squeeze("samples%s at step %s um" % (cli["samples"], fmt_g(cli["step_um"]))))
+        self.shot(driver, "maps-upload")
+        self.assert_upload_error_as_the_cli(driver, "maps", "maps")
+        self.shot(driver, "maps-upload-error")
 
     def test_7_stage_shows_the_pose_and_its_emergency_stop_halts_the_stage(self):
         driver = self.open("stage")
@@ -401,6 +475,7 @@ class DashboardTest(unittest.TestCase):
         stdout, stderr = execute.communicate(timeout=LONG)
         self.assertEqual(execute.returncode, 0, stdout + stderr)
         result = json.loads(stdout)
+        type(self).executed = result  # its recording is test 9's
         # Every viewer ends at the numbers the CLI got from its own Execute stream.
         for driver in viewers:
             wait(driver, lambda d: figure(d).get_attribute("data-final") == "yes")
@@ -416,6 +491,69 @@ class DashboardTest(unittest.TestCase):
             self.assertTrue(os.path.getsize(path) > 0, path)
         shutil.copy(result["files"][1], os.path.join(SHOTS, "cli-" + os.path.basename(result["files"][1])))
 
+    def test_9_recording_viewer_shows_what_replay_gives(self):
+        executed = getattr(type(self), "executed", None)
+        if executed is None:
+            self.skipTest("test 8's execution did not run")
+        # The daemon's recording of test 8's execution: the one whose tracked end (as
+        # `microdex replay` reads it) is what the CLI's execute reported. Its file is
+        # renamed from .part once its last line is written.
+        recordings = os.path.join(self.tmp.name, "lab", "recordings")
+
+        def replay(name, cwd=recordings):
+            run = subprocess.run([CLI, "replay", name, "--json"], capture_output=True, text=True,
+                                 timeout=LONG, cwd=cwd)
+            return run
+
+        def recording_of_test_8(_):
+            for name in sorted(os.listdir(recordings), reverse=True):
+                if name.endswith(".jsonl"):
+                    run = replay(name)
+                    if run.returncode == 0 and "%.2f" % json.loads(run.stdout)["tracked_final_deg"] == \
+                            "%.2f" % executed["tracked_final_deg"]:
+                        return name
+            return None
+
+        name = wait(None, recording_of_test_8)
+        expected = json.loads(replay(name).stdout)
+        self.assertGreater(len(expected["steps"]), 0, expected)
+        driver = self.open("recordings")
+        driver.find_element(By.ID, "recording-file").send_keys(os.path.join(recordings, name))
+        driver.find_element(By.ID, "recording-go").click()
+        shown = wait(driver, lambda d: d.execute_script("return window.microdexRecording"))
+        # The dashboard read it with replay's reader: the same summary, number for number.
+        self.assertEqual(shown, expected)
+        # And the page shows those numbers, as replay prints them.
+        steps = page_rows(driver, "recording-steps")
+        self.assertEqual(steps, [squeeze("%d%s%.2f%.2f%.2f%.2f" % (e["step"], e["goal_id"], e["t_s"], e["planned_deg"],
+                                                                   e["tracked_deg"], e["error_deg"]))
+                                 for e in expected["steps"]])
+        summary = driver.find_element(By.ID, "recording-summary").text
+        self.assertIn("%.2f deg (%.2f %% off the plan" % (expected["tracked_final_deg"],
+                                                         expected["error_vs_planned_percent"]), summary)
+        self.assertEqual(len(driver.find_elements(By.CSS_SELECTOR, "#recording-errors rect")), len(expected["steps"]))
+        self.assertIn("tracked", driver.find_element(By.CSS_SELECTOR, "#recording-figure svg").text)
+        self.shot(driver, "recordings")
+
+        # A recording cut off in the middle of a line: the page shows replay's error,
+        # which names the line.
+        with open(os.path.join(recordings, name)) as f:
+            lines = f.readlines()
+        cut = os.path.join(self.tmp.name, "cut.jsonl")
+        with open(cut, "w") as f:
+            f.write("".join(lines[:len(lines) // 2]) + lines[len(lines) // 2][:10])
+        run = replay("cut.jsonl", cwd=self.tmp.name)
+        self.assertEqual(run.returncode, 2, run.stdout + run.stderr)
+        cli_error = run.stderr.strip().removeprefix("microdex: error: ")
+        self.assertIn("cut.jsonl:%d:" % (len(lines) // 2 + 1), cli_error)
+        driver.find_element(By.ID, "recording-file").send_keys(cut)
+        driver.find_element(By.ID, "recording-go").click()
+        page_error = wait(driver, lambda d: d.find_element(By.ID, "recording-error").text)
+        self.assertEqual(page_error, cli_error)
+        self.assertEqual(driver.execute_script("return window.microdexRecording"), None)
+        self.shot(driver, "recordings-error")
+
 
 if __name__ == "__main__":
-    unittest.main(argv=sys.argv[:1], verbosity=2)
+    # Further arguments go to unittest (`-k test_9` runs some tests only, by hand).
+    unittest.main(argv=sys.argv[:1] + sys.argv[4:], verbosity=2)

@@ -75,16 +75,36 @@ function readFile(input) {
   });
 }
 
-// The form of an object picker: its "--object" flag and any uploads.
-async function objectForm(selectId, uploadId, configId) {
+// The upload fields of the object picker `prefix`-object: one block for the Plan, Maps
+// and Studies pages, which take the same objects (an object file, or an image with its
+// scale).
+function addUploadFields(prefix) {
+  $(prefix + '-upload-label').innerHTML =
+    `<label>object file <input id="${prefix}-upload" type="file" accept=".json,.svg,.dxf,.png,.jpg,.jpeg"></label>
+    <p class="hint">An object file (JSON, SVG, DXF) or an image (PNG, JPEG), whose
+      outline is found as <code>microdex contour</code> finds it.</p>
+    <label>--um-per-unit (SVG, DXF) <input id="${prefix}-um-per-unit" placeholder="the file's units"></label>
+    <label>--um-per-px (image) <input id="${prefix}-um-per-px" placeholder="required for an image"></label>
+    <label><input id="${prefix}-dark" type="checkbox" style="width:auto"> --dark-object (image)</label>`;
+}
+
+// The form of the object picker `prefix`-object: its "--object" flag and any uploads
+// (an image carries its scale; the dashboard checks it, and refuses a scale given to
+// another file, as the CLI does).
+async function objectForm(prefix, configId) {
   const args = [];
   const files = {};
-  const choice = $(selectId).value;
+  const choice = $(prefix + '-object').value;
   if (choice === 'upload') {
-    const upload = await readFile($(uploadId));
+    const upload = await readFile($(prefix + '-upload'));
     if (!upload) throw new Error('choose an object file to upload');
+    const image = upload.base64 !== undefined;
+    const scale = $(prefix + '-um-per-px').value.trim(), dark = $(prefix + '-dark').checked;
+    if (image || scale) upload.um_per_px = scale;
+    if (image || dark) upload.dark_object = dark;
     files.object = upload;
     args.push('--object', '@object');
+    flag(args, 'um-per-unit', $(prefix + '-um-per-unit').value);
   } else {
     args.push('--object', choice);
   }
@@ -133,7 +153,7 @@ $('token-form').addEventListener('submit', (e) => {
 
 // ---- pages ----
 
-const pages = ['studies', 'plan', 'maps', 'stage', 'server'];
+const pages = ['studies', 'plan', 'maps', 'stage', 'recordings', 'server'];
 let serverTimer = null;
 
 function route() {
@@ -161,6 +181,7 @@ async function fillObjects() {
     select.innerHTML = names.map((n) => `<option value="builtin:${escapeHtml(n)}">builtin:${escapeHtml(n)}</option>`).join('') +
       (id === 'exec-object' ? '' : '<option value="upload">upload a file…</option>');
     const label = $(id.replace('-object', '-upload-label'));
+    if (label && !label.firstChild) addUploadFields(id.replace('-object', ''));
     if (label) select.addEventListener('change', () => { label.hidden = select.value !== 'upload'; });
   }
 }
@@ -341,7 +362,7 @@ $('study-form').addEventListener('submit', async (e) => {
   e.preventDefault();
   showError('study-error', null);
   try {
-    const form = await objectForm('study-object', 'study-upload', 'study-config');
+    const form = await objectForm('study', 'study-config');
     flag(form.args, 'step-um', $('study-step').value);
     flag(form.args, 'rotations', $('study-rotations').value);
     flag(form.args, 'trials', $('study-trials').value);
@@ -454,12 +475,7 @@ $('plan-form').addEventListener('submit', async (e) => {
   $('plan-compared').hidden = !comparing;
   $('plan-summary').innerHTML = '<tr><td>planning…</td></tr>';
   try {
-    const form = await objectForm('plan-object', 'plan-upload', 'plan-config');
-    if ($('plan-object').value === 'upload') {
-      flag(form.args, 'um-per-unit', $('plan-um-per-unit').value);
-      flag(form.args, 'um-per-px', $('plan-um-per-px').value);
-      if ($('plan-dark').checked) form.args.push('--dark-object');
-    }
+    const form = await objectForm('plan', 'plan-config');
     flag(form.args, 'step-um', $('plan-step').value);
     flag(form.args, 'rotate', $('plan-rotate').value);
     flag(form.args, 'start', $('plan-start').value);
@@ -481,7 +497,7 @@ $('maps-form').addEventListener('submit', async (e) => {
   showError('maps-error', null);
   $('maps-summary').innerHTML = '<tr><td>computing…</td></tr>';
   try {
-    const form = await objectForm('maps-object', 'maps-upload', null);
+    const form = await objectForm('maps', null);
     flag(form.args, 'step-um', $('maps-step').value);
     form.slice_sample = Number($('maps-slice').value || 0);
     const m = await post('/api/maps', form, false);
@@ -630,6 +646,66 @@ $('exec-form').addEventListener('submit', async (e) => {
     await post('/api/device/execute', form, true);
   } catch (error) { showError('stage-error', error); }
 });
+
+// ---- recordings ----
+
+// A recording chosen by the viewer, read by the dashboard with the reader of
+// `microdex replay` (its --json summary, and its figure); the errors per plan step
+// drawn here.
+$('recording-form').addEventListener('submit', async (e) => {
+  e.preventDefault();
+  showError('recording-error', null);
+  for (const id of ['recording-summary', 'recording-steps', 'recording-figure', 'recording-errors']) $(id).innerHTML = '';
+  window.microdexRecording = null;
+  try {
+    const file = await readFile($('recording-file'));
+    if (!file) throw new Error('choose a recording file');
+    const answer = await post('/api/recording', { args: ['@recording'], files: { recording: file } }, false);
+    showRecording(answer);
+  } catch (error) {
+    showError('recording-error', error);
+  }
+});
+
+function showRecording(answer) {
+  const r = answer.summary;
+  window.microdexRecording = r;  // for tests
+  table('recording-summary', null, [['recording', `${r.recording} (format version ${r.version})`],
+    ['scenario', `${r.scenario || '(not given by the executor)'} [${r.execution_id}]`],
+    ['device', `${r.device_id}, stage ${r.stage_driver}`], ['object', `${r.object_name} (id ${r.object_id.slice(0, 16)}…)`],
+    ['hand', `${r.hand_digest.slice(0, 16)}… (${r.fingers} fingers)`],
+    ['requested', fixed(r.requested_deg, 2) + ' deg'], ['planned', fixed(r.planned_reached_deg, 2) + ' deg'],
+    ['tracked', `${fixed(r.tracked_final_deg, 2)} deg (${fixed(r.error_vs_planned_percent, 2)} % off the plan, ` +
+      `${fixed(r.error_vs_requested_percent, 2)} % off the request)`],
+    ['ended', `${r.state}${r.reason ? ': ' + r.reason : ''} (${r.goals} goals, ${fixed(r.duration_s, 2)} s)`],
+    ['frames', `${r.frames} tracked, ${r.frames_lost} lost, ${r.frames_missing} missing`],
+    ['following', `largest error ${fixed(r.max_following_error_um, 3)} um`]]);
+  $('recording-figure').innerHTML = answer.figure_svg.replace(/^<\?xml[^>]*>\s*/, '');
+  table('recording-steps', ['step', 'goal', 't_s', 'planned_deg', 'tracked_deg', 'error_deg'],
+    r.steps.map((e) => [e.step, e.goal_id, fixed(e.t_s, 2), fixed(e.planned_deg, 2), fixed(e.tracked_deg, 2), fixed(e.error_deg, 2)]));
+  drawStepErrors(r.steps);
+}
+
+// The error at the end of each plan step as bars around zero.
+function drawStepErrors(steps) {
+  const width = 520, height = 180, mid = height / 2;
+  const root = svg('svg', { width, height, viewBox: `0 0 ${width} ${height}` });
+  const largest = Math.max(1e-9, ...steps.map((e) => Math.abs(e.error_deg)));
+  const slot = (width - 60) / Math.max(1, steps.length);
+  svg('line', { x1: 50, y1: mid, x2: width - 10, y2: mid, stroke: '#888' }, root);
+  for (const [y, text] of [[14, fixed(largest, 2)], [mid, '0'], [height - 14, fixed(-largest, 2)]]) {
+    svg('text', { x: 44, y: y + 4, 'text-anchor': 'end', 'font-size': 10 }, root).textContent = text;
+  }
+  steps.forEach((e, i) => {
+    const h = (Math.abs(e.error_deg) / largest) * (mid - 14);
+    svg('rect', { x: 50 + slot * i + slot * 0.15, width: slot * 0.7, y: e.error_deg >= 0 ? mid - h : mid, height: Math.max(h, 0.5),
+      fill: e.error_deg >= 0 ? '#d9480f' : '#1c7ed6' }, root);
+    if (steps.length <= 30) {
+      svg('text', { x: 50 + slot * (i + 0.5), y: height - 2, 'text-anchor': 'middle', 'font-size': 9 }, root).textContent = e.step;
+    }
+  });
+  $('recording-errors').replaceChildren(root);
+}
 
 // ---- server ----
 
