@@ -12,17 +12,15 @@ cd "$(dirname "$0")/.."
 root=$PWD
 
 # The test executables of each stage; ctest runs the tests labelled with their names.
-# Each list holds what has passed under its sanitizer (CI runs both stages). To add,
-# each once it has passed (the plan, one tree per sanitizer):
-#   asan: planner_tests server_tests integration_tests cli_integration_tests
-#         shared_cache_tests device_integration_tests (the unit and integration tests);
-#   tsan: server_tests integration_tests shared_cache_tests device_integration_tests
-#         (the server, cache and device tests, where the threads are).
 # Left out on purpose: vision_tests (OpenCV image code), client_tests (their long
 # report runs; cli_integration_tests run the same CLI), device_day_tests (25
-# executions) and the benchmarks: too slow under the sanitizers for CI.
+# executions), the soak and the benchmarks: too slow under the sanitizers for CI.
 asan_tests=(device_tests flags_tests)
 tsan_tests=(device_tests)
+# How many times slower each stage's processes run: the factor of the helpers' waits
+# (MICRODEX_TIMEOUT_SCALE) and of the integration tests' ctest timeouts.
+asan_scale=3
+tsan_scale=10
 # -O1 keeps the sanitized tests fast enough; -g1 gives the reports file:line.
 common_flags="-O1 -g1 -fno-omit-frame-pointer"
 asan_flags="-fsanitize=address,undefined -fno-sanitize-recover=all"
@@ -43,20 +41,22 @@ timed() {
 build_stage() {
   local stage=$1
   local -n targets="${stage}_tests" flags="${stage}_flags" link_flags="${stage}_link_flags"
+  local -n scale="${stage}_scale"
   local launcher=()
   if command -v ccache > /dev/null; then
     launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   fi
   cmake -S . -B "build-$stage" -DCMAKE_BUILD_TYPE=None "${launcher[@]}" \
     "-DCMAKE_C_FLAGS=$common_flags $flags" "-DCMAKE_CXX_FLAGS=$common_flags $flags" \
-    "-DCMAKE_EXE_LINKER_FLAGS=$link_flags" "-DCMAKE_SHARED_LINKER_FLAGS=$link_flags" > /dev/null
+    "-DCMAKE_EXE_LINKER_FLAGS=$link_flags" "-DCMAKE_SHARED_LINKER_FLAGS=$link_flags" \
+    "-DMICRODEX_TEST_TIMEOUT_SCALE=$scale" > /dev/null
   cmake --build "build-$stage" -j2 --target "${targets[@]}"
 }
 
 # Runs stage $1's tests; the sanitizers write their reports under build-$stage/reports/.
 test_stage() {
   local stage=$1
-  local -n targets="${stage}_tests"
+  local -n targets="${stage}_tests" scale="${stage}_scale"
   local reports="$root/build-$stage/reports"
   rm -rf "$reports" && mkdir -p "$reports"
   local labels
@@ -70,11 +70,11 @@ test_stage() {
   if [[ $stage == asan ]]; then
     ASAN_OPTIONS="log_path=$reports/asan" \
     UBSAN_OPTIONS="log_path=$reports/ubsan:print_stacktrace=1:halt_on_error=1" \
-    MICRODEX_TIMEOUT_SCALE=3 \
+    MICRODEX_TIMEOUT_SCALE=$scale \
       "${ctest[@]}" || status=$?
   else
     TSAN_OPTIONS="log_path=$reports/tsan:suppressions=$supp/tsan.supp:halt_on_error=1:second_deadlock_stack=1" \
-    MICRODEX_TIMEOUT_SCALE=10 \
+    MICRODEX_TIMEOUT_SCALE=$scale \
       "${ctest[@]}" || status=$?
   fi
   if compgen -G "$reports/*" > /dev/null; then

@@ -3,6 +3,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The sanitized trees (scripts/sanitize.sh) run the same processes several times slower:
+# their ctest timeouts grow by this whole factor, as the helpers' waits by
+# MICRODEX_TIMEOUT_SCALE (wait_until.h).
+set(MICRODEX_TEST_TIMEOUT_SCALE 1 CACHE STRING "Factor of the integration tests' ctest timeouts")
+math(EXPR timeout_240 "240 * ${MICRODEX_TEST_TIMEOUT_SCALE}")
+math(EXPR timeout_300 "300 * ${MICRODEX_TEST_TIMEOUT_SCALE}")
+
 add_library(microdex_server_process STATIC server_process.cc)
 target_include_directories(microdex_server_process PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(microdex_server_process PUBLIC microdex::client)
@@ -19,7 +26,7 @@ target_link_libraries(integration_tests PRIVATE microdex_server_process microdex
   GTest::gtest_main)
 add_dependencies(integration_tests microdex-server)
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS integration_tests TIMEOUT 300)
+                     PROPERTIES LABELS integration_tests TIMEOUT ${timeout_300})
 
 # The real `microdex` binary offline and with --server against a real server: the
 # same stdout and files.
@@ -28,7 +35,7 @@ target_link_libraries(cli_integration_tests PRIVATE microdex_server_process GTes
 target_compile_definitions(cli_integration_tests PRIVATE MICRODEX_CLI_BIN="$<TARGET_FILE:microdex>")
 add_dependencies(cli_integration_tests microdex microdex-server)
 gtest_discover_tests(cli_integration_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS cli_integration_tests TIMEOUT 300)
+                     PROPERTIES LABELS cli_integration_tests TIMEOUT ${timeout_300})
 
 # Shared deployments: replicas and batch shards sharing a real redis-server on loopback.
 find_package(PkgConfig REQUIRED)
@@ -39,7 +46,7 @@ target_link_libraries(shared_cache_tests PRIVATE microdex_server_process microde
                       GTest::gtest_main)
 add_dependencies(shared_cache_tests microdex-server)
 gtest_discover_tests(shared_cache_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS shared_cache_tests TIMEOUT 300)
+                     PROPERTIES LABELS shared_cache_tests TIMEOUT ${timeout_300})
 
 # The load benchmark (run by hand, see tests/bench/README.md): its own server and
 # 16 concurrent callers planning from cached maps.
@@ -70,7 +77,7 @@ target_compile_definitions(device_integration_tests PRIVATE
   MICRODEX_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
 add_dependencies(device_integration_tests microdex-device microdex-stage-sim microdex-server microdex)
 gtest_discover_tests(device_integration_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS device_integration_tests TIMEOUT 240)
+                     PROPERTIES LABELS device_integration_tests TIMEOUT ${timeout_240})
 
 # A day of executions on one daemon (Home and ResetScene between them) against fresh
 # daemons: its own executable for its longer timeout (some 25 executions).
