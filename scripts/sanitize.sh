@@ -12,6 +12,12 @@ cd "$(dirname "$0")/.."
 root=$PWD
 
 # The test executables of each stage; ctest runs the tests labelled with their names.
+# Each list holds what has passed under its sanitizer (CI runs both stages). To add,
+# each once it has passed (the plan, one tree per sanitizer):
+#   asan: planner_tests server_tests integration_tests cli_integration_tests
+#         shared_cache_tests device_integration_tests (the unit and integration tests);
+#   tsan: server_tests integration_tests shared_cache_tests device_integration_tests
+#         (the server, cache and device tests, where the threads are).
 # Left out on purpose: vision_tests (OpenCV image code), client_tests (their long
 # report runs; cli_integration_tests run the same CLI), device_day_tests (25
 # executions), the soak and the benchmarks: too slow under the sanitizers for CI.
