@@ -16,13 +16,13 @@ root=$PWD
 # each once it has passed (the plan, one tree per sanitizer):
 #   asan: planner_tests server_tests integration_tests cli_integration_tests
 #         shared_cache_tests device_integration_tests (the unit and integration tests);
-#   tsan: server_tests integration_tests shared_cache_tests device_integration_tests
+#   tsan: integration_tests shared_cache_tests device_integration_tests
 #         (the server, cache and device tests, where the threads are).
 # Left out on purpose: vision_tests (OpenCV image code), client_tests (their long
 # report runs; cli_integration_tests run the same CLI), device_day_tests (25
 # executions), the soak and the benchmarks: too slow under the sanitizers for CI.
 asan_tests=(device_tests flags_tests)
-tsan_tests=(device_tests)
+tsan_tests=(device_tests server_tests)
 # How many times slower each stage's processes run: the factor of the helpers' waits
 # (MICRODEX_TIMEOUT_SCALE) and of the integration tests' ctest timeouts.
 asan_scale=3
