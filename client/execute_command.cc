@@ -55,7 +55,8 @@ FlagParser MakeParser(ExecuteOptions& o) {
   AddDrawingFlags(p, o.drawing);
   p.AddString("config", &o.config, "FILE", "configuration JSON over the object's defaults [the device's]");
   p.AddDouble("step-um", &o.step_um, "X", "sampling step in um (overrides the config)");
-  p.AddDouble("rotate", &o.rotation_deg, "DEG", "rotation, CCW positive (as plan) [the built-in's, else 90]");
+  p.AddDouble("rotate", &o.rotation_deg, "DEG",
+              "rotation from the measured start, CCW positive (as plan) [the built-in's, else 90]");
   p.AddString("start", &o.start, "SPEC", "best | random | random:SEED | finger:sample,... [best]");
   p.AddString("mode", &o.mode, "open|closed", "open loop (as planned) or closed loop [open]");
   p.AddDouble("speed-um-s", &o.speed_um_per_s, "X", "largest finger speed [100]");
@@ -168,10 +169,22 @@ nlohmann::json ResultJson(const v1::ExecuteResult& r, const std::string& mode) {
           {"error_vs_requested_percent", r.error_vs_requested_percent()},
           {"goals", r.goals()},
           {"tracking_lost", r.tracking_lost()},
-          {"seconds", r.seconds()}};
+          {"seconds", r.seconds()},
+          {"start",
+           {{"x_um", r.start_pose().x_um()},
+            {"y_um", r.start_pose().y_um()},
+            {"theta_deg", r.start_pose().theta_deg()},
+            {"placed_rotation_deg", r.start_placed_rotation_deg()},
+            {"symmetry", r.start_symmetry()}}}};
 }
 
 void PrintResult(const v1::ExecuteResult& r, const std::string& mode, std::ostream& out) {
+  if (!r.start_symmetry().empty()) {
+    out << "start     measured at (" << fmt::format("{:.3f}, {:.3f}", r.start_pose().x_um(), r.start_pose().y_um())
+      << ") um, " << fmt::format("{:.2f}", r.start_pose().theta_deg()) << " deg (outline symmetry: "
+      << r.start_symmetry() << "); planned for the object turned by "
+      << fmt::format("{:.1f}", r.start_placed_rotation_deg()) << " deg\n";
+  }
   out << "rotation  requested " << fmt::format("{:.2f}", r.requested_deg()) << " deg, planned reached "
       << fmt::format("{:.2f}", r.planned_reached_deg()) << " deg\n"
       << "executed  " << mode << " loop, " << r.goals() << " goal(s), "
@@ -194,6 +207,8 @@ int RunExecuteCommand(std::span<const std::string> args) {
   if (o.help) {
     std::cout << "usage: microdex execute --server ADDR [flags]\n\nPlans on the server and executes "
                  "the plan on its device (microdex-device), printing the tracked result.\n"
+                 "The plan starts where the device's camera measures the object (its position and "
+                 "rotation, modulo the outline's symmetry); --rotate turns it from there.\n"
                  "Exits 0 when the execution completed; 3, 4 or 5 when no plan was found (as plan); "
                  "8 (device_error) when the server has no device or the execution did not "
                  "complete.\n\nflags:\n"

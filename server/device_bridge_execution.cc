@@ -43,8 +43,9 @@ std::atomic<std::uint64_t> execution_counter{0};
 // the object by far less than half a turn).
 class RotationTracker {
  public:
-  // `plan_start_rad`: the plan's start rotation, which the measured start stands for
-  // (the start check allows them 2 degrees apart).
+  // `plan_start_rad`: the plan's start rotation (of the object as placed), which the
+  // measured start stands for: the requested rotation counts from where the camera
+  // found the object.
   RotationTracker(const dds::ObjectPose& start, double plan_start_rad)
       : start_rad_(start.pose_stage.theta_rad), start_um_(start.pose_stage.position_um),
         last_raw_rad_(start_rad_), unwrapped_rad_(start_rad_),
@@ -128,6 +129,14 @@ GoalMotion WithApproach(const std::vector<Vec2>& from, std::span<const Trajector
     trajectory.push_back(std::move(w));
   }
   return {std::move(trajectory), plan_start_s};
+}
+
+// `frames` moved by `offset_um` (the measured object position less the planned one).
+std::vector<TrajectoryFrame> Translated(std::vector<TrajectoryFrame> frames, Vec2 offset_um) {
+  for (TrajectoryFrame& frame : frames) {
+    for (Vec2& finger : frame.fingers_world_um) finger = finger + offset_um;
+  }
+  return frames;
 }
 
 // The plan step under way and the planned rotation from the start (degrees) at time
@@ -314,20 +323,22 @@ class Execution {
   double last_progress_s_ = 0;  // the trajectory time of the last progress event
 };
 
-// How far the tracked object may lie from the plan's start: the calibration errors
-// offset the tracked start by about 1 um and 0.2 degrees; an object placed elsewhere
-// (a reset at another pose) would make the planned grasps miss it.
+// How far the tracked object may lie, before any motion, from where it was measured
+// when the plan was made: a few frames' noise (about 0.2 um and 0.1 degree) is far
+// below; an object moved meanwhile (a reset) would make the planned grasps miss it.
 constexpr double kStartToleranceUm = 2.0;
 constexpr double kStartToleranceDeg = 2.0;
 
-// Why the plan must not start from the tracked pose `tracked`, planned at `start`.
+// Why the plan must not start from the tracked pose `tracked` (stage frame), planned
+// for the object at `start` (its rotation on the branch of the outline's symmetry
+// nearest to the tracked one).
 std::optional<std::string> StartMismatch(const Pose2& tracked, const Pose2& start) {
   const double distance = Norm(tracked.position_um - start.position_um);
-  const double turn_deg = std::abs(std::remainder(tracked.theta_rad - start.theta_rad, 2 * std::numbers::pi)) * kDegPerRad;
+  const double turn_deg = std::abs(tracked.theta_rad - start.theta_rad) * kDegPerRad;
   if (distance <= kStartToleranceUm && turn_deg <= kStartToleranceDeg) return std::nullopt;
   return fmt::format(
       "the object lies at ({:.3f}, {:.3f}) um, {:.2f} deg, the plan starts it at ({:.3f}, {:.3f}) um, {:.2f} deg "
-      "(at most {:.1f} um and {:.1f} deg apart): reset the scene",
+      "(at most {:.1f} um and {:.1f} deg apart): it moved since the plan was made; execute again",
       tracked.position_um.x, tracked.position_um.y, tracked.theta_rad * kDegPerRad, start.position_um.x,
       start.position_um.y, start.theta_rad * kDegPerRad, kStartToleranceUm, kStartToleranceDeg);
 }
@@ -388,9 +399,10 @@ std::vector<TrajectoryFrame> PlannedFrames(Plan& plan, const Problem& problem,
 }
 
 // Runs the goals of `plan` from the fingers' positions `at_start`: open loop, one goal
-// (approach and the whole trajectory `frames`); closed loop, the approach with the
-// first step, then each further step corrected from the pose tracked after the
-// previous one, while the steps succeed. The outcome of the last goal sent.
+// (approach and the whole trajectory `frames`, already at the measured position);
+// closed loop, the approach with the first step, then each further step corrected
+// from the pose tracked after the previous one (at its measured position), while the
+// steps succeed. The outcome of the last goal sent.
 GoalOutcome RunGoals(Execution& execution, const Plan& plan, const Problem& problem,
                      const std::vector<TrajectoryFrame>& frames, const ExecutionSettings& settings,
                      const std::vector<Vec2>& at_start, RotationTracker& rotation) {
@@ -487,9 +499,28 @@ v1::GoalUpdate GoalToProto(const dds::GoalStatus& status) {
   return out;
 }
 
+MeasuredStart MeasureStart(const DeviceBridge& bridge, const Problem& problem) {
+  if (!bridge.WaitForDevice(kDeviceWait)) {
+    throw DeviceUnavailable("no microdex-device answers in DDS domain " + std::to_string(bridge.domain_id()));
+  }
+  MeasuredStart start{*FreshInfo(bridge), {}, 0.0};
+  if (std::optional<std::string> mismatch = IdentityMismatch(problem, start.device)) throw DeviceMismatch(*mismatch);
+  // A frame taken after the call began: the latest pose kept by the bridge may be a
+  // previous daemon's, or show the scene before a reset.
+  start.pose = FreshPose(bridge, dds::NowNs());
+  if (!start.pose.tracking_ok) {
+    throw DeviceMismatch("the device's camera has not found the object (placed out of its view, or lost by its "
+                         "tracker): reset the scene");
+  }
+  const RotationalSymmetry symmetry = SymmetryOf(problem.sampled().contour());
+  const double deg = symmetry.Reduce(start.pose.pose_stage.theta_rad) * kDegPerRad;
+  start.placed_rotation_deg = std::round(deg * 10) / 10 + 0.0;  // + 0.0: no -0
+  return start;
+}
+
 v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Problem& problem,
-                               const v1::ExecuteRequest& request, const CallControl& control,
-                               const ExecutionSink& sink) {
+                               const v1::ExecuteRequest& request, const MeasuredStart& start,
+                               const CallControl& control, const ExecutionSink& sink) {
   const ExecutionSettings settings = SettingsOf(request);
   v1::ExecuteResult result;
   result.set_plan_status(static_cast<v1::PlanStatus>(static_cast<int>(found.status)));
@@ -504,10 +535,8 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
                                 " deg rounds to 0 rotation steps of " + NumberText(found.rotation_step_deg) +
                                 " deg: nothing to execute");
   }
-  // Every check that needs no motion comes first: the device's identity, then the
-  // trajectory's length.
-  const std::optional<dds::DeviceInfo> device = FreshInfo(bridge);
-  if (std::optional<std::string> mismatch = IdentityMismatch(problem, *device)) throw DeviceMismatch(*mismatch);
+  // Every check that needs no motion comes first (the device's identity came with
+  // the measured start): the trajectory's length, then where the object lies.
   Plan plan = found;
   const std::vector<TrajectoryFrame> frames = PlannedFrames(plan, problem, settings.trajectory);
   if (!bridge.WaitForDevice(kDeviceWait)) {
@@ -524,27 +553,33 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
   execution_plan.start_rad = RotationRad(problem.sampled(), plan.steps.front().rotation_index);
   execution_plan.requested_rad = plan.rotation_deg_requested / kDegPerRad;
   execution_plan.planned_rad = plan.rotation_deg_reached / kDegPerRad;
-  Execution execution(bridge, control, sink, settings.link_timeout_ms, *device, frames,
+  Execution execution(bridge, control, sink, settings.link_timeout_ms, start.device, frames,
                       static_cast<int>(plan.steps.size()), std::move(execution_plan));
-  // A frame taken after the call began: the latest pose kept by the bridge may be a
-  // previous daemon's, or show the scene before a reset.
+  // The object must still lie where it was measured for the plan (planning took a
+  // while); a symmetric outline's rotation is compared on the branch of its symmetry
+  // nearest to what the camera reports.
   const dds::ObjectPose first_pose = FreshPose(bridge, dds::NowNs());
   if (!first_pose.tracking_ok) {
-    throw DeviceMismatch("the device's camera has not found the object (placed out of its view, or lost by its "
-                         "tracker): reset the scene");
+    throw DeviceMismatch("the device's camera lost the object since the plan was made: reset the scene");
   }
-  // A symmetric outline's rotation is measured modulo its symmetry: the plan's start
-  // on the branch nearest to what the camera reports.
+  const double plan_start_rad = RotationRad(problem.sampled(), plan.steps.front().rotation_index);
   const RotationalSymmetry symmetry = SymmetryOf(problem.sampled().contour());
-  const Pose2 planned_start{problem.hand().object_position_um(),
-                            symmetry.Nearest(RotationRad(problem.sampled(), plan.steps.front().rotation_index),
+  const Pose2 planned_start{start.pose.pose_stage.position_um,
+                            symmetry.Nearest(start.placed_rotation_deg / kDegPerRad + plan_start_rad,
                                              first_pose.pose_stage.theta_rad)};
   if (std::optional<std::string> away = StartMismatch(first_pose.pose_stage, planned_start)) {
     throw DeviceMismatch(*away);
   }
-  RotationTracker rotation(first_pose, planned_start.theta_rad);
+  *result.mutable_start_pose() = PoseToProto(start.pose);
+  result.set_start_placed_rotation_deg(start.placed_rotation_deg);
+  result.set_start_symmetry(symmetry.Describe());
+  RotationTracker rotation(first_pose, plan_start_rad);
   const std::vector<Vec2> at_start = execution.FreshFingers(0);
-  const GoalOutcome outcome = RunGoals(execution, plan, problem, frames, settings, at_start, rotation);
+  // The plan is made at the configuration's object position; the object lies at the
+  // measured one.
+  const Vec2 offset_um = first_pose.pose_stage.position_um - problem.hand().object_position_um();
+  const GoalOutcome outcome =
+      RunGoals(execution, plan, problem, Translated(frames, offset_um), settings, at_start, rotation);
   FinishResult(execution, plan, outcome, rotation, result);
   execution.SendFinalProgress(result.completed(), rotation);
   result.set_seconds(std::chrono::duration<double>(Clock::now() - started).count());

@@ -39,33 +39,39 @@ grpc::ServerWriteReactor<v1::ExecuteEvent>* DeviceService::Execute(
   return planner_.calls().RunStream<v1::ExecuteEvent>(
       context, "Execute",
       [this, request = *request](const std::shared_ptr<StreamCall<v1::ExecuteEvent>>& call) {
-        planner_.StartPlan(request.plan(), call->control(), ProgressSender(call, "maps"),
-                           [this, call, request](const Status& status, const v1::PlanReply& plan) {
-                             if (!status.ok()) {
-                               call->Fail(status);
-                               return;
-                             }
-                             // The plan may end on the computing worker: the execution,
-                             // which blocks until the device is done, goes back to the
-                             // pool (admitted already, so past its capacity).
-                             deps_.pool->Submit([this, call, request, plan] { Run(request, plan, call); });
-                           });
+        // Before planning (on a worker: it waits for a fresh frame): the plan is made
+        // from where the camera measures the object.
+        const MeasuredStart start = MeasureStart(
+            bridge_, *deps_.problems->Build(request.plan().object(), request.plan().params()));
+        planner_.StartPlan(
+            request.plan(), call->control(), ProgressSender(call, "maps"),
+            [this, call, request, start](const Status& status, const v1::PlanReply& plan) {
+              if (!status.ok()) {
+                call->Fail(status);
+                return;
+              }
+              // The plan may end on the computing worker: the execution, which blocks
+              // until the device is done, goes back to the pool (admitted already, so
+              // past its capacity).
+              deps_.pool->Submit([this, call, request, plan, start] { Run(request, plan, start, call); });
+            },
+            start.placed_rotation_deg);
       });
 }
 
 void DeviceService::Run(const v1::ExecuteRequest& request, const v1::PlanReply& plan,
-                        const std::shared_ptr<StreamCall<v1::ExecuteEvent>>& call) {
+                        const MeasuredStart& start, const std::shared_ptr<StreamCall<v1::ExecuteEvent>>& call) {
   RunGuarded(call, [&](const std::shared_ptr<StreamCall<v1::ExecuteEvent>>&) {
     v1::ExecuteEvent plan_event;
     *plan_event.mutable_plan() = plan;
     call->Send(std::move(plan_event));
     const std::shared_ptr<const Problem> problem =
-        deps_.problems->Build(request.plan().object(), request.plan().params());
+        deps_.problems->Build(request.plan().object(), request.plan().params(), start.placed_rotation_deg);
     const ExecutionSink sink{[call](v1::ExecuteEvent event) { call->Send(std::move(event)); },
                              [call](v1::ExecuteEvent event) { call->Progress(std::move(event)); }};
     v1::ExecuteEvent result;
     *result.mutable_result() =
-        RunExecution(bridge_, PlanFromProto(plan.plan()), *problem, request, *call->control(), sink);
+        RunExecution(bridge_, PlanFromProto(plan.plan()), *problem, request, start, *call->control(), sink);
     call->Finish({std::move(result)}, Status::OK);
   });
 }

@@ -2,6 +2,7 @@
 
 #include "microdex/v1/device.grpc.pb.h"
 #include "server/device_bridge.h"
+#include "server/device_bridge_execution.h"
 #include "server/planner_service.h"
 
 namespace microdex::server {
@@ -36,7 +37,7 @@ class DeviceService final : public v1::Device::CallbackService {
   /// Runs the command that `make` builds (on the worker pool) and answers `reply`.
   grpc::ServerUnaryReactor* Command(grpc::CallbackServerContext* context, const char* method,
                                     v1::CommandReply* reply, std::function<dds::DeviceCommand()> make);
-  void Run(const v1::ExecuteRequest& request, const v1::PlanReply& plan,
+  void Run(const v1::ExecuteRequest& request, const v1::PlanReply& plan, const MeasuredStart& start,
            const std::shared_ptr<StreamCall<v1::ExecuteEvent>>& call);
 
   PlannerService& planner_;

@@ -212,11 +212,12 @@ v1::PlanReply PlannerService::Search(const v1::PlanRequest& request, const Probl
 void PlannerService::StartPlan(const v1::PlanRequest& request,
                                const std::shared_ptr<CallControl>& control,
                                std::function<void(double)> progress,
-                               std::function<void(const Status&, const v1::PlanReply&)> done) {
+                               std::function<void(const Status&, const v1::PlanReply&)> done,
+                               double placed_rotation_deg) {
   // Every failure goes to `done`, which answers the call (Plan, PlanStream, Execute).
   std::shared_ptr<const Problem> problem;
   try {
-    problem = deps_.problems->Build(request.object(), request.params());
+    problem = deps_.problems->Build(request.object(), request.params(), placed_rotation_deg);
   } catch (...) {
     done(StatusFromException(), {});
     return;

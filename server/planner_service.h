@@ -75,10 +75,12 @@ class PlannerService final : public v1::Planner::CallbackService {
 
   /// Plans `request` as Plan does (problem, cached maps, search), on the worker pool;
   /// `progress` (may be null) receives the maps' progress, `done` the reply or the
-  /// status that says why there is none. For other services that plan (Execute).
+  /// status that says why there is none. For other services that plan (Execute, which
+  /// plans the object as placed at `placed_rotation_deg`: ProblemBuilder::Build).
   void StartPlan(const v1::PlanRequest& request, const std::shared_ptr<CallControl>& control,
                  std::function<void(double)> progress,
-                 std::function<void(const grpc::Status&, const v1::PlanReply&)> done);
+                 std::function<void(const grpc::Status&, const v1::PlanReply&)> done,
+                 double placed_rotation_deg = 0);
   /// How this service starts its calls (the token check, the worker pool), for the
   /// other services on the same pool and tokens (Device).
   const CallRunner& calls() const { return runner_; }

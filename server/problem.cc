@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -30,16 +31,25 @@ ContourLimits Unlimited() {
   return limits;
 }
 
+// `contour` turned by `rotation_deg` about its origin (its centroid): the object as
+// placed, whose plans start there. `contour` itself when 0.
+Contour PlacedContour(const Contour& contour, double rotation_deg) {
+  if (rotation_deg == 0) return contour;
+  ObjectShape shape{contour.name(), contour.kind(), {}};
+  for (const Vec2 p : contour.points()) shape.points_um.push_back(Rotate(p, rotation_deg * std::numbers::pi / 180.0));
+  return Contour::Make(shape, Unlimited());
+}
+
 }  // namespace
 
-Problem::Problem(std::string object_name, std::string object_id, ModelParams params,
+Problem::Problem(std::string object_name, std::string object_id, ModelParams params, const Contour& outline,
                  std::shared_ptr<const SampledContour> sampled, std::string map_key, int max_k)
     : object_name_(std::move(object_name)),
       object_id_(std::move(object_id)),
       params_(std::move(params)),
       sampled_(std::move(sampled)),
       model_(std::make_shared<const GraspModel>(sampled_, params_)),
-      hand_(params_.hand, params_.fingers, sampled_->contour(), params_.radius_um,
+      hand_(params_.hand, params_.fingers, outline, params_.radius_um,
             params_.object_position_um),
       map_key_(std::move(map_key)),
       max_k_(max_k),
@@ -148,10 +158,14 @@ std::shared_ptr<const Contour> ProblemBuilder::Register(const ObjectShape& shape
 }
 
 std::shared_ptr<const Problem> ProblemBuilder::Build(const v1::ObjectRef& object,
-                                                     const v1::Params& message) {
+                                                     const v1::Params& message, double placed_rotation_deg) {
   const Resolved resolved = Resolve(object);
   const ModelParams params = ApplyConfigJson(ParamsToConfigJson(message).dump(), resolved.defaults);
-  const std::string key = Sha256Hex(resolved.id + "\n" + ParamsToJson(params).dump());
+  if (!std::isfinite(placed_rotation_deg)) {
+    throw std::invalid_argument("the placed rotation must be finite, got " + fmt::format("{:g}", placed_rotation_deg));
+  }
+  const std::string key = Sha256Hex(resolved.id + "\n" + ParamsToJson(params).dump() +
+                                    (placed_rotation_deg == 0 ? "" : fmt::format("\nplaced {:a}", placed_rotation_deg)));
   {
     std::lock_guard lock(mutex_);
     if (auto it = problems_.find(key); it != problems_.end()) {
@@ -159,7 +173,7 @@ std::shared_ptr<const Problem> ProblemBuilder::Build(const v1::ObjectRef& object
       return it->second.first;
     }
   }
-  const Contour& contour = *resolved.contour;
+  const Contour contour = PlacedContour(*resolved.contour, placed_rotation_deg);
   const double samples = std::max(3.0, std::round(contour.perimeter_um() / params.step_um));
   if (samples > limits_.max_samples) {
     throw LimitError("step_um " + fmt::format("{:g}", params.step_um) + " gives " +
@@ -172,7 +186,7 @@ std::shared_ptr<const Problem> ProblemBuilder::Build(const v1::ObjectRef& object
   const std::string name = object.has_builtin() ? object.builtin()
                            : contour.name().empty() ? "object"
                                                     : contour.name();
-  auto problem = std::make_shared<const Problem>(name, resolved.id, params, sampled,
+  auto problem = std::make_shared<const Problem>(name, resolved.id, params, *resolved.contour, sampled,
                                                  MapKey(contour, params, kMaxFullK), kMaxFullK);
   const std::uint64_t bytes = FullMapsBytes(*problem->model(), kMaxFullK);
   if (bytes > limits_.max_map_bytes) {

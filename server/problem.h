@@ -39,7 +39,10 @@ class NotFoundError : public std::runtime_error {
 /// maps, so that sets evaluated by one request are cached for the next.
 class Problem {
  public:
-  Problem(std::string object_name, std::string object_id, ModelParams params,
+  /// `sampled` samples `outline` (the object as given) or, for a placed problem, the
+  /// outline turned by its placement; the hand is the outline's either way (a preset's
+  /// bases follow from the object as given, as on the device).
+  Problem(std::string object_name, std::string object_id, ModelParams params, const Contour& outline,
           std::shared_ptr<const SampledContour> sampled, std::string map_key, int max_k);
 
   const std::string& object_name() const { return object_name_; }
@@ -87,7 +90,11 @@ class ProblemBuilder {
   /// The problem of `object` under `params`.
   /// @throws std::invalid_argument for malformed input, naming the value;
   /// LimitError over a limit; NotFoundError for an unknown object id.
-  std::shared_ptr<const Problem> Build(const v1::ObjectRef& object, const v1::Params& params);
+  /// With `placed_rotation_deg` (not 0) the problem of the object as placed turned by it:
+  /// its plans start from the outline turned by that much (an execution's, from the
+  /// rotation the device measured); its object id and hand stay the outline's.
+  std::shared_ptr<const Problem> Build(const v1::ObjectRef& object, const v1::Params& params,
+                                       double placed_rotation_deg = 0);
 
   /// Validates and keeps `shape`; returns its contour, whose `ObjectId` names it.
   /// @throws std::invalid_argument or LimitError as Build does; LimitError when a new

@@ -41,7 +41,9 @@ void AddDaemonFlags(flags::FlagParser& p, DaemonConfig& c) {
               Positive());
   p.AddDouble("feedback-hz", &c.feedback_hz, "X", "feedback and stage state rate [20]", Positive());
   p.AddString("object", &c.object, "SPEC", "builtin:NAME or an object file [builtin:arbitrary]");
-  p.AddString("config", &c.config_file, "FILE", "configuration JSON over the object's defaults (hand, radius)");
+  p.AddString("config", &c.config_file, "FILE",
+              "configuration JSON over the object's defaults (hand, radius; the placement: "
+              "object_position_um, object_rotation_deg, docs/formats.md)");
   p.AddDouble("max-speed-um-s", &c.max_speed_um_per_s, "X", "the stage's speed limit [1000]", Positive());
   p.AddDouble("start-tolerance-um", &c.start_tolerance_um, "X",
               "largest distance of a goal's first waypoint from the fingers [5]", NonNegative());

@@ -18,7 +18,7 @@ Pose2 Placement(const dds::DeviceCommand& command, const ModelParams& params) {
     throw std::invalid_argument("a reset takes a pose or a random seed, not both");
   }
   if (command.seed) return RandomPlacement(params, *command.seed);
-  if (!command.pose) return PlannedPlacement(params);
+  if (!command.pose) return ConfiguredPlacement(params);
   const Pose2& pose = *command.pose;
   if (!std::isfinite(pose.position_um.x) || !std::isfinite(pose.position_um.y) ||
       !std::isfinite(pose.theta_rad)) {

@@ -22,7 +22,7 @@ struct SceneRequest {
 /// defaults, else the object's defaults for a new object, else the current ones. The
 /// placement is `pose` (within two finger radii of the configuration's object
 /// position, so that the camera sees it), a RandomPlacement of `seed`, or the
-/// PlannedPlacement.
+/// ConfiguredPlacement.
 /// @throws std::invalid_argument naming the bad object, configuration or pose.
 SceneRequest ResolveSceneRequest(const dds::DeviceCommand& command, const SimulatedLab& current,
                                  const DaemonConfig& config);

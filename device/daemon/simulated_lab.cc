@@ -33,12 +33,14 @@ SimulatedLab MakeSimulatedLab(ObjectShape shape, ModelParams defaults, ModelPara
 SimulatedLab MakeSimulatedLab(const DaemonConfig& config) {
   ModelParams defaults = DefaultParamsFor(config.object);
   ModelParams params = config.config_file.empty() ? defaults : ApplyConfigFile(config.config_file, defaults);
-  const Pose2 placement = PlannedPlacement(params);
+  const Pose2 placement = ConfiguredPlacement(params);
   return MakeSimulatedLab(ResolveObject(config.object), std::move(defaults), std::move(params), placement,
                           config);
 }
 
-Pose2 PlannedPlacement(const ModelParams& params) { return {params.object_position_um, 0.0}; }
+Pose2 ConfiguredPlacement(const ModelParams& params) {
+  return {params.object_position_um, params.object_rotation_deg * std::numbers::pi / 180.0};
+}
 
 Pose2 RandomPlacement(const ModelParams& params, std::uint64_t seed) {
   std::mt19937_64 rng(seed);

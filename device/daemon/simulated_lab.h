@@ -33,13 +33,13 @@ SimulatedLab MakeSimulatedLab(ObjectShape shape, ModelParams defaults, ModelPara
                               const Pose2& placement, const DaemonConfig& config);
 
 /// The lab of `config`: the object of `config.object` under its defaults and
-/// `config.config_file`, at the planned placement (PlannedPlacement).
+/// `config.config_file`, at the configuration's placement (ConfiguredPlacement).
 /// @throws std::invalid_argument naming a bad object, configuration or value.
 SimulatedLab MakeSimulatedLab(const DaemonConfig& config);
 
-/// Where a lab puts the object of `params` when not told otherwise: its object
-/// position, rotation 0 (the plan's start).
-Pose2 PlannedPlacement(const ModelParams& params);
+/// Where a lab puts the object of `params` when not told otherwise: the configuration's
+/// placement (object_position_um, object_rotation_deg).
+Pose2 ConfiguredPlacement(const ModelParams& params);
 
 /// A random placement of the object of `params` near the hand's centre, drawn from
 /// `seed`: within one finger radius of the object position, at any rotation.

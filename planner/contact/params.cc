@@ -96,6 +96,9 @@ void ValidateParams(const ModelParams& params) {
   RequirePositive("cost_remove_um", params.cost_remove_um);
   ValidateHand(params.hand, params.fingers);
   RequireFinite("object_position_um", params.object_position_um);
+  if (!(params.object_rotation_deg >= -180 && params.object_rotation_deg <= 180)) {
+    Fail("object_rotation_deg", "in [-180, 180]", NumberText(params.object_rotation_deg));
+  }
 }
 
 }  // namespace microdex

@@ -48,6 +48,11 @@ struct ModelParams {
   double cost_remove_um = 10.0;
   HandSpec hand;
   Vec2 object_position_um;  ///< where the object frame origin sits in the world
+  /// The rotation of the object as placed on a device's stage (degrees,
+  /// counter-clockwise, in [-180, 180]): where the simulated stage puts it when not told
+  /// otherwise. Plans do not read it: a plan starts from the outline as given, and an
+  /// execution plans from the rotation the device's camera measures.
+  double object_rotation_deg = 0.0;
 
   /// The part of the parameters that samples a contour. Implicit so that a
   /// SampledContour is built from the model's parameters directly, while the geometry

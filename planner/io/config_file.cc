@@ -41,7 +41,8 @@ struct WrenchKey {
 constexpr WrenchKey kWrenchKeys[] = {{"w_ext", &ModelParams::w_ext},
                                      {"w_sub", &ModelParams::w_sub}};
 
-constexpr const char* kOtherKeys[] = {"fingers", "adhesion", "hand", "object_position_um"};
+constexpr const char* kOtherKeys[] = {"fingers", "adhesion", "hand", "object_position_um",
+                                      "object_rotation_deg"};
 
 [[noreturn]] void FailUnknownKey(const std::string& key, const json& value) {
   std::string known;
@@ -149,6 +150,8 @@ void ApplyKey(const std::string& key, const json& value, ModelParams& params) {
     params.hand = ReadHand(value);
   } else if (key == "object_position_um") {
     params.object_position_um = internal::ReadPoint(key, value);
+  } else if (key == "object_rotation_deg") {
+    params.object_rotation_deg = internal::ReadNumber(key, value);
   } else {
     FailUnknownKey(key, value);
   }
@@ -205,6 +208,9 @@ json ParamsToJson(const ModelParams& params) {
   document["adhesion"] = params.adhesion == AdhesionMode::kNominal ? "nominal" : "worst_case";
   document["hand"] = HandJson(params.hand);
   document["object_position_um"] = PointJson(params.object_position_um);
+  // Only when set: the documents (and the cache keys made of them) of every
+  // configuration without a placement rotation stay as they were.
+  if (params.object_rotation_deg != 0) document["object_rotation_deg"] = params.object_rotation_deg;
   return document;
 }
 

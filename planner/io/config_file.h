@@ -15,7 +15,8 @@ namespace microdex {
 /// cost_readd_um, cost_remove_um, hand (a preset name "default" | "triangular" |
 /// "rectangular", kept in HandSpec::preset with no bases, or {"bases": [{"home_um": [x, y],
 /// "region_min_um": [x, y], "region_max_um": [x, y]}, ...]}, preset "custom") and
-/// object_position_um ([x, y]).
+/// object_position_um ([x, y]) and object_rotation_deg (the placement's rotation on a
+/// device's stage).
 /// @throws std::invalid_argument naming the key and the value: an unknown key, a wrong
 /// type, or a value that ValidateParams rejects.
 ModelParams ApplyConfigJson(std::string_view text, ModelParams base);
@@ -30,9 +31,10 @@ ModelParams ApplyConfigFile(const std::string& path, ModelParams base);
 ModelParams DefaultParamsFor(const std::string& object_spec);
 
 /// Every field of `params` as a configuration JSON (keys as in the file, in sorted
-/// order), for echoes and cache keys. A preset hand is written as its name (its bases
-/// follow from it), a custom hand as {"bases": [...]}; ApplyConfigJson reads the result
-/// back to `params`, up to the bases of a preset hand.
+/// order; object_rotation_deg only when not 0), for echoes and cache keys. A preset
+/// hand is written as its name (its bases follow from it), a custom hand as
+/// {"bases": [...]}; ApplyConfigJson reads the result back to `params`, up to the bases
+/// of a preset hand.
 nlohmann::json ParamsToJson(const ModelParams& params);
 
 }  // namespace microdex

@@ -59,7 +59,7 @@ add_test(NAME python_package_install
 # The device side over real Cyclone DDS on loopback: microdex-device, microdex-server
 # with --device-domain and the `microdex` client, each test in a DDS domain of its own.
 add_executable(device_integration_tests device_test.cc device_cli_test.cc device_process.cc
-  cli_process.cc device_localisation_test.cc)
+  cli_process.cc device_localisation_test.cc device_placement_test.cc)
 target_link_libraries(device_integration_tests PRIVATE microdex_server_process microdex::device_dds
   GTest::gtest_main)
 target_compile_definitions(device_integration_tests PRIVATE

@@ -21,21 +21,25 @@ namespace microdex::testing {
 namespace fs = std::filesystem;
 
 CliRun RunCli(const fs::path& cwd, const std::vector<std::string>& args) {
+  return RunProgram(cwd, MICRODEX_CLI_BIN, args);
+}
+
+CliRun RunProgram(const fs::path& cwd, const std::string& binary, const std::vector<std::string>& args) {
   const fs::path out = cwd / ".cli-stdout", err = cwd / ".cli-stderr";
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
   posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> argv_text = {MICRODEX_CLI_BIN};
+  std::vector<std::string> argv_text = {binary};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& arg : argv_text) argv.push_back(arg.data());
   argv.push_back(nullptr);
   pid_t pid = -1;
-  const int rc = posix_spawn(&pid, MICRODEX_CLI_BIN, &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot start " MICRODEX_CLI_BIN);
+  if (rc != 0) throw std::runtime_error("cannot start " + binary);
   int status = 0;
   const auto end = std::chrono::steady_clock::now() + Scaled(std::chrono::seconds(300));
   while (waitpid(pid, &status, WNOHANG) != pid) {

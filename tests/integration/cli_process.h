@@ -7,7 +7,7 @@
 
 namespace microdex::testing {
 
-/// What a finished `microdex` run printed.
+/// What a finished `microdex` (or other program's) run printed.
 struct CliRun {
   int exit_code = -1;  ///< -1 when it did not exit normally
   std::string out;     ///< stdout
@@ -17,6 +17,10 @@ struct CliRun {
 /// Runs the real `microdex` binary with `args` in the working directory `cwd` to its
 /// end (killed after 300 s).
 CliRun RunCli(const std::filesystem::path& cwd, const std::vector<std::string>& args);
+
+/// Runs the program `binary` (a path) with `args` in `cwd` as RunCli runs `microdex`.
+CliRun RunProgram(const std::filesystem::path& cwd, const std::string& binary,
+                  const std::vector<std::string>& args);
 
 /// The regular files under `dir` by path relative to it, with their bytes.
 std::map<std::string, std::string> ReadTree(const std::filesystem::path& dir);

@@ -678,13 +678,7 @@ TEST_F(DeviceTest, CommandsFollowTheGoalRulesAndRefuseWithTheReason) {
   EXPECT_NEAR(first->pose().x_um(), 1.5, 1.0);
   EXPECT_NEAR(first->pose().y_um(), -2.0, 1.0);
   EXPECT_NEAR(first->pose().theta_deg(), 30.0, 0.7);
-  // Plans start the object at the configuration's placement: elsewhere, Execute is
-  // refused before any motion.
-  // The tracked pose and the plan's start, both named.
-  const std::string elsewhere = testing::ExecuteRefusal(remote, Request(v1::EXECUTION_MODE_OPEN_LOOP, 150));
-  EXPECT_NE(elsewhere.find("the object lies at ("), std::string::npos) << elsewhere;
-  EXPECT_NE(elsewhere.find("the plan starts it at (0.000, 0.000) um, 0.00 deg"), std::string::npos) << elsewhere;
-  EXPECT_EQ(MaxDistance(probe.FreshPositions(), homed_at), 0.0);
+  // (Executions from such a placement: device_placement_test.cc.)
 }
 
 // Verifies the device's identity: its info names the object it holds by the id the

@@ -138,6 +138,19 @@ TEST(ApplyConfigJsonTest, ValidatesTheResult) {
             "hand.bases must be one base per finger (3), got 2 bases");
 }
 
+// The placement's rotation (a device's stage puts the object turned by it): read,
+// written back only when set (configurations without it keep their documents and
+// cache keys), and refused outside [-180, 180] or when not a number, naming the value.
+TEST(ApplyConfigJsonTest, ReadsThePlacementRotationAndRefusesBadValuesNamingThem) {
+  const ModelParams p = ApplyConfigJson(R"({"object_rotation_deg": -120.5})", ModelParams{});
+  EXPECT_EQ(p.object_rotation_deg, -120.5);
+  EXPECT_EQ(ParamsToJson(p)["object_rotation_deg"], -120.5);
+  EXPECT_EQ(ApplyConfigJson(ParamsToJson(p).dump(), ModelParams{}).object_rotation_deg, -120.5);
+  EXPECT_FALSE(ParamsToJson(ModelParams{}).contains("object_rotation_deg"));
+  EXPECT_EQ(ErrorOf(R"({"object_rotation_deg": 400})"), "object_rotation_deg must be in [-180, 180], got 400");
+  EXPECT_EQ(ErrorOf(R"({"object_rotation_deg": "north"})"), "object_rotation_deg must be a number, got \"north\"");
+}
+
 TEST(ApplyConfigJsonTest, RejectsInvalidJsonAndNonObjects) {
   EXPECT_THAT(ErrorOf("{\"mu\": }"), StartsWith("configuration is not valid JSON"));
   EXPECT_EQ(ErrorOf("[1]"), "configuration must be a JSON object, got [1]");
