@@ -519,7 +519,7 @@ MeasuredStart MeasureStart(const DeviceBridge& bridge, const Problem& problem) {
 }
 
 v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Problem& problem,
-                               const v1::ExecuteRequest& request, const MeasuredStart& start,
+                               const v1::ExecuteRequest& request, const std::optional<MeasuredStart>& measured,
                                const CallControl& control, const ExecutionSink& sink) {
   const ExecutionSettings settings = SettingsOf(request);
   v1::ExecuteResult result;
@@ -538,6 +538,8 @@ v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& found, const Pr
   // Every check that needs no motion comes first (the device's identity came with
   // the measured start): the trajectory's length, then where the object lies.
   Plan plan = found;
+  MeasuredStart start = measured ? *measured : MeasureStart(bridge, problem);
+  if (!measured) start.placed_rotation_deg = 0;  // the plan was made for the outline as given
   const std::vector<TrajectoryFrame> frames = PlannedFrames(plan, problem, settings.trajectory);
   if (!bridge.WaitForDevice(kDeviceWait)) {
     throw DeviceUnavailable("no microdex-device answers in DDS domain " + std::to_string(bridge.domain_id()));

@@ -73,13 +73,15 @@ struct ExecutionSink {
 /// time in the goal, with the rotation tracked last), and once after the end, an
 /// ExecutionProgress goes to `sink.send` and to every listener of `bridge`
 /// (DeviceBridge::Announce: the Watch streams).
+/// Without `measured` (no device was seen before planning) the start is measured
+/// here, after the request's own checks, for a plan made at rotation 0.
 /// Every goal names the device's object and hand (the daemon checks them too). The
 /// result reports the measured start pose and the outline's symmetry.
 /// @throws std::invalid_argument for a bad finger speed or link timeout;
 /// DeviceUnavailable when no device answers; DeviceMismatch when the object moved
 /// since `start` was measured.
 v1::ExecuteResult RunExecution(DeviceBridge& bridge, const Plan& plan, const Problem& problem,
-                               const v1::ExecuteRequest& request, const MeasuredStart& start,
+                               const v1::ExecuteRequest& request, const std::optional<MeasuredStart>& measured,
                                const CallControl& control, const ExecutionSink& sink);
 
 /// The tracked pose message of a DDS pose.

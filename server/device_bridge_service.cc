@@ -40,9 +40,12 @@ grpc::ServerWriteReactor<v1::ExecuteEvent>* DeviceService::Execute(
       context, "Execute",
       [this, request = *request](const std::shared_ptr<StreamCall<v1::ExecuteEvent>>& call) {
         // Before planning (on a worker: it waits for a fresh frame): the plan is made
-        // from where the camera measures the object.
-        const MeasuredStart start = MeasureStart(
-            bridge_, *deps_.problems->Build(request.plan().object(), request.plan().params()));
+        // from where the camera measures the object. With no device seen yet, the
+        // request's own checks come first and the execution measures it after planning.
+        std::optional<MeasuredStart> start;
+        if (bridge_.LatestInfo()) {
+          start = MeasureStart(bridge_, *deps_.problems->Build(request.plan().object(), request.plan().params()));
+        }
         planner_.StartPlan(
             request.plan(), call->control(), ProgressSender(call, "maps"),
             [this, call, request, start](const Status& status, const v1::PlanReply& plan) {
@@ -55,18 +58,19 @@ grpc::ServerWriteReactor<v1::ExecuteEvent>* DeviceService::Execute(
               // past its capacity).
               deps_.pool->Submit([this, call, request, plan, start] { Run(request, plan, start, call); });
             },
-            start.placed_rotation_deg);
+            start ? start->placed_rotation_deg : 0.0);
       });
 }
 
 void DeviceService::Run(const v1::ExecuteRequest& request, const v1::PlanReply& plan,
-                        const MeasuredStart& start, const std::shared_ptr<StreamCall<v1::ExecuteEvent>>& call) {
+                        const std::optional<MeasuredStart>& start,
+                        const std::shared_ptr<StreamCall<v1::ExecuteEvent>>& call) {
   RunGuarded(call, [&](const std::shared_ptr<StreamCall<v1::ExecuteEvent>>&) {
     v1::ExecuteEvent plan_event;
     *plan_event.mutable_plan() = plan;
     call->Send(std::move(plan_event));
     const std::shared_ptr<const Problem> problem =
-        deps_.problems->Build(request.plan().object(), request.plan().params(), start.placed_rotation_deg);
+        deps_.problems->Build(request.plan().object(), request.plan().params(), start ? start->placed_rotation_deg : 0.0);
     const ExecutionSink sink{[call](v1::ExecuteEvent event) { call->Send(std::move(event)); },
                              [call](v1::ExecuteEvent event) { call->Progress(std::move(event)); }};
     v1::ExecuteEvent result;

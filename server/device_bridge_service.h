@@ -37,7 +37,7 @@ class DeviceService final : public v1::Device::CallbackService {
   /// Runs the command that `make` builds (on the worker pool) and answers `reply`.
   grpc::ServerUnaryReactor* Command(grpc::CallbackServerContext* context, const char* method,
                                     v1::CommandReply* reply, std::function<dds::DeviceCommand()> make);
-  void Run(const v1::ExecuteRequest& request, const v1::PlanReply& plan, const MeasuredStart& start,
+  void Run(const v1::ExecuteRequest& request, const v1::PlanReply& plan, const std::optional<MeasuredStart>& start,
            const std::shared_ptr<StreamCall<v1::ExecuteEvent>>& call);
 
   PlannerService& planner_;
