@@ -430,9 +430,8 @@ class DashboardTest(unittest.TestCase):
         result = wait(driver, lambda d: d.find_element(By.ID, "stage-state").get_attribute("data-result"))
         self.assertIn("emergency stop", result)
         # Checked through the server: the stop is latched at the device, so a goal that
-        # the CLI asks for (sending the fingers home; an execution would be refused
-        # first because the object no longer lies at the plan's start) is refused until
-        # a viewer releases it.
+        # the CLI asks for (sending the fingers home) is refused until a viewer releases
+        # it.
         latched = self.cli("device", "home", "--server", self.server, "--token-file", self.tokens,
                            check=False)
         self.assertNotEqual(latched.returncode, 0, latched.stdout)
