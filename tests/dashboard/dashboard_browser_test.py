@@ -292,12 +292,13 @@ class DashboardTest(unittest.TestCase):
         form): the page shows the error that `microdex COMMAND --object FILE` prints."""
         bad = os.path.join(self.tmp.name, "bad-object.json")
         bad_object_json(bad)
-        driver.find_element(By.ID, prefix + "-um-per-px").clear()  # an image's scale only
         cli = self.cli(*([command, "--object", bad] + (["--no-files"] if command == "plan" else [])),
                        check=False)
         self.assertEqual(cli.returncode, 2, cli.stderr)
         cli_error = cli.stderr.strip().removeprefix("microdex: error: ")
+        # The upload fields show once "upload" is chosen; the scale is an image's only.
         Select(driver.find_element(By.ID, prefix + "-object")).select_by_value("upload")
+        driver.find_element(By.ID, prefix + "-um-per-px").clear()
         driver.find_element(By.ID, prefix + "-upload").send_keys(bad)
         driver.find_element(By.CSS_SELECTOR, "#%s-form button[type=submit]" % prefix).click()
         page_error = wait(driver, lambda d: d.find_element(By.ID, prefix + "-error").text)
