@@ -12,13 +12,6 @@ namespace microdex::internal {
 /// The size of a transparent huge page on x86-64 and arm64 Linux.
 inline constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
 
-/// A std::allocator replacement for the search's large arrays (its nodes, heap and hash
-/// tables): an allocation of at least a huge page is aligned to one, rounded up to whole
-/// huge pages and marked MADV_HUGEPAGE, so that the kernel backs it with 2 MiB pages.
-/// A long search touches hundreds of megabytes once each and looks its hash tables up
-/// at random: with 4 KiB pages, page faults and TLB misses took a fifth of its time.
-/// Where the kernel has no transparent huge pages the advice is a no-op; smaller
-/// allocations are plain malloc.
 /// The bytes HugePageAllocator takes for an allocation of `bytes` (whole huge pages from
 /// one huge page up), for memory accounting.
 inline std::size_t HugePageAllocatedBytes(std::size_t bytes) {
@@ -26,14 +19,21 @@ inline std::size_t HugePageAllocatedBytes(std::size_t bytes) {
   return (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
 }
 
+/// A std::allocator replacement for the search's large arrays (its nodes, heap and hash
+/// tables): an allocation of at least a huge page is aligned to one, rounded up to whole
+/// huge pages and marked MADV_HUGEPAGE, so that the kernel backs it with 2 MiB pages.
+/// A long search touches hundreds of megabytes once each and looks its hash tables up
+/// at random: with 4 KiB pages, page faults and TLB misses took a fifth of its time.
+/// Where the kernel has no transparent huge pages the advice is a no-op; smaller
+/// allocations are plain malloc.
 template <typename T>
 struct HugePageAllocator {
   using value_type = T;  // NOLINT(readability-identifier-naming): the allocator interface
 
   HugePageAllocator() = default;
+  // Implicit, as the allocator interface's rebinding copy requires.
   template <typename U>
-  HugePageAllocator(const HugePageAllocator<U>&) {
-  }  // NOLINT(google-explicit-constructor): rebinding
+  HugePageAllocator(const HugePageAllocator<U>& /*other*/) {}
 
   T* allocate(std::size_t n) {
     if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_array_new_length();
